@@ -1,0 +1,11 @@
+# rockfrac_engine: the solver library. No GL, no ImGui; CGAL only behind
+# engine/specimen/voronoi.h (built as rockfrac_voronoi, linked PRIVATE).
+add_library(rockfrac_engine STATIC
+  config.cpp
+)
+target_link_libraries(rockfrac_engine
+  PUBLIC rockfrac_settings OpenMP::OpenMP_CXX
+  PRIVATE Eigen3::Eigen)
+
+add_subdirectory(materials)
+add_subdirectory(specimen)

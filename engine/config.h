@@ -1,0 +1,134 @@
+// Plain configuration structs of a rockfrac run, with their defaults.
+//
+// Every default carries its provenance tag from docs/physics.md:
+//   [P]       stated in the paper (Ma et al. 2014)
+//   [D]       derived by arithmetic from [P] numbers
+//   [L:...]   a standard value from the literature, not a statement about the paper
+//   [DEFAULT] not recoverable from the paper: our choice, a calibration knob
+// All quantities are SI (m, kg, s, Pa) unless a comment says otherwise.
+//
+// These structs hold no parsing logic: app/ fills them from TOML scenario files and owns
+// the key names, units, ranges and live/restart flags (app/config_schema.*).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rockfrac {
+
+// One mineral's material constants (physics.md section 2.7 and section 4).
+struct MineralProperties {
+  std::string name = "feldspar";
+  double density = 2630.0;                // rho [kg/m^3]      [L:S8 Carmichael 1989]
+  double youngs_modulus = 69.0e9;         // E [Pa]            [L:S8 -> D]
+  double poisson_ratio = 0.348;           // nu [-]            [L:S8 -> D]
+  double compressive_strength = 160.0e6;  // sigma_c [Pa]      [DEFAULT]
+  double tensile_strength = 10.0e6;       // sigma_t [Pa]      [DEFAULT]
+  double utss_b = 0.75;                   // UTSS b in [0,1]   [DEFAULT; P: 0.5..1 for rock]
+  double weibull_m = 50.0;                // homogeneity index [P]
+  double fractured_B = 0.8;               // B_f, fractured surface scale [DEFAULT]
+  double fractured_M = 0.6;               // M_f, fractured surface exponent [DEFAULT]
+  double damage_D1 = 0.02;                // D1, failure strain scale [DEFAULT]
+  double damage_D2 = 1.0;                 // D2, failure strain exponent [DEFAULT]
+  double fracture_energy = 30.0;          // G_f [N/m], crack-band regularisation [DEFAULT]
+};
+
+// The three minerals of Bukit Timah granite with the defaults of physics.md section 2.7,
+// in the order feldspar (0), quartz (1), biotite (2).
+std::vector<MineralProperties> default_granite_minerals();
+
+// The SPH particle lattice of the parent specimen N1 (physics.md section 2.1).
+struct LatticeConfig {
+  double spacing = 0.4e-3;  // dx [m]          [D: 50 mm / 125]
+  double width = 50.0e-3;   // N1 width [m]    [P]
+  double height = 100.0e-3; // N1 height [m]   [P]
+};
+
+// Which sample is cut from the N1 lattice (physics.md section 2.2).
+enum class SampleShape {
+  n1,         // the whole parent specimen
+  disc,       // Brazilian disc
+  block,      // uniaxial compression block (rows y0 <= y < y1)
+  rectangle,  // a centred rectangle of given size (verification tests)
+};
+
+struct SampleConfig {
+  SampleShape shape = SampleShape::disc;
+  double disc_diameter = 50.0e-3;                        // D [m] [P]
+  std::array<double, 2> disc_centre = {25.0e-3, 50.2e-3};  // [m] [D: lattice point i=62, j=125]
+  double block_y_min = 35.0e-3;                          // [m] [D: rows j = 87..161]
+  double block_y_max = 65.0e-3;                          // [m] (exclusive)
+  double rectangle_width = 10.0e-3;                      // [m] (shape = rectangle)
+  double rectangle_height = 10.0e-3;                     // [m] (shape = rectangle)
+};
+
+enum class WeibullConvention {
+  mean_preserving,    // w = (-ln(1-xi))^(1/m) / Gamma(1+1/m): mean(w) = 1   [DEFAULT]
+  scale_equals_mean,  // w = (-ln(1-xi))^(1/m): the RFPA convention, u0 = tabulated mean
+};
+
+// The polycrystal: Voronoi grains, mineral classification, Weibull scatter (physics.md 2.3-2.8).
+struct PolycrystalConfig {
+  bool enabled = true;                 // false: one homogeneous mineral, no scatter
+  int homogeneous_mineral = 0;         // mineral index used when enabled = false
+  std::uint64_t seed = 20140808;       // seed of std::mt19937_64 [DEFAULT]
+  double min_seed_distance = 3.0e-3;   // l_min [m] [DEFAULT; P text says 0.3 mm, see docs]
+  double max_seed_distance = 5.0e-3;   // l_max [m] [DEFAULT]
+  int max_consecutive_rejections = 20000;  // RSA stop [DEFAULT]
+  std::vector<double> target_fractions = {0.6, 0.3, 0.1};  // area fractions [P: 6:3:1]
+  double fraction_tolerance = 0.01;    // |f_k - target_k| allowed [DEFAULT]
+  int max_classification_draws = 10000;  // redraws before giving up
+  WeibullConvention weibull = WeibullConvention::mean_preserving;
+  bool scatter_strength = true;        // scale sigma_c, sigma_t by w [P]
+  bool scatter_modulus = false;        // also scale E by an independent draw [DEFAULT off]
+};
+
+// Numerical parameters of the SPH solver (physics.md section 3).
+struct SolverConfig {
+  double smoothing_length_ratio = 1.0;  // h/dx [P: h = dx = 0.4 mm]
+  double courant = 0.3;                 // C in dt = C h / (c + |v|) [P]
+  double speed_allowance = 100.0;       // [m/s] particle speed budgeted into the fixed dt [DEFAULT]
+  double av_alpha = 1.0;                // Monaghan linear AV coefficient [DEFAULT; L:S5]
+  double av_beta = 2.0;                 // Monaghan quadratic AV coefficient [DEFAULT; L:S5]
+  double av_eta2 = 0.01;                // eta^2 / h^2 in mu_ij [L]
+  double smoothing = 0.05;              // conservative smoothing alpha_cs, 0 = off [DEFAULT]
+  std::string material = "elastic";     // material model by name: elastic | utss_damage
+};
+
+enum class LoadingTest {
+  none,       // no platens (free body)
+  brazilian,  // disc between flat platens, strength 2 P / (pi D)
+  ucs,        // block between platens, strength P / W
+};
+
+// Rigid platens and their velocity ramp (physics.md sections 5.1-5.4).
+struct LoadingConfig {
+  LoadingTest test = LoadingTest::brazilian;
+  double strain_rate = 10.0;           // nominal strain rate after the ramp [1/s]
+  double ramp_time = 0.0;              // t0 [s]; 0 = derive 0.1 * reference_strain / strain_rate
+  double reference_strain = 2.0e-3;    // eps_ref ~ sigma_c,mix / E_mix [DEFAULT]
+  bool one_platen_moving = false;      // false: both move, eps_dot = 2 v0 / L [DEFAULT]
+  bool sticking_platens = false;       // false: free slip [DEFAULT]
+  double stop_post_peak_fraction = 0.2;  // stop when P_avg < this * peak after the peak [DEFAULT]
+  double stop_nominal_strain = 6.0e-3;   // stop at this nominal strain [DEFAULT: 3 eps_ref]
+};
+
+// Everything the engine needs to build a Model.
+struct SimulationConfig {
+  std::vector<MineralProperties> minerals = default_granite_minerals();
+  LatticeConfig lattice;
+  SampleConfig sample;
+  PolycrystalConfig polycrystal;
+  SolverConfig solver;
+  LoadingConfig loading;
+};
+
+// Nominal length L of the sample along the loading (y) direction [m].
+double nominal_length(const SampleConfig& sample, const LatticeConfig& lattice);
+
+// Ramp time t0 actually used [s]: the configured one, or the derived default.
+double effective_ramp_time(const LoadingConfig& loading);
+
+}  // namespace rockfrac

@@ -1,0 +1,65 @@
+// Cubic B-spline smoothing kernel in 2D, support 2h (physics.md 3.1; Monaghan & Lattanzio
+// 1985; identical to miluphcuda cubic_spline() with sml = 2h).
+//
+//   q = r/h, alpha_D = 10 / (7 pi h^2)
+//   W(r)    = alpha_D * (1 - 1.5 q^2 + 0.75 q^3)      0 <= q < 1
+//             alpha_D * 0.25 (2 - q)^3                1 <= q < 2
+//   dW/dr   = alpha_D / h * (-3 q + 2.25 q^2)         0 <= q < 1
+//             alpha_D / h * (-0.75 (2 - q)^2)         1 <= q < 2
+//   grad_i W_ij = dW/dr(r_ij) * (x_i - x_j) / r_ij
+#pragma once
+
+#include <numbers>
+
+namespace rockfrac {
+
+class CubicSplineKernel {
+ public:
+  CubicSplineKernel() = default;
+  explicit CubicSplineKernel(double h)
+      : h_(h), inv_h_(1.0 / h), norm_(10.0 / (7.0 * std::numbers::pi * h * h)) {}
+
+  double smoothing_length() const { return h_; }  // h [m]
+  double support() const { return 2.0 * h_; }     // 2h [m]
+
+  // W(r) [1/m^2]
+  double value(double r) const {
+    const double q = r * inv_h_;
+    if (q < 1.0) return norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return norm_ * 0.25 * t * t * t;
+    }
+    return 0.0;
+  }
+
+  // dW/dr [1/m^3]
+  double derivative(double r) const {
+    const double q = r * inv_h_;
+    if (q < 1.0) return norm_ * inv_h_ * (-3.0 * q + 2.25 * q * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -norm_ * inv_h_ * 0.75 * t * t;
+    }
+    return 0.0;
+  }
+
+  // (dW/dr) / r [1/m^4], so that grad_i W_ij = gradient_factor(r) * (x_i - x_j).
+  // Finite at r -> 0 for q < 1: (dW/dr)/r = alpha_D/h^2 (-3 + 2.25 q).
+  double gradient_factor(double r) const {
+    const double q = r * inv_h_;
+    if (q < 1.0) return norm_ * inv_h_ * inv_h_ * (-3.0 + 2.25 * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -norm_ * inv_h_ * 0.75 * t * t / r;
+    }
+    return 0.0;
+  }
+
+ private:
+  double h_ = 0.0;
+  double inv_h_ = 0.0;
+  double norm_ = 0.0;
+};
+
+}  // namespace rockfrac

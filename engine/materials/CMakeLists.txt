@@ -1,0 +1,5 @@
+# Constitutive models, registered by name in registry.cpp.
+target_sources(rockfrac_engine PRIVATE
+  registry.cpp
+  elastic.cpp
+)

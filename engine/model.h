@@ -1,0 +1,93 @@
+// Model: everything fixed while the solver steps (the MuJoCo mjModel of rockfrac).
+//
+// Built once from a SimulationConfig and a Specimen. Particles are reordered by cell of the
+// neighbour grid for memory locality; `specimen_index` maps engine order back to the
+// specimen. Between steps the app may change the live numerical parameters (`solver`
+// viscosity and smoothing coefficients, `platens.speed`); everything else is fixed.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "engine/config.h"
+#include "engine/kernel.h"
+#include "engine/material.h"
+#include "engine/specimen/specimen.h"
+
+namespace rockfrac {
+
+// The rigid platens and their velocity law (physics.md 5.1-5.2, 5.4).
+struct Platens {
+  bool enabled = false;
+  double start_y[2] = {0, 0};    // planes at t = 0: [0] top, [1] bottom [m]
+  double direction[2] = {-1, 1}; // unit normal motion: top moves down, bottom up
+  bool moving[2] = {true, true};
+  double speed = 0.0;            // v0 of each moving platen after the ramp [m/s] (live)
+  double ramp_time = 0.0;        // t0 [s]
+  bool sticking = false;         // false: free slip (tangential velocity mirrored as is)
+
+  // Speed of a moving platen at time t: v0 t/t0 for t < t0, then v0 [m/s] (Eq. 7, DEFAULT
+  // linear ramp).
+  double speed_at(double t) const {
+    return (ramp_time > 0.0 && t < ramp_time) ? speed * t / ramp_time : speed;
+  }
+  // Velocity (y component) of platen w at time t [m/s].
+  double velocity(int w, double t) const { return moving[w] ? direction[w] * speed_at(t) : 0.0; }
+};
+
+// Axis-aligned extent of a particle set [m].
+struct Extent {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+  double width() const { return x_max - x_min; }
+  double height() const { return y_max - y_min; }
+};
+
+struct Model {
+  // --- discretisation
+  int particle_count = 0;        // n real particles
+  double spacing = 0.0;          // lattice spacing dx [m]
+  double smoothing_length = 0.0; // h [m]
+  CubicSplineKernel kernel;
+  double dt = 0.0;               // fixed leap-frog step [s]
+
+  // --- per-particle static data (size n, engine order)
+  std::vector<double> x0, y0;            // reference positions [m]
+  std::vector<double> mass;              // m_i = rho_i dx^2 [kg/m] (per unit thickness)
+  std::vector<double> density0;          // reference density rho_i [kg/m^3]
+  std::vector<double> youngs_modulus;    // E_i [Pa]
+  std::vector<double> poisson_ratio;     // nu_i [-]
+  std::vector<double> sound_speed;       // c_i = sqrt((K + 4G/3)/rho) [m/s] (physics.md 3.9)
+  std::vector<double> stiffness_11;      // E/(1-nu^2), plane stress [Pa]
+  std::vector<double> stiffness_12;      // nu E/(1-nu^2) [Pa]
+  std::vector<double> stiffness_shear;   // E/(1+nu) = 2G [Pa]
+  std::vector<int> mineral;              // mineral index
+  std::vector<int> grain;                // grain id (-1 without polycrystal)
+  std::vector<double> strength_scale;    // Weibull w [-]
+  std::vector<int> specimen_index;       // index of the particle in the Specimen
+
+  // --- materials
+  std::vector<MineralProperties> minerals;
+  std::shared_ptr<const Material> material;
+
+  // --- numerics and loading
+  SolverConfig solver;          // av_alpha, av_beta, smoothing are live
+  Platens platens;
+  LoadingTest test = LoadingTest::none;
+  Extent sample_extent;         // of the reference configuration [m]
+  double nominal_length = 0.0;  // L along the loading direction [m]
+  double loaded_width = 0.0;    // UCS: width W; Brazilian: diameter D [m]
+  double max_sound_speed = 0.0; // max_i c_i [m/s]
+
+  // Specimen the model was built from (positions in specimen order, polycrystal).
+  std::shared_ptr<const Specimen> specimen;
+};
+
+// Build the Model of a configuration from its specimen. Throws std::invalid_argument
+// with a message naming the parameter when the configuration cannot be built.
+Model build_model(const SimulationConfig& config, const Specimen& specimen);
+
+// Platen speed v0 that gives config.loading.strain_rate on a sample of nominal length L:
+// eps_dot = 2 v0 / L (both move) or v0 / L (one moves) (physics.md 5.2).
+double platen_speed_for_rate(const LoadingConfig& loading, double nominal_length);
+
+}  // namespace rockfrac

@@ -1,0 +1,47 @@
+#include "engine/specimen/lattice.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rockfrac {
+
+Lattice n1_lattice(const LatticeConfig& config) {
+  if (!(config.spacing > 0.0)) throw std::invalid_argument("lattice spacing must be > 0");
+  Lattice lattice;
+  lattice.spacing = config.spacing;
+  lattice.nx = static_cast<int>(std::lround(config.width / config.spacing));
+  lattice.ny = static_cast<int>(std::lround(config.height / config.spacing));
+  if (lattice.nx < 1 || lattice.ny < 1)
+    throw std::invalid_argument("lattice must hold at least one particle in each direction");
+  return lattice;
+}
+
+std::vector<int> cut_sample(const Lattice& lattice, const SampleConfig& config) {
+  const double eps = 1e-6 * lattice.spacing;  // boundary tolerance [m]
+  const double cx = lattice.origin_x + 0.5 * lattice.nx * lattice.spacing;
+  const double cy = lattice.origin_y + 0.5 * lattice.ny * lattice.spacing;
+  std::vector<int> keep;
+  for (int k = 0; k < lattice.size(); ++k) {
+    const double x = lattice.x(k), y = lattice.y(k);
+    bool inside = false;
+    switch (config.shape) {
+      case SampleShape::n1: inside = true; break;
+      case SampleShape::disc: {
+        const double r = std::hypot(x - config.disc_centre[0], y - config.disc_centre[1]);
+        inside = r <= 0.5 * config.disc_diameter + eps;
+        break;
+      }
+      case SampleShape::block:
+        inside = y >= config.block_y_min - eps && y < config.block_y_max - eps;
+        break;
+      case SampleShape::rectangle:
+        inside = std::abs(x - cx) <= 0.5 * config.rectangle_width + eps &&
+                 std::abs(y - cy) <= 0.5 * config.rectangle_height + eps;
+        break;
+    }
+    if (inside) keep.push_back(k);
+  }
+  return keep;
+}
+
+}  // namespace rockfrac

@@ -1,0 +1,53 @@
+// State: everything that evolves during a run, and exactly what a checkpoint holds.
+//
+// Scratch (scratch.h) holds only what can be recomputed from State; the determinism hash,
+// checkpoints and resume cover State and nothing else.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "engine/state_fields.h"
+
+namespace rockfrac {
+
+struct Model;
+
+struct State {
+  double time = 0.0;             // t_n [s]
+  std::int64_t step = 0;         // n, steps taken
+  double platen_y[2] = {0, 0};   // platen planes at t_n: [0] top, [1] bottom [m]
+
+#define ROCKFRAC_DECLARE_FIELD(name, unit, doc) std::vector<double> name;  // [unit] doc
+  ROCKFRAC_STATE_FIELDS(ROCKFRAC_DECLARE_FIELD)
+#undef ROCKFRAC_DECLARE_FIELD
+
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n);
+};
+
+// Description of one per-particle field, generated from ROCKFRAC_STATE_FIELDS.
+struct StateFieldInfo {
+  const char* name;
+  const char* unit;
+  const char* description;
+  std::vector<double> State::*member;
+};
+const std::vector<StateFieldInfo>& state_fields();
+
+// The initial state of a model: particles at rest at their lattice positions, reference
+// density, zero stress, energy and damage, platens at their start planes.
+State initial_state(const Model& model);
+
+// FNV-1a 64-bit hash of every byte of the state (scalars and all fields, in table order).
+std::uint64_t state_hash(const State& state);
+std::string hash_hex(std::uint64_t hash);
+
+// Binary checkpoint of a State (little-endian doubles, field names checked on read).
+void write_state(std::ostream& out, const State& state);
+// Throws std::runtime_error naming what is wrong if the stream is not a valid checkpoint.
+State read_state(std::istream& in);
+
+}  // namespace rockfrac

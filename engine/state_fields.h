@@ -1,0 +1,30 @@
+// The per-particle fields of State, written once (physics.md section 6, "per-particle data").
+//
+// X(name, unit, description). Allocation, reset, hashing, checkpoints, VTK export and the
+// list of fields the renderer can colour by are all generated from this table, so a new
+// field cannot be forgotten by any of them.
+//
+// Time levels of the leap-frog scheme (physics.md 3.10): positions live at full steps t_n,
+// the state Q = {v, rho, sigma, e} at half steps t_{n-1/2}; the rates R^{n-1} are those of
+// the previous step, needed to predict Q to t_n.
+#pragma once
+
+#define ROCKFRAC_STATE_FIELDS(X)                                                      \
+  X(x, "m", "position x (full step)")                                                 \
+  X(y, "m", "position y (full step)")                                                 \
+  X(vx, "m/s", "velocity x (half step)")                                              \
+  X(vy, "m/s", "velocity y (half step)")                                              \
+  X(rho, "kg/m^3", "mass density (half step)")                                        \
+  X(sxx, "Pa", "Cauchy stress xx, tension positive (half step)")                      \
+  X(syy, "Pa", "Cauchy stress yy, tension positive (half step)")                      \
+  X(sxy, "Pa", "Cauchy stress xy (half step)")                                        \
+  X(e, "J/kg", "specific internal energy (half step)")                                \
+  X(damage, "-", "scalar damage D in [0, 1]")                                         \
+  X(plastic_strain, "-", "accumulated equivalent plastic strain")                     \
+  X(rate_vx, "m/s^2", "leap-frog rate R^{n-1}: dvx/dt")                               \
+  X(rate_vy, "m/s^2", "leap-frog rate R^{n-1}: dvy/dt")                               \
+  X(rate_rho, "kg/m^3/s", "leap-frog rate R^{n-1}: drho/dt")                          \
+  X(rate_sxx, "Pa/s", "leap-frog rate R^{n-1}: dsxx/dt")                              \
+  X(rate_syy, "Pa/s", "leap-frog rate R^{n-1}: dsyy/dt")                              \
+  X(rate_sxy, "Pa/s", "leap-frog rate R^{n-1}: dsxy/dt")                              \
+  X(rate_e, "J/kg/s", "leap-frog rate R^{n-1}: de/dt")

@@ -1,0 +1,1 @@
+# rockfrac_render: offscreen GL (OSMesa), shaders, PNG, image diff. Never includes engine/.

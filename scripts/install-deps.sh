@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Install every Debian 12 package rockfrac needs to build, test and make its figures.
+# Idempotent: packages already installed are skipped, and apt is not touched at all
+# when nothing is missing, so a second run takes well under a second.
+#
+#   bash scripts/install-deps.sh          # as root (or with sudo available)
+#
+# Why each package is here:
+#   g++ cmake make pkg-config   the toolchain (C++20, CMake >= 3.25)
+#   libeigen3-dev               small dense linear algebra (engine, tests)
+#   libcgal-dev                 Voronoi tessellation of the grain seeds (one source file)
+#   libosmesa6-dev              offscreen OpenGL (llvmpipe) for the frame renderer
+#   libimgui-dev                Dear ImGui for the headless overlay (backend compiled from third_party/)
+#   libpng-dev                  PNG frames and image diffs
+#   libgtest-dev libgmock-dev   GoogleTest
+#   libtomlplusplus-dev         the TOML parser for scenario files (toml++ 3.3, header-only)
+#   ffmpeg                      animation.mp4 / .gif from the PNG frames (optional at run time)
+#   gnuplot-nox                 the reproduction figures (force-displacement, DIF plots)
+#   ccache                      faster rebuilds on 2 cores (used automatically when present)
+set -euo pipefail
+
+packages=(
+  g++ cmake make pkg-config
+  libeigen3-dev libcgal-dev libosmesa6-dev libimgui-dev libpng-dev
+  libgtest-dev libgmock-dev libtomlplusplus-dev
+  ffmpeg gnuplot-nox ccache
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then SUDO="sudo"; else
+    echo "install-deps: need root (or sudo) to install: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+# --no-install-recommends keeps ffmpeg and gnuplot from pulling in desktop stacks.
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install-deps: done"

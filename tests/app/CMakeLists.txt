@@ -1,0 +1,1 @@
+# Tests of app/ (registered with rockfrac_add_test).

@@ -1,0 +1,1 @@
+# Tests of bench/ (registered with rockfrac_add_test).

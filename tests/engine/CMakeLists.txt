@@ -1,0 +1,1 @@
+# Tests of engine/ (registered with rockfrac_add_test).

@@ -1,0 +1,1 @@
+# Tests of materials/ (registered with rockfrac_add_test).

@@ -1,0 +1,1 @@
+# Tests of render/ (registered with rockfrac_add_test).

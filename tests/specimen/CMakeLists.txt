@@ -1,0 +1,1 @@
+# Tests of specimen/ (registered with rockfrac_add_test).
