@@ -2,6 +2,7 @@
 # engine/specimen/voronoi.h (built as rockfrac_voronoi, linked PRIVATE).
 add_library(rockfrac_engine STATIC
   config.cpp
+  state.cpp
 )
 target_link_libraries(rockfrac_engine
   PUBLIC rockfrac_settings OpenMP::OpenMP_CXX
