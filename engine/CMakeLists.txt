@@ -3,6 +3,11 @@
 add_library(rockfrac_engine STATIC
   config.cpp
   state.cpp
+  model.cpp
+  neighbours.cpp
+  stages.cpp
+  step.cpp
+  probes.cpp
 )
 target_link_libraries(rockfrac_engine
   PUBLIC rockfrac_settings OpenMP::OpenMP_CXX

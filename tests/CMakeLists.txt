@@ -1,30 +1,39 @@
 # GoogleTest suites. Each folder registers its own executables with rockfrac_add_test().
 #
-#   ctest --test-dir build            # the default (fast) suite
-#   ctest --test-dir build -L long    # paper-resolution runs (long)
+#   ctest --test-dir build -LE long   # the default suite (scripts/test.sh)
+#   ctest --test-dir build -L long    # paper-resolution runs
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Environment every test runs in: deterministic llvmpipe, no shader cache in $HOME,
-# passive OpenMP waits (tooling.md sections 2 and 7).
-set(ROCKFRAC_TEST_ENV
-  "LP_NUM_THREADS=2;MESA_SHADER_CACHE_DISABLE=true;OMP_WAIT_POLICY=passive;ROCKFRAC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+# The main of every test executable: it sets the environment the tests rely on
+# (tests/support/test_main.cpp), so they behave the same under ctest and by hand.
+add_library(rockfrac_test_main STATIC support/test_main.cpp)
+target_link_libraries(rockfrac_test_main PUBLIC GTest::gtest rockfrac_settings)
+target_compile_definitions(rockfrac_test_main PUBLIC
+  ROCKFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROCKFRAC_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-# rockfrac_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>]
+# rockfrac_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <label>]
 #                   [TIMEOUT <seconds>])
+# One label per executable (CMake 3.25's gtest_discover_tests cannot pass lists in
+# PROPERTIES): unit (also run under the sanitizers in CI), verification, render, app,
+# or long (paper-resolution runs, excluded from the default run). Default: unit.
 function(rockfrac_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE rockfrac_settings GTest::gtest GTest::gtest_main ${T_LIBS})
   if(NOT T_LABELS)
-    set(T_LABELS fast)
+    set(T_LABELS unit)
+  endif()
+  list(LENGTH T_LABELS label_count)
+  if(NOT label_count EQUAL 1)
+    message(FATAL_ERROR "rockfrac_add_test(${name}): give exactly one label, not '${T_LABELS}'")
   endif()
   if(NOT T_TIMEOUT)
-    set(T_TIMEOUT 600)
+    set(T_TIMEOUT 900)
   endif()
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE rockfrac_settings rockfrac_test_main ${T_LIBS})
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "${ROCKFRAC_TEST_ENV}" LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+    PROPERTIES LABELS ${T_LABELS} TIMEOUT ${T_TIMEOUT})
 endfunction()
 
 add_subdirectory(engine)

@@ -1,1 +1,14 @@
-# Tests of engine/ (registered with rockfrac_add_test).
+# Engine tests (issue 2 acceptance points). `unit`: fast enough to also run under the
+# sanitizers in CI; `verification`: closed-form checks at paper resolution (seconds each).
+rockfrac_add_test(rockfrac_engine_unit_tests
+  SOURCES kernel_test.cpp neighbours_test.cpp conservation_test.cpp rotation_test.cpp
+          specimen_counts_test.cpp determinism_test.cpp
+  LIBS rockfrac_engine
+  LABELS unit)
+rockfrac_add_test(rockfrac_engine_verification_tests
+  SOURCES wave_test.cpp platen_loading_test.cpp
+  LIBS rockfrac_engine
+  LABELS verification)
+# Own executable: it replaces the global operator new.
+rockfrac_add_test(rockfrac_allocation_tests SOURCES allocation_test.cpp LIBS rockfrac_engine
+  LABELS unit)

@@ -1,0 +1,194 @@
+// Model construction: per-particle constants, particle order, time step, platens.
+//   plane-stress stiffness: sxx = E/(1-nu^2)(exx + nu eyy), sxy = E/(1+nu) exy (physics.md 3.5)
+//   sound speed c = sqrt((K + 4G/3)/rho), K = E/(3(1-2nu)), G = E/(2(1+nu))  (3.9, DEFAULT)
+//   dt = C h / (max_i c_i + v_allow)                                          (3.9)
+//   platen planes at the outermost particle centres +- dx/2                  (5.4)
+#include "engine/model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "engine/scratch.h"
+#include "engine/state.h"
+
+namespace rockfrac {
+
+namespace {
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument(message);
+}
+
+void validate(const SimulationConfig& c, const Specimen& specimen) {
+  require(specimen.size() > 0, "the specimen has no particles");
+  require(specimen.spacing > 0.0, "specimen lattice spacing must be > 0");
+  require(c.solver.smoothing_length_ratio >= 0.5 && c.solver.smoothing_length_ratio <= 3.0,
+          "solver.smoothing_length_ratio (h/dx) must lie in [0.5, 3]");
+  require(c.solver.courant > 0.0 && c.solver.courant <= 1.0,
+          "solver.courant must lie in (0, 1]");
+  require(c.solver.speed_allowance >= 0.0, "solver.speed_allowance must be >= 0");
+  require(c.solver.smoothing >= 0.0 && c.solver.smoothing <= 0.5,
+          "solver.smoothing (alpha_cs) must lie in [0, 0.5]");
+  require(c.solver.av_alpha >= 0.0 && c.solver.av_beta >= 0.0,
+          "solver.av_alpha and solver.av_beta must be >= 0");
+  for (const auto& mineral : c.minerals) {
+    require(mineral.density > 0.0, "minerals." + mineral.name + ".density must be > 0");
+    require(mineral.youngs_modulus > 0.0,
+            "minerals." + mineral.name + ".youngs_modulus must be > 0");
+    require(mineral.poisson_ratio > -1.0 && mineral.poisson_ratio < 0.5,
+            "minerals." + mineral.name + ".poisson_ratio must lie in (-1, 0.5)");
+  }
+  for (int k : specimen.mineral)
+    require(k >= 0 && k < static_cast<int>(c.minerals.size()),
+            "specimen particle has mineral index " + std::to_string(k) + " outside the table");
+  if (c.loading.test != LoadingTest::none)
+    require(c.loading.strain_rate > 0.0, "loading.strain_rate must be > 0");
+}
+
+Extent extent_of(const std::vector<double>& x, const std::vector<double>& y) {
+  Extent e;
+  e.x_min = *std::min_element(x.begin(), x.end());
+  e.x_max = *std::max_element(x.begin(), x.end());
+  e.y_min = *std::min_element(y.begin(), y.end());
+  e.y_max = *std::max_element(y.begin(), y.end());
+  return e;
+}
+
+// The neighbour grid: the reference extent plus a margin for platen ghosts (2h beyond the
+// planes) and moderate particle motion; anything further is clamped (neighbours.h).
+CellGrid make_grid(const Extent& e, double h, int capacity) {
+  const double margin = 4.0 * h + 0.1 * std::max(e.width(), e.height());
+  return CellGrid(e.x_min - margin, e.x_max + margin, e.y_min - margin, e.y_max + margin,
+                  2.0 * h, capacity);
+}
+
+// Engine order: particles sorted by cell (row-major over the grid), ties by specimen order,
+// so a particle's neighbours sit close to it in memory.
+std::vector<int> cell_order(const Specimen& sp, const CellGrid& grid) {
+  std::vector<int> order(sp.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return grid.cell_of(sp.x[a], sp.y[a]) < grid.cell_of(sp.x[b], sp.y[b]);
+  });
+  return order;
+}
+
+void fill_particles(Model& m, const SimulationConfig& c, const Specimen& sp,
+                    const std::vector<int>& order) {
+  const int n = m.particle_count;
+  auto resize = [n](auto&... v) { (v.resize(n), ...); };
+  resize(m.x0, m.y0, m.mass, m.density0, m.youngs_modulus, m.poisson_ratio, m.sound_speed,
+         m.stiffness_11, m.stiffness_12, m.stiffness_shear, m.mineral, m.grain,
+         m.strength_scale, m.specimen_index);
+  for (int i = 0; i < n; ++i) {
+    const int k = order[i];
+    const MineralProperties& mp = c.minerals[sp.mineral[k]];
+    const double E = mp.youngs_modulus * sp.modulus_scale[k], nu = mp.poisson_ratio;
+    const double bulk = E / (3.0 * (1.0 - 2.0 * nu)), shear = E / (2.0 * (1.0 + nu));
+    m.x0[i] = sp.x[k];
+    m.y0[i] = sp.y[k];
+    m.density0[i] = mp.density;
+    m.mass[i] = mp.density * m.spacing * m.spacing;
+    m.youngs_modulus[i] = E;
+    m.poisson_ratio[i] = nu;
+    m.sound_speed[i] = std::sqrt((bulk + 4.0 * shear / 3.0) / mp.density);
+    m.stiffness_11[i] = E / (1.0 - nu * nu);
+    m.stiffness_12[i] = nu * E / (1.0 - nu * nu);
+    m.stiffness_shear[i] = E / (1.0 + nu);
+    m.mineral[i] = sp.mineral[k];
+    m.grain[i] = sp.grain[k];
+    m.strength_scale[i] = sp.strength_scale[k];
+    m.specimen_index[i] = k;
+  }
+  m.max_sound_speed = *std::max_element(m.sound_speed.begin(), m.sound_speed.end());
+}
+
+void set_up_platens(Model& m, const SimulationConfig& c) {
+  m.test = c.loading.test;
+  m.nominal_length = m.sample_extent.height() + m.spacing;  // plane to plane at t = 0
+  m.loaded_width = m.sample_extent.width() + m.spacing;
+  Platens& p = m.platens;
+  p.enabled = c.loading.test != LoadingTest::none;
+  if (!p.enabled) return;
+  // physics.md 5.4: planes at the outermost particle centres +- dx/2
+  p.start_y[0] = m.sample_extent.y_max + 0.5 * m.spacing;
+  p.start_y[1] = m.sample_extent.y_min - 0.5 * m.spacing;
+  p.moving[0] = true;
+  p.moving[1] = !c.loading.one_platen_moving;
+  p.speed = platen_speed_for_rate(c.loading, m.nominal_length);
+  p.ramp_time = effective_ramp_time(c.loading);
+  p.sticking = c.loading.sticking_platens;
+}
+
+}  // namespace
+
+double platen_speed_for_rate(const LoadingConfig& loading, double length) {
+  return loading.strain_rate * length / (loading.one_platen_moving ? 1.0 : 2.0);
+}
+
+Model build_model(const SimulationConfig& config, const Specimen& specimen) {
+  validate(config, specimen);
+  Model m;
+  m.particle_count = static_cast<int>(specimen.size());
+  m.spacing = specimen.spacing;
+  m.smoothing_length = config.solver.smoothing_length_ratio * specimen.spacing;
+  m.kernel = CubicSplineKernel(m.smoothing_length);
+  m.solver = config.solver;
+  m.minerals = config.minerals;
+  m.sample_extent = extent_of(specimen.x, specimen.y);
+
+  const CellGrid grid = make_grid(m.sample_extent, m.smoothing_length, 1);
+  fill_particles(m, config, specimen, cell_order(specimen, grid));
+  set_up_platens(m, config);
+  m.dt = config.solver.courant * m.smoothing_length /
+         (m.max_sound_speed + config.solver.speed_allowance);
+
+  MaterialInputs inputs;
+  inputs.minerals = &m.minerals;
+  inputs.mineral = &m.mineral;
+  inputs.strength_scale = &m.strength_scale;
+  inputs.youngs_modulus = &m.youngs_modulus;
+  inputs.smoothing_length = m.smoothing_length;
+  m.material = make_material(config.solver.material, inputs);
+  m.specimen = std::make_shared<const Specimen>(specimen);
+  return m;
+}
+
+State initial_state(const Model& m) {
+  State s;
+  s.resize(m.particle_count);
+  s.x = m.x0;
+  s.y = m.y0;
+  s.rho = m.density0;
+  s.platen_y[0] = m.platens.start_y[0];
+  s.platen_y[1] = m.platens.start_y[1];
+  return s;
+}
+
+Scratch make_scratch(const Model& m) {
+  const int n = m.particle_count;
+  const int items = 3 * n;  // real particles + at most two ghosts each
+  Scratch w;
+  w.grid = make_grid(m.sample_extent, m.smoothing_length, items);
+  // Row capacity: twice the lattice neighbour count within 2h, plus slack for compaction.
+  const double ratio = m.smoothing_length / m.spacing;
+  const int lattice_neighbours = static_cast<int>(std::ceil(std::numbers::pi * 4.0 * ratio * ratio));
+  w.neighbours.reserve(n, 2 * lattice_neighbours + 8);
+  PairInputs& p = w.pair;
+  auto resize = [items](auto&... v) { (v.assign(items, 0.0), ...); };
+  resize(p.x, p.y, p.vx, p.vy, p.rho, p.sxx, p.syy, p.sxy, p.sxx_rho2, p.syy_rho2, p.sxy_rho2,
+         p.volume, p.mass, p.sound_speed, p.e);
+  std::copy(m.mass.begin(), m.mass.end(), p.mass.begin());
+  std::copy(m.sound_speed.begin(), m.sound_speed.end(), p.sound_speed.begin());
+  w.ghosts.source.assign(2 * n, 0);
+  w.ghosts.wall.assign(2 * n, 0);
+  for (auto* v : {&w.lxx, &w.lxy, &w.lyx, &w.lyy, &w.wall_fx[0], &w.wall_fx[1], &w.wall_fy[0],
+                  &w.wall_fy[1], &w.smooth_vx, &w.smooth_vy, &w.smooth_rho, &w.smooth_e})
+    v->assign(n, 0.0);
+  return w;
+}
+
+}  // namespace rockfrac

@@ -1,0 +1,336 @@
+// Stages of the SPH step (physics.md section 6). Equations by section:
+//   3.2 continuity      drho_i/dt = sum_j m_j v_ij . grad_i W_ij
+//   3.3 momentum        dv_i/dt   = sum_j m_j (sig_i/rho_i^2 + sig_j/rho_j^2 - Pi_ij I) . grad_i W_ij
+//   3.4 vel. gradient   L_i       = -sum_j (m_j/rho_j) v_ij (x) grad_i W_ij
+//   3.5 stress rate     plane-stress Hooke on sym(L) + Jaumann terms with omega = skew(L)
+//   3.6 art. viscosity  Pi_ij = (-alpha cbar mu + beta mu^2)/rhobar, mu = h v.x/(r^2 + eta^2 h^2)
+//   3.7 energy          de_i/dt = -(sig_i/rho_i^2) : sum_j m_j v_ij (x) grad_i W_ij
+//                                  + 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij
+//   3.8 cons. smoothing f_i += alpha_cs sum_j 2 m_j/(rho_i + rho_j) (f_j - f_i) W_ij
+//   5.4 mirror ghosts, 5.5 platen reaction
+// The energy equation uses sig_i/rho_i^2 (not sig_i:L_i/rho_i): it is the exact counterpart of
+// the momentum equation, so sum m (v^2/2 + e) is conserved by the semi-discrete equations
+// even where neighbouring densities differ (heterogeneous minerals).
+#include "engine/stages.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/step.h"
+
+namespace rockfrac::stages {
+
+namespace {
+
+// Call f(Range) once per OpenMP thread on a static contiguous partition of [0, n).
+template <class F>
+void for_each_chunk(int n, F&& f) {
+#pragma omp parallel
+  {
+    const long t = omp_get_thread_num(), threads = omp_get_num_threads();
+    f(Range{static_cast<int>(n * t / threads), static_cast<int>(n * (t + 1) / threads)});
+  }
+}
+
+bool finite(double v) { return std::isfinite(v); }
+
+}  // namespace
+
+void predict_to_full_step(const Model& m, const State& s, Scratch& w) {
+  const int n = m.particle_count;
+  const double half_dt = s.step > 0 ? 0.5 * m.dt : 0.0;  // Q* = Q^0 at n = 0
+  PairInputs& p = w.pair;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    p.x[i] = s.x[i];
+    p.y[i] = s.y[i];
+    p.vx[i] = s.vx[i] + half_dt * s.rate_vx[i];
+    p.vy[i] = s.vy[i] + half_dt * s.rate_vy[i];
+    p.rho[i] = s.rho[i] + half_dt * s.rate_rho[i];
+    p.sxx[i] = s.sxx[i] + half_dt * s.rate_sxx[i];
+    p.syy[i] = s.syy[i] + half_dt * s.rate_syy[i];
+    p.sxy[i] = s.sxy[i] + half_dt * s.rate_sxy[i];
+    p.e[i] = s.e[i] + half_dt * s.rate_e[i];
+  }
+  for_each_chunk(n, [&](Range r) {
+    m.material->project(s.damage.data(), StressSpan{p.sxx.data(), p.syy.data(), p.sxy.data()}, r);
+  });
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const double inv_rho2 = 1.0 / (p.rho[i] * p.rho[i]);
+    p.sxx_rho2[i] = p.sxx[i] * inv_rho2;
+    p.syy_rho2[i] = p.syy[i] * inv_rho2;
+    p.sxy_rho2[i] = p.sxy[i] * inv_rho2;
+    p.volume[i] = p.mass[i] / p.rho[i];
+  }
+}
+
+void make_wall_ghosts(const Model& m, const State& s, Scratch& w) {
+  WallGhosts& g = w.ghosts;
+  g.count = 0;
+  if (!m.platens.enabled) return;
+  const int n = m.particle_count;
+  const double reach = m.kernel.support();
+  // Serial: ghost numbering must not depend on the thread count; this is O(n) compares.
+  for (int i = 0; i < n; ++i) {
+    if (s.platen_y[0] - s.y[i] < reach) {
+      g.source[g.count] = i;
+      g.wall[g.count++] = 0;
+    }
+    if (s.y[i] - s.platen_y[1] < reach) {
+      g.source[g.count] = i;
+      g.wall[g.count++] = 1;
+    }
+  }
+  PairInputs& p = w.pair;
+  const double wall_vy[2] = {m.platens.velocity(0, s.time), m.platens.velocity(1, s.time)};
+  const double shear_sign = m.platens.sticking ? 1.0 : -1.0;
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < g.count; ++k) {
+    const int i = g.source[k], wall = g.wall[k], gi = n + k;
+    p.x[gi] = p.x[i];
+    p.y[gi] = 2.0 * s.platen_y[wall] - p.y[i];
+    // free slip: tangential velocity copied; sticking: mirrored about the (still) platen
+    p.vx[gi] = m.platens.sticking ? -p.vx[i] : p.vx[i];
+    p.vy[gi] = 2.0 * wall_vy[wall] - p.vy[i];
+    p.rho[gi] = p.rho[i];
+    p.sxx_rho2[gi] = p.sxx_rho2[i];
+    p.syy_rho2[gi] = p.syy_rho2[i];
+    p.sxy_rho2[gi] = shear_sign * p.sxy_rho2[i];
+    p.volume[gi] = p.volume[i];
+    p.mass[gi] = p.mass[i];
+    p.sound_speed[gi] = p.sound_speed[i];
+  }
+}
+
+void find_pair_neighbours(const Model& m, Scratch& w) {
+  const int n = m.particle_count;
+  const int items = n + w.ghosts.count;
+  w.grid.bin(w.pair.x.data(), w.pair.y.data(), items);
+  for (;;) {
+    const int longest = find_neighbours(w.grid, w.pair.x.data(), w.pair.y.data(), m.kernel,
+                                        w.neighbours, Range{0, n});
+    if (longest <= w.neighbours.stride) return;
+    // Particles compacted beyond the reserved row length: grow (rare, counted) and redo.
+    const int regrowths = w.neighbours.regrowths + 1;
+    w.neighbours.reserve(n, std::max(2 * w.neighbours.stride, longest));
+    w.neighbours.regrowths = regrowths;
+  }
+}
+
+void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
+  const int n = m.particle_count;
+  const PairInputs& p = w.pair;
+  const NeighbourList& nb = w.neighbours;
+  const double h = m.smoothing_length;
+  const double eta2 = m.solver.av_eta2 * h * h;
+  const double alpha = m.solver.av_alpha, beta = m.solver.av_beta;
+  const int* wall_of_ghost = w.ghosts.wall.data();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i];
+    const double rhoi = p.rho[i], ci = p.sound_speed[i];
+    const double sxxi = p.sxx_rho2[i], syyi = p.syy_rho2[i], sxyi = p.sxy_rho2[i];
+    double drho = 0, ax = 0, ay = 0, de = 0;
+    double lxx = 0, lxy = 0, lyx = 0, lyy = 0;
+    double wall_fx[2] = {0, 0}, wall_fy[2] = {0, 0};
+    const int row = i * nb.stride;
+    for (int k = row; k < row + nb.count[i]; ++k) {
+      const int j = nb.index[k];
+      const double dx = xi - p.x[j], dy = yi - p.y[j];
+      const double gwx = nb.gradient[k] * dx, gwy = nb.gradient[k] * dy;  // grad_i W_ij
+      const double vxij = vxi - p.vx[j], vyij = vyi - p.vy[j];
+      const double mj = p.mass[j], vj = p.volume[j];
+      const double v_dot_gw = vxij * gwx + vyij * gwy;
+
+      drho += mj * v_dot_gw;
+      lxx -= vj * vxij * gwx;
+      lxy -= vj * vxij * gwy;
+      lyx -= vj * vyij * gwx;
+      lyy -= vj * vyij * gwy;
+
+      double visc = 0.0;  // Pi_ij [Pa m^6/kg^2 = m^2/s^2 / (kg/m^3)]
+      const double v_dot_x = vxij * dx + vyij * dy;
+      if (v_dot_x < 0.0) {
+        const double mu = h * v_dot_x / (dx * dx + dy * dy + eta2);
+        visc = (-alpha * 0.5 * (ci + p.sound_speed[j]) * mu + beta * mu * mu) /
+               (0.5 * (rhoi + p.rho[j]));
+      }
+      const double txx = sxxi + p.sxx_rho2[j] - visc;
+      const double tyy = syyi + p.syy_rho2[j] - visc;
+      const double txy = sxyi + p.sxy_rho2[j];
+      const double fx = mj * (txx * gwx + txy * gwy);
+      const double fy = mj * (txy * gwx + tyy * gwy);
+      ax += fx;
+      ay += fy;
+      de += -mj * (sxxi * vxij * gwx + sxyi * (vxij * gwy + vyij * gwx) + syyi * vyij * gwy) +
+            0.5 * mj * visc * v_dot_gw;
+      if (j >= n) {
+        const int wall = wall_of_ghost[j - n];
+        wall_fx[wall] += fx;
+        wall_fy[wall] += fy;
+      }
+    }
+    s.rate_rho[i] = drho;
+    s.rate_vx[i] = ax;
+    s.rate_vy[i] = ay;
+    s.rate_e[i] = de;
+    w.lxx[i] = lxx;
+    w.lxy[i] = lxy;
+    w.lyx[i] = lyx;
+    w.lyy[i] = lyy;
+    const double mi = m.mass[i];
+    for (int wall = 0; wall < 2; ++wall) {
+      w.wall_fx[wall][i] = mi * wall_fx[wall];
+      w.wall_fy[wall][i] = mi * wall_fy[wall];
+    }
+  }
+}
+
+void compute_stress_rate(const Model& m, State& s, const Scratch& w) {
+  const int n = m.particle_count;
+  const PairInputs& p = w.pair;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const double exx = w.lxx[i], eyy = w.lyy[i];
+    const double exy = 0.5 * (w.lxy[i] + w.lyx[i]);    // strain rate
+    const double wxy = 0.5 * (w.lxy[i] - w.lyx[i]);    // rotation rate omega_xy
+    const double c11 = m.stiffness_11[i], c12 = m.stiffness_12[i];
+    s.rate_sxx[i] = c11 * exx + c12 * eyy + 2.0 * wxy * p.sxy[i];
+    s.rate_syy[i] = c12 * exx + c11 * eyy - 2.0 * wxy * p.sxy[i];
+    s.rate_sxy[i] = m.stiffness_shear[i] * exy + wxy * (p.syy[i] - p.sxx[i]);
+  }
+}
+
+void correct_to_half_step(const Model& m, State& s) {
+  const int n = m.particle_count;
+  const double dt = s.step > 0 ? m.dt : 0.5 * m.dt;  // Q^{1/2} = Q^0 + dt/2 R^0
+  int bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (int i = 0; i < n; ++i) {
+    s.vx[i] += dt * s.rate_vx[i];
+    s.vy[i] += dt * s.rate_vy[i];
+    s.rho[i] += dt * s.rate_rho[i];
+    s.sxx[i] += dt * s.rate_sxx[i];
+    s.syy[i] += dt * s.rate_syy[i];
+    s.sxy[i] += dt * s.rate_sxy[i];
+    s.e[i] += dt * s.rate_e[i];
+    const bool ok = finite(s.vx[i]) && finite(s.vy[i]) && finite(s.rho[i]) &&
+                    finite(s.sxx[i]) && finite(s.syy[i]) && finite(s.sxy[i]) &&
+                    finite(s.e[i]) && s.rho[i] > 0.0;
+    if (!ok) bad = std::min(bad, i);
+  }
+  if (bad < n)
+    throw StepError("correct", bad, s.step, s.time,
+                    "non-finite or non-positive value (vx=" + std::to_string(s.vx[bad]) +
+                        ", vy=" + std::to_string(s.vy[bad]) + ", rho=" +
+                        std::to_string(s.rho[bad]) + ", sxx=" + std::to_string(s.sxx[bad]) +
+                        ", syy=" + std::to_string(s.syy[bad]) + ")");
+}
+
+void update_strength_and_damage(const Model& m, State& s) {
+  for_each_chunk(m.particle_count, [&](Range r) { m.material->update(s, r); });
+}
+
+void smooth_conservatively(const Model& m, State& s, Scratch& w) {
+  const double alpha = m.solver.smoothing;
+  if (alpha == 0.0) return;
+  const int n = m.particle_count;
+  std::copy(s.vx.begin(), s.vx.end(), w.smooth_vx.begin());
+  std::copy(s.vy.begin(), s.vy.end(), w.smooth_vy.begin());
+  std::copy(s.rho.begin(), s.rho.end(), w.smooth_rho.begin());
+  std::copy(s.e.begin(), s.e.end(), w.smooth_e.begin());
+  const NeighbourList& nb = w.neighbours;
+  const double *vx = w.smooth_vx.data(), *vy = w.smooth_vy.data();
+  const double *rho = w.smooth_rho.data(), *e = w.smooth_e.data();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    double dvx = 0, dvy = 0, drho = 0, de = 0;
+    const int row = i * nb.stride;
+    for (int k = row; k < row + nb.count[i]; ++k) {
+      const int j = nb.index[k];
+      if (j >= n) continue;  // real pairs only, never wall ghosts
+      const double weight = 2.0 * m.mass[j] / (rho[i] + rho[j]) * nb.kernel[k];
+      dvx += weight * (vx[j] - vx[i]);
+      dvy += weight * (vy[j] - vy[i]);
+      drho += weight * (rho[j] - rho[i]);
+      de += weight * (e[j] - e[i]);
+    }
+    s.vx[i] = vx[i] + alpha * dvx;
+    s.vy[i] = vy[i] + alpha * dvy;
+    s.rho[i] = rho[i] + alpha * drho;
+    s.e[i] = e[i] + alpha * de;
+  }
+}
+
+void drift_and_move_platens(const Model& m, State& s) {
+  const int n = m.particle_count;
+  const double dt = m.dt;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    s.x[i] += dt * s.vx[i];
+    s.y[i] += dt * s.vy[i];
+  }
+  if (!m.platens.enabled) return;
+  const double t_mid = s.time + 0.5 * dt;
+  double wall_vy[2];
+  for (int wall = 0; wall < 2; ++wall) {
+    wall_vy[wall] = m.platens.velocity(wall, t_mid);
+    s.platen_y[wall] += dt * wall_vy[wall];
+  }
+  const double inset = 0.05 * m.spacing;  // physics.md 5.4 safety
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    if (s.y[i] > s.platen_y[0]) {
+      s.y[i] = s.platen_y[0] - inset;
+      s.vy[i] = wall_vy[0];
+    } else if (s.y[i] < s.platen_y[1]) {
+      s.y[i] = s.platen_y[1] + inset;
+      s.vy[i] = wall_vy[1];
+    }
+  }
+}
+
+void sum_platen_forces(const Model& m, const State& s, Scratch& w) {
+  PlatenForces& f = w.platen_forces;
+  f.time = s.time;
+  f.closure = (m.platens.start_y[0] - s.platen_y[0]) + (s.platen_y[1] - m.platens.start_y[1]);
+  for (int wall = 0; wall < 2; ++wall) {
+    double fx = 0, fy = 0;
+    if (m.platens.enabled)
+      for (int i = 0; i < m.particle_count; ++i) {  // fixed order: thread-independent sum
+        fx += w.wall_fx[wall][i];
+        fy += w.wall_fy[wall][i];
+      }
+    f.force_x[wall] = fx;
+    f.force_y[wall] = fy;
+  }
+}
+
+void check_time_step(const Model& m, const State& s, Scratch& w) {
+  const int n = m.particle_count;
+  double fastest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : fastest)
+  for (int i = 0; i < n; ++i)
+    fastest = std::max(fastest, m.sound_speed[i] + std::hypot(s.vx[i], s.vy[i]));
+  w.max_signal_speed = fastest;
+  const double allowed = m.solver.courant * m.smoothing_length / fastest;
+  if (m.dt <= allowed) return;
+  int culprit = 0;
+  for (int i = 0; i < n; ++i)
+    if (m.sound_speed[i] + std::hypot(s.vx[i], s.vy[i]) == fastest) {
+      culprit = i;
+      break;
+    }
+  throw StepError(
+      "time step", culprit, s.step, s.time,
+      "CFL condition violated: dt = " + std::to_string(m.dt) + " s > C h / (c + |v|) = " +
+          std::to_string(allowed) + " s; particle speed |v| = " +
+          std::to_string(fastest - m.sound_speed[culprit]) +
+          " m/s exceeds the solver.speed_allowance budgeted into dt (raise it)");
+}
+
+}  // namespace rockfrac::stages

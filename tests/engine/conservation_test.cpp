@@ -1,0 +1,149 @@
+// Acceptance 3 (issue 2): a free elastic body with random initial velocities conserves linear
+// momentum (with and without conservative smoothing) and, with smoothing off, total energy.
+// Angular momentum is not conserved exactly by standard SPH for solids; its drift is
+// measured and printed for docs/verification.md.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <array>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "tests/engine/engine_fixtures.h"
+
+namespace rockfrac {
+namespace {
+
+using testing::homogeneous_config;
+using testing::Simulation;
+
+Simulation free_square_with_random_velocities(double smoothing) {
+  SimulationConfig c = homogeneous_config(SampleShape::rectangle, LoadingTest::none);
+  c.sample.rectangle_width = 8e-3;  // 20 x 20 particles
+  c.sample.rectangle_height = 8e-3;
+  c.solver.smoothing = smoothing;
+  Simulation sim(c);
+  std::mt19937_64 rng(42);
+  for (std::size_t i = 0; i < sim.state.size(); ++i) {  // |v| up to 1 m/s per component
+    sim.state.vx[i] = 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0;
+    sim.state.vy[i] = 2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0;
+  }
+  return sim;
+}
+
+double momentum_scale(const Model& m, const State& s) {  // sum m |v| [kg/s]
+  double sum = 0;
+  for (int i = 0; i < m.particle_count; ++i) sum += m.mass[i] * std::hypot(s.vx[i], s.vy[i]);
+  return sum;
+}
+
+void expect_momentum_conserved(double smoothing) {
+  Simulation sim = free_square_with_random_velocities(smoothing);
+  const auto p0 = linear_momentum(sim.model, sim.state);
+  const double scale = momentum_scale(sim.model, sim.state);
+  sim.run(1000);
+  const auto p1 = linear_momentum(sim.model, sim.state);
+  // Pair terms are exactly antisymmetric; only rounding of the sums remains (~1e-16 each).
+  EXPECT_LT(std::abs(p1[0] - p0[0]) / scale, 1e-10);
+  EXPECT_LT(std::abs(p1[1] - p0[1]) / scale, 1e-10);
+}
+
+TEST(Conservation, LinearMomentumWithoutSmoothing) { expect_momentum_conserved(0.0); }
+TEST(Conservation, LinearMomentumWithSmoothing) { expect_momentum_conserved(0.05); }
+
+// Random velocities made of 16 plane waves with random directions, phases and amplitudes and
+// wavelengths between 16 dx and 40 dx: a random field the discretisation resolves.
+void set_band_limited_random_velocity(Simulation& sim, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  const double dx = sim.model.spacing;
+  std::vector<std::array<double, 5>> waves;  // kx, ky, phase, ax, ay
+  for (int q = 0; q < 16; ++q) {
+    const double k = 2 * std::numbers::pi / (dx * (16.0 + 24.0 * uniform()));
+    const double angle = 2 * std::numbers::pi * uniform();
+    waves.push_back({k * std::cos(angle), k * std::sin(angle), 2 * std::numbers::pi * uniform(),
+                     2 * uniform() - 1, 2 * uniform() - 1});
+  }
+  State& s = sim.state;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.vx[i] = s.vy[i] = 0.0;
+    for (const auto& w : waves) {
+      const double a = std::sin(w[0] * s.x[i] + w[1] * s.y[i] + w[2]);
+      s.vx[i] += 0.25 * w[3] * a;
+      s.vy[i] += 0.25 * w[4] * a;
+    }
+  }
+}
+
+double total_energy(const Simulation& sim) {
+  return kinetic_energy(sim.model, sim.state) + internal_energy(sim.model, sim.state);
+}
+
+// Largest |E(t) - E(0)| / E(0) seen every 10 steps over `steps` steps.
+double worst_energy_error(Simulation& sim, int steps) {
+  const double e0 = total_energy(sim);
+  double worst = 0.0;
+  for (int k = 0; k < steps; k += 10) {
+    sim.run(10);
+    worst = std::max(worst, std::abs(total_energy(sim) - e0) / e0);
+  }
+  return worst;
+}
+
+TEST(Conservation, TotalEnergyWithoutSmoothing) {
+  SimulationConfig c = homogeneous_config(SampleShape::rectangle, LoadingTest::none);
+  c.sample.rectangle_width = 16e-3;  // 40 x 40 particles
+  c.sample.rectangle_height = 16e-3;
+  c.solver.smoothing = 0.0;
+  Simulation sim(c);
+  set_band_limited_random_velocity(sim, 42);
+  // The semi-discrete equations conserve sum m (v^2/2 + e) exactly (stages.cpp); what is left
+  // is the O(dt^2) error of the leap-frog scheme at the paper's Courant number 0.3.
+  const double worst = worst_energy_error(sim, 1000);
+  std::printf("[measured] band-limited random field: energy error over 1000 steps %.3e\n",
+              worst);
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(Conservation, EnergyErrorIsSecondOrderInDt) {
+  // The energy error is the time-integration error: it must fall ~4x when dt halves.
+  double error[2];
+  for (int k = 0; k < 2; ++k) {
+    SimulationConfig c = homogeneous_config(SampleShape::rectangle, LoadingTest::none);
+    c.sample.rectangle_width = 16e-3;
+    c.sample.rectangle_height = 16e-3;
+    c.solver.smoothing = 0.0;
+    c.solver.courant = 0.3 / (1 << k);
+    Simulation sim(c);
+    set_band_limited_random_velocity(sim, 42);
+    error[k] = worst_energy_error(sim, 1000 << k);
+  }
+  // Per-particle (white-noise) random velocities put energy at the grid scale where
+  // omega dt ~ 1: the same measure is then ~1.5e-3 at C = 0.3 (recorded, not asserted).
+  Simulation noisy = free_square_with_random_velocities(0.0);
+  const double white = worst_energy_error(noisy, 1000);
+  std::printf("[measured] energy error %.3e (C = 0.3), %.3e (C = 0.15); white noise %.3e\n",
+              error[0], error[1], white);
+  EXPECT_GT(error[0] / error[1], 3.5);
+  EXPECT_LT(white, 3e-3);
+}
+
+TEST(Conservation, AngularMomentumDriftIsMeasured) {
+  Simulation sim = free_square_with_random_velocities(0.0);
+  const Model& m = sim.model;
+  double lscale = 0;  // sum m |r x v| about the centre of the body
+  for (int i = 0; i < m.particle_count; ++i)
+    lscale += m.mass[i] * std::hypot(sim.state.x[i], sim.state.y[i]) *
+              std::hypot(sim.state.vx[i], sim.state.vy[i]);
+  const double l0 = angular_momentum(m, sim.state);
+  sim.run(1000);
+  const double drift = std::abs(angular_momentum(m, sim.state) - l0) / lscale;
+  std::printf("[measured] angular momentum drift over 1000 steps: %.3e of sum m|r||v|\n", drift);
+  EXPECT_TRUE(std::isfinite(drift));
+  EXPECT_LT(drift, 1e-2);  // not conserved exactly, but bounded; the figure goes to the docs
+}
+
+}  // namespace
+}  // namespace rockfrac
