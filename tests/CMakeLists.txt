@@ -24,7 +24,17 @@ function(rockfrac_add_test name)
   endif()
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "${ROCKFRAC_TEST_ENV}" LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+    TEST_LIST ${name}_TESTS
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+  # ENVIRONMENT is a ';' list, which gtest_discover_tests splits into separate property
+  # arguments (the values after the first then swallow LABELS and TIMEOUT). Set it instead from
+  # a script that ctest includes after the discovered tests.
+  set(environment_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_environment.cmake")
+  file(WRITE "${environment_script}"
+    "if(${name}_TESTS)\n"
+    "  set_tests_properties(\${${name}_TESTS} PROPERTIES ENVIRONMENT \"${ROCKFRAC_TEST_ENV}\")\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${environment_script}")
 endfunction()
 
 add_subdirectory(engine)
