@@ -69,6 +69,12 @@ enum class WeibullConvention {
   scale_equals_mean,  // w = (-ln(1-xi))^(1/m): the RFPA convention, u0 = tabulated mean
 };
 
+// How the mineral fractions that the classification must meet are measured (physics.md 2.5).
+enum class FractionMeasure {
+  particle_count,  // fraction of N1 particles in grains of the mineral: what the SPH model sees [DEFAULT]
+  polygon_area,    // fraction of the N1 rectangle covered by the clipped cells of the mineral
+};
+
 // The polycrystal: Voronoi grains, mineral classification, Weibull scatter (physics.md 2.3-2.8).
 struct PolycrystalConfig {
   bool enabled = true;                 // false: one homogeneous mineral, no scatter
@@ -79,6 +85,7 @@ struct PolycrystalConfig {
   int max_consecutive_rejections = 20000;  // RSA stop [DEFAULT]
   std::vector<double> target_fractions = {0.6, 0.3, 0.1};  // area fractions [P: 6:3:1]
   double fraction_tolerance = 0.01;    // |f_k - target_k| allowed [DEFAULT]
+  FractionMeasure fraction_measure = FractionMeasure::particle_count;  // [DEFAULT: physics.md 2.5]
   int max_classification_draws = 10000;  // redraws before giving up
   WeibullConvention weibull = WeibullConvention::mean_preserving;
   bool scatter_strength = true;        // scale sigma_c, sigma_t by w [P]

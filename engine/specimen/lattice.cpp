@@ -16,6 +16,11 @@ Lattice n1_lattice(const LatticeConfig& config) {
   return lattice;
 }
 
+Rectangle lattice_rectangle(const Lattice& lattice) {
+  return {lattice.origin_x, lattice.origin_y, lattice.origin_x + lattice.nx * lattice.spacing,
+          lattice.origin_y + lattice.ny * lattice.spacing};
+}
+
 std::vector<int> cut_sample(const Lattice& lattice, const SampleConfig& config) {
   const double eps = 1e-6 * lattice.spacing;  // boundary tolerance [m]
   const double cx = lattice.origin_x + 0.5 * lattice.nx * lattice.spacing;

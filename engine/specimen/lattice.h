@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "engine/config.h"
+#include "engine/specimen/polygon.h"
 
 namespace rockfrac {
 
@@ -20,6 +21,10 @@ struct Lattice {
   double x(int index) const { return origin_x + (index % nx + 0.5) * spacing; }
   double y(int index) const { return origin_y + (index / nx + 0.5) * spacing; }
 };
+
+// The rectangle tiled by the lattice's dx x dx particle squares: [origin, origin + n dx] in
+// each direction (50 x 100 mm for N1). Seeds and Voronoi cells live in it (physics.md 2.4).
+Rectangle lattice_rectangle(const Lattice& lattice);
 
 // The N1 lattice: width/dx by height/dx particles (125 x 250 at the defaults) [P].
 Lattice n1_lattice(const LatticeConfig& config);

@@ -1,8 +1,18 @@
+// The specimen generator of physics.md section 2: N1 lattice [P/D], RSA seeds (2.4), Voronoi
+// grains (2.3), crossing-test assignment (2.6), mineral classification (2.5), Weibull scatter
+// (2.8), and the samples cut from N1 (2.2). The stages are in their own files (specimen.h).
 #include "engine/specimen/specimen.h"
 
 #include <stdexcept>
 
+#include "engine/hash.h"
+#include "engine/specimen/assignment.h"
 #include "engine/specimen/lattice.h"
+#include "engine/specimen/minerals.h"
+#include "engine/specimen/random.h"
+#include "engine/specimen/seeds.h"
+#include "engine/specimen/voronoi.h"
+#include "engine/specimen/weibull.h"
 
 namespace rockfrac {
 
@@ -28,6 +38,85 @@ Specimen homogeneous_n1(const Lattice& lattice, int mineral) {
   return s;
 }
 
+void validate_homogeneous_mineral(const PolycrystalConfig& config, int mineral_count) {
+  const int m = config.homogeneous_mineral;
+  if (m < 0 || m >= mineral_count)
+    throw std::invalid_argument("polycrystal.homogeneous_mineral = " + std::to_string(m) +
+                                " is not a mineral index (0.." +
+                                std::to_string(mineral_count - 1) + ")");
+}
+
+// Grains with their polygons, areas and N1 particle counts (minerals still unset).
+std::vector<Grain> make_grains(const std::vector<Point2>& seeds,
+                               std::vector<std::vector<Point2>>&& cells,
+                               const std::vector<int>& particle_grain) {
+  std::vector<Grain> grains(seeds.size());
+  for (std::size_t g = 0; g < grains.size(); ++g) {
+    grains[g].seed = seeds[g];
+    grains[g].area = polygon_area(cells[g]);
+    grains[g].polygon = std::move(cells[g]);
+  }
+  for (int g : particle_grain) ++grains[g].particle_count;
+  return grains;
+}
+
+std::vector<double> classification_weights(const std::vector<Grain>& grains,
+                                           FractionMeasure measure) {
+  std::vector<double> weights(grains.size());
+  for (std::size_t g = 0; g < grains.size(); ++g)
+    weights[g] = measure == FractionMeasure::particle_count ? grains[g].particle_count
+                                                            : grains[g].area;
+  return weights;
+}
+
+// Stages 1-4: seeds, cells, particle -> grain, grain -> mineral. Fills particle_grain.
+std::shared_ptr<Polycrystal> generate_polycrystal(const Lattice& lattice,
+                                                  const SimulationConfig& config,
+                                                  std::vector<int>& particle_grain) {
+  const PolycrystalConfig& pc = config.polycrystal;
+  const Rectangle box = lattice_rectangle(lattice);
+  const SeedPoints seeds = generate_seed_points(pc, box);
+  std::vector<std::vector<Point2>> cells = voronoi_cells_in_rectangle(seeds.points, box);
+  const ParticleAssignment assignment = assign_particles(lattice, seeds.points, cells);
+  particle_grain = assignment.grain;
+
+  auto polycrystal = std::make_shared<Polycrystal>();
+  polycrystal->grains = make_grains(seeds.points, std::move(cells), assignment.grain);
+  const MineralClassification classes =
+      classify_grains(classification_weights(polycrystal->grains, pc.fraction_measure), pc,
+                      static_cast<int>(config.minerals.size()));
+  for (std::size_t g = 0; g < polycrystal->grains.size(); ++g)
+    polycrystal->grains[g].mineral = classes.grain_mineral[g];
+
+  polycrystal->rng_seed = pc.seed;
+  polycrystal->rng_streams = kRandomStreamsDescription;
+  polycrystal->seed_trials = seeds.trials;
+  polycrystal->classification_draws = classes.draws;
+  polycrystal->fraction_measure = pc.fraction_measure;
+  polycrystal->particles_without_polygon = assignment.without_polygon;
+  polycrystal->particles_in_several_polygons = assignment.in_several_polygons;
+  polycrystal->nearest_seed_disagreements = assignment.nearest_seed_disagreements;
+  return polycrystal;
+}
+
+// All stages: the polycrystal, then the particles' minerals and Weibull scales (stage 5).
+Specimen polycrystalline_n1(const Lattice& lattice, const SimulationConfig& config) {
+  const PolycrystalConfig& pc = config.polycrystal;
+  Specimen s = homogeneous_n1(lattice, 0);
+  auto polycrystal = generate_polycrystal(lattice, config, s.grain);
+  for (int k = 0; k < lattice.size(); ++k) s.mineral[k] = polycrystal->grains[s.grain[k]].mineral;
+  if (pc.scatter_strength)
+    s.strength_scale = weibull_scales(s.mineral, config.minerals, pc.weibull, pc.seed,
+                                      RandomStream::strength);
+  if (pc.scatter_modulus)
+    s.modulus_scale = weibull_scales(s.mineral, config.minerals, pc.weibull, pc.seed,
+                                     RandomStream::modulus);
+  s.polycrystal = std::move(polycrystal);
+  return s;
+}
+
+}  // namespace
+
 const char* shape_name(SampleShape shape) {
   switch (shape) {
     case SampleShape::n1: return "n1";
@@ -38,20 +127,29 @@ const char* shape_name(SampleShape shape) {
   return "n1";
 }
 
-}  // namespace
+void validate_polycrystal(const PolycrystalConfig& config,
+                          const std::vector<MineralProperties>& minerals) {
+  const int mineral_count = static_cast<int>(minerals.size());
+  if (!config.enabled) return validate_homogeneous_mineral(config, mineral_count);
+  validate_seed_parameters(config);
+  validate_classification_parameters(config, mineral_count);
+  validate_weibull_moduli(minerals);
+}
+
+Specimen build_n1_specimen(const SimulationConfig& config) {
+  const Lattice lattice = n1_lattice(config.lattice);
+  validate_polycrystal(config.polycrystal, config.minerals);
+  if (!config.polycrystal.enabled)
+    return homogeneous_n1(lattice, config.polycrystal.homogeneous_mineral);
+  return polycrystalline_n1(lattice, config);
+}
+
+Specimen cut_specimen(const Specimen& n1, const LatticeConfig& lattice, const SampleConfig& sample) {
+  return select_particles(n1, cut_sample(n1_lattice(lattice), sample), shape_name(sample.shape));
+}
 
 Specimen build_specimen(const SimulationConfig& config) {
-  const Lattice lattice = n1_lattice(config.lattice);
-  const int mineral_count = static_cast<int>(config.minerals.size());
-  if (config.polycrystal.enabled)
-    throw std::invalid_argument("polycrystal generation is not available in this build");
-  const int m = config.polycrystal.homogeneous_mineral;
-  if (m < 0 || m >= mineral_count)
-    throw std::invalid_argument("polycrystal.homogeneous_mineral = " + std::to_string(m) +
-                                " is not a mineral index (0.." +
-                                std::to_string(mineral_count - 1) + ")");
-  const Specimen n1 = homogeneous_n1(lattice, m);
-  return select_particles(n1, cut_sample(lattice, config.sample), shape_name(config.sample.shape));
+  return cut_specimen(build_n1_specimen(config), config.lattice, config.sample);
 }
 
 Specimen select_particles(const Specimen& parent, const std::vector<int>& keep,
@@ -78,6 +176,32 @@ std::vector<double> mineral_fractions(const Specimen& specimen, int mineral_coun
     if (m >= 0 && m < mineral_count) f[m] += 1.0;
   for (double& v : f) v /= specimen.size() ? static_cast<double>(specimen.size()) : 1.0;
   return f;
+}
+
+std::vector<double> mineral_area_fractions(const Polycrystal& polycrystal, int mineral_count) {
+  std::vector<double> f(mineral_count, 0.0);
+  double total = 0.0;
+  for (const Grain& g : polycrystal.grains) {
+    if (g.mineral >= 0 && g.mineral < mineral_count) f[g.mineral] += g.area;
+    total += g.area;
+  }
+  for (double& v : f) v /= total > 0.0 ? total : 1.0;
+  return f;
+}
+
+std::uint64_t specimen_hash(const Specimen& s) {
+  Fnv1a h;
+  h.add(s.shape);
+  h.add(s.spacing);
+  h.add(s.x), h.add(s.y), h.add(s.lattice_index), h.add(s.mineral), h.add(s.grain);
+  h.add(s.strength_scale), h.add(s.modulus_scale);
+  if (s.polycrystal) {
+    h.add(s.polycrystal->rng_seed);
+    for (const Grain& g : s.polycrystal->grains) {
+      h.add(g.seed), h.add(g.polygon), h.add(g.area), h.add(g.mineral), h.add(g.particle_count);
+    }
+  }
+  return h.value();
 }
 
 }  // namespace rockfrac

@@ -2,20 +2,24 @@
 // mineral, a grain and Weibull strength/modulus scales (physics.md section 2).
 //
 // This is plain data handed from the specimen generator to Model construction; it knows
-// nothing of the solver.
+// nothing of the solver. The generator, stage by stage (docs/specimen.md):
+//   1. seed points by random sequential addition, Eq. (6)        seeds.h       (2.4)
+//   2. their Voronoi cells clipped to the N1 rectangle, Eq. (5)  voronoi.h     (2.3)
+//   3. lattice particles -> grains by the crossing test          assignment.h  (2.6)
+//   4. grains -> minerals, redrawn until the 6:3:1 targets hold   minerals.h    (2.5)
+//   5. per-particle Weibull strength (and modulus) scales         weibull.h     (2.8)
+//   6. samples cut from N1 inherit all of it particle by particle lattice.h     (2.2)
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/config.h"
+#include "engine/specimen/polygon.h"
 
 namespace rockfrac {
-
-using Point2 = std::array<double, 2>;  // (x, y) [m]
 
 // One Voronoi grain clipped to the N1 rectangle.
 struct Grain {
@@ -23,14 +27,21 @@ struct Grain {
   std::vector<Point2> polygon;   // convex cell, counter-clockwise [m]
   double area = 0.0;             // polygon area [m^2]
   int mineral = 0;               // index into SimulationConfig::minerals
+  int particle_count = 0;        // N1 particles assigned to this grain
 };
 
 // The microstructure of N1: seeds, grains, and how they were generated.
 struct Polycrystal {
-  std::uint64_t rng_seed = 0;          // seed of the generator
+  std::uint64_t rng_seed = 0;          // seed of the generator (PolycrystalConfig::seed)
   std::string rng_name = "std::mt19937_64";
-  std::vector<Grain> grains;
+  std::string rng_streams;             // how the per-stage streams derive from rng_seed
+  std::vector<Grain> grains;           // in seed acceptance order
+  std::int64_t seed_trials = 0;        // RSA trial points drawn (section 2.4)
   int classification_draws = 0;        // how many mineral draws were needed (section 2.5)
+  FractionMeasure fraction_measure = FractionMeasure::particle_count;  // what the draws met
+  int particles_without_polygon = 0;   // crossing test found no cell: nearest seed (2.6)
+  int particles_in_several_polygons = 0;  // crossing test found several: nearest seed
+  int nearest_seed_disagreements = 0;  // crossing-test grain != nearest seed
 };
 
 struct Specimen {
@@ -47,9 +58,16 @@ struct Specimen {
   std::size_t size() const { return x.size(); }
 };
 
-// Build the N1 lattice (with its polycrystal when config.polycrystal.enabled) and cut the
-// sample of config.sample from its centre. Cut samples inherit N1's minerals and Weibull
-// samples particle by particle (physics.md 2.2).
+// The parent specimen N1: its lattice, with the polycrystal when config.polycrystal.enabled,
+// otherwise the homogeneous mineral without scatter. Throws std::invalid_argument naming the
+// parameter for bad parameters, std::runtime_error if the mineral fractions cannot be met.
+Specimen build_n1_specimen(const SimulationConfig& config);
+
+// The sample of `sample` cut from n1 (built from `lattice`), inheriting its particles' data.
+Specimen cut_specimen(const Specimen& n1, const LatticeConfig& lattice, const SampleConfig& sample);
+
+// Build N1 and cut the sample of config.sample from its centre. Cut samples inherit N1's
+// minerals and Weibull samples particle by particle (physics.md 2.2).
 Specimen build_specimen(const SimulationConfig& config);
 
 // Keep only the particles whose indices are listed (in that order).
@@ -58,5 +76,18 @@ Specimen select_particles(const Specimen& parent, const std::vector<int>& keep,
 
 // Fraction of particles of each mineral (the paper's Table 2 per sample) [-].
 std::vector<double> mineral_fractions(const Specimen& specimen, int mineral_count);
+
+// Fraction of the N1 rectangle covered by the clipped cells of each mineral [-].
+std::vector<double> mineral_area_fractions(const Polycrystal& polycrystal, int mineral_count);
+
+// Every check build_n1_specimen makes on the polycrystal parameters, without building.
+void validate_polycrystal(const PolycrystalConfig& config,
+                          const std::vector<MineralProperties>& minerals);
+
+// FNV-1a hash of every particle array, the shape, the spacing and the polycrystal (seed,
+// grains, polygons, minerals): equal specimens have equal hashes.
+std::uint64_t specimen_hash(const Specimen& specimen);
+
+const char* shape_name(SampleShape shape);
 
 }  // namespace rockfrac
