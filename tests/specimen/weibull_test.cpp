@@ -70,7 +70,7 @@ TEST(Weibull, ScaleEqualsMeanConventionHasMeanGamma) {
 }
 
 // Defaults: strength scattered, modulus not. With scatter_modulus the modulus gets its own
-// draw: same distribution, uncorrelated with the strength (|r| < 4 / sqrt(n) ~ 0.023).
+// draw: same distribution, uncorrelated with the strength (quartz: |r| < 4 / sqrt(n) ~ 0.04).
 TEST(Weibull, ModulusScatterIsOptionalAndIndependent) {
   const testing::DefaultSamples plain;
   for (double e : plain.n1.modulus_scale) ASSERT_EQ(e, 1.0);
