@@ -1,3 +1,9 @@
-# Benchmarks (executables, not ctests). Results: docs/performance.md.
+# Benchmarks (plain executables, not ctest): results go to docs/performance.md.
+
+# SPH step throughput: the elastic 12,281-particle disc, 1 and 2 threads.
 add_executable(rockfrac_bench_step step_bench.cpp)
-target_link_libraries(rockfrac_bench_step PRIVATE rockfrac_engine)
+target_link_libraries(rockfrac_bench_step PRIVATE rockfrac_settings rockfrac_engine)
+
+# Specimen generation: N1 polycrystal plus the disc and block cuts (target < 1 s).
+add_executable(rockfrac_bench_specimen specimen_bench.cpp)
+target_link_libraries(rockfrac_bench_specimen PRIVATE rockfrac_settings rockfrac_engine)
