@@ -1,5 +1,7 @@
 #include "engine/state.h"
 
+#include "engine/hash.h"
+
 #include <cstring>
 #include <istream>
 #include <ostream>
@@ -24,17 +26,6 @@ const std::vector<StateFieldInfo>& state_fields() {
 
 namespace {
 
-constexpr std::uint64_t kFnvOffset = 1469598103934665603ull;
-constexpr std::uint64_t kFnvPrime = 1099511628211ull;
-
-void fnv1a(std::uint64_t& h, const void* data, std::size_t bytes) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < bytes; ++i) {
-    h ^= p[i];
-    h *= kFnvPrime;
-  }
-}
-
 constexpr char kMagic[8] = {'R', 'F', 'S', 'T', 'A', 'T', 'E', '1'};
 
 template <class T>
@@ -53,15 +44,15 @@ T get(std::istream& in, const char* what) {
 }  // namespace
 
 std::uint64_t state_hash(const State& s) {
-  std::uint64_t h = kFnvOffset;
-  fnv1a(h, &s.time, sizeof s.time);
-  fnv1a(h, &s.step, sizeof s.step);
-  fnv1a(h, s.platen_y, sizeof s.platen_y);
+  Fnv1a h;
+  h.add(s.time);
+  h.add(s.step);
+  h.add(s.platen_y);
   for (const auto& f : state_fields()) {
     const auto& v = s.*f.member;
-    fnv1a(h, v.data(), v.size() * sizeof(double));
+    h.add_bytes(v.data(), v.size() * sizeof(double));
   }
-  return h;
+  return h.value();
 }
 
 std::string hash_hex(std::uint64_t hash) {
