@@ -40,6 +40,13 @@ struct PlatenForces {
   double force_y[2] = {0, 0};
 };
 
+// Stages of step(), for the wall-clock profile in Scratch::stage_seconds.
+enum class Stage {
+  predict, ghosts, neighbours, pair_sums, platen_forces, stress_rate, correct, material,
+  smoothing, drift, time_step, count
+};
+const char* stage_name(Stage stage);
+
 struct Scratch {
   CellGrid grid;
   NeighbourList neighbours;
@@ -53,6 +60,8 @@ struct Scratch {
   std::vector<double> smooth_vx, smooth_vy, smooth_rho, smooth_e;
   PlatenForces platen_forces;
   double max_signal_speed = 0.0;  // max_i (c_i + |v_i|) after the last step [m/s]
+  // wall-clock seconds spent in each stage since the scratch was made (profiling only)
+  double stage_seconds[static_cast<int>(Stage::count)] = {};
 };
 
 Scratch make_scratch(const Model& model);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/model.h"
+#include "engine/scratch.h"
 #include "engine/step.h"
 
 int main(int argc, char** argv) {
@@ -37,6 +38,16 @@ int main(int argc, char** argv) {
       for (int k = 0; k < steps; ++k) step(m, s, w);
       const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       rates.push_back(m.particle_count * static_cast<double>(steps) / sec);
+    }
+    if (threads == 2) {  // where the time goes (last repeat), for docs/performance.md
+      State s = initial_state(m);
+      Scratch w = make_scratch(m);
+      for (int k = 0; k < steps; ++k) step(m, s, w);
+      double total = 0;
+      for (double t : w.stage_seconds) total += t;
+      for (int st = 0; st < static_cast<int>(Stage::count); ++st)
+        std::printf("  %-14s %5.1f%%  %.3g us/step\n", stage_name(static_cast<Stage>(st)),
+                    100 * w.stage_seconds[st] / total, 1e6 * w.stage_seconds[st] / steps);
     }
     std::sort(rates.begin(), rates.end());
     std::printf("threads %d: median %.3g particle-steps/s (min %.3g, max %.3g)\n", threads,
