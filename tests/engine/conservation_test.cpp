@@ -45,6 +45,8 @@ void expect_momentum_conserved(double smoothing) {
   const double scale = momentum_scale(sim.model, sim.state);
   sim.run(1000);
   const auto p1 = linear_momentum(sim.model, sim.state);
+  std::printf("[measured] momentum change / sum m|v|: %.2e, %.2e (smoothing %.2f)\n",
+              std::abs(p1[0] - p0[0]) / scale, std::abs(p1[1] - p0[1]) / scale, smoothing);
   // Pair terms are exactly antisymmetric; only rounding of the sums remains (~1e-16 each).
   EXPECT_LT(std::abs(p1[0] - p0[0]) / scale, 1e-10);
   EXPECT_LT(std::abs(p1[1] - p0[1]) / scale, 1e-10);

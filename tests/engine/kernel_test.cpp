@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "engine/kernel.h"
 
@@ -17,6 +18,7 @@ TEST(CubicSplineKernel, IntegratesToOneOverThePlane) {
   for (double x = -2 * h + dx / 2; x < 2 * h; x += dx)
     for (double y = -2 * h + dx / 2; y < 2 * h; y += dx)
       integral += kernel.value(std::hypot(x, y)) * dx * dx;
+  std::printf("[measured] integral of W = %.6f\n", integral);
   EXPECT_NEAR(integral, 1.0, 1e-3);
 }
 
@@ -27,6 +29,7 @@ TEST(CubicSplineKernel, ShepardSumOnThePaperLatticeIs1_0009) {
   double sum = 0.0;
   for (int i = -3; i <= 3; ++i)
     for (int j = -3; j <= 3; ++j) sum += dx * dx * kernel.value(dx * std::hypot(i, j));
+  std::printf("[measured] Shepard sum = %.6f\n", sum);
   EXPECT_NEAR(sum, 1.0009, 1e-4);
 }
 

@@ -8,7 +8,9 @@
 // (more than 2h from the edge, where the kernel sums are complete) are checked.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "engine/stages.h"
@@ -68,6 +70,7 @@ TEST(JaumannRate, PrestressedSquareInRigidRotationKeepsItsPrincipalStresses) {
   }
   ASSERT_GE(omega * s.time, 0.5 * std::numbers::pi);
   int checked = 0;
+  double worst = 0.0;
   for (int i = 0; i < m.particle_count; ++i) {
     if (std::abs(m.x0[i] - xc) > 5e-3 - 2.5 * m.smoothing_length ||
         std::abs(m.y0[i] - yc) > 5e-3 - 2.5 * m.smoothing_length)
@@ -75,8 +78,11 @@ TEST(JaumannRate, PrestressedSquareInRigidRotationKeepsItsPrincipalStresses) {
     const Principal p = principal(s.sxx[i], s.syy[i], s.sxy[i]);
     EXPECT_NEAR(p.s1 / s1, 1.0, 0.01);
     EXPECT_NEAR(p.s2 / s2, 1.0, 0.01);
+    worst = std::max({worst, std::abs(p.s1 / s1 - 1), std::abs(p.s2 / s2 - 1)});
     ++checked;
   }
+  std::printf("[measured] %d interior particles, largest principal-stress error %.3e\n",
+              checked, worst);
   EXPECT_GT(checked, 200);
 }
 
