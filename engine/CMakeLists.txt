@@ -8,6 +8,7 @@ add_library(rockfrac_engine STATIC
   stages.cpp
   step.cpp
   probes.cpp
+  analysis.cpp
 )
 target_link_libraries(rockfrac_engine
   PUBLIC rockfrac_settings OpenMP::OpenMP_CXX

@@ -1,0 +1,112 @@
+#include "engine/analysis.h"
+
+#include <algorithm>
+#include <functional>
+#include <numeric>
+
+#include "engine/neighbours.h"
+
+namespace rockfrac {
+
+namespace {
+
+// Union-find with path halving; the root of a set is its lowest index (deterministic).
+class DisjointSets {
+ public:
+  explicit DisjointSets(int n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  int find(int a) {
+    while (parent_[a] != a) a = parent_[a] = parent_[parent_[a]];
+    return a;
+  }
+  void join(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+ private:
+  std::vector<int> parent_;
+};
+
+// Pairs the SPH sums see: r < 2h. A pair at r = 2h (two lattice particles either side of a
+// one-particle crack) has W = 0 and is excluded even when rounding puts it a hair inside.
+double interaction_radius(const Model& m) { return m.kernel.support() * (1.0 - 1e-6); }
+
+}  // namespace
+
+int Components::largest() const {
+  return size.empty() ? 0 : *std::max_element(size.begin(), size.end());
+}
+
+Components connected_components(const std::vector<double>& x, const std::vector<double>& y,
+                                const std::vector<char>& selected, double radius) {
+  const int n = static_cast<int>(x.size());
+  std::vector<int> members;  // the selected particles, ascending
+  for (int i = 0; i < n; ++i)
+    if (selected[i]) members.push_back(i);
+  Components result;
+  result.label.assign(n, -1);
+  if (members.empty()) return result;
+
+  std::vector<double> mx(members.size()), my(members.size());
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    mx[k] = x[members[k]];
+    my[k] = y[members[k]];
+  }
+  const auto [x_lo, x_hi] = std::minmax_element(mx.begin(), mx.end());
+  const auto [y_lo, y_hi] = std::minmax_element(my.begin(), my.end());
+  const int count = static_cast<int>(members.size());
+  CellGrid grid(*x_lo, *x_hi + radius, *y_lo, *y_hi + radius, radius, count);
+  grid.bin(mx.data(), my.data(), count);
+
+  DisjointSets sets(count);
+  const double r2 = radius * radius;
+  for (int a = 0; a < count; ++a) {
+    const int cx = grid.cell_x(mx[a]), cy = grid.cell_y(my[a]);
+    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, grid.ny - 1); ++gy)
+      for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, grid.nx - 1); ++gx) {
+        const int c = gy * grid.nx + gx;
+        for (int s = grid.cell_start[c]; s < grid.cell_start[c + 1]; ++s) {
+          const int b = grid.cell_items[s];
+          const double dx = mx[a] - mx[b], dy = my[a] - my[b];
+          if (b > a && dx * dx + dy * dy < r2) sets.join(a, b);
+        }
+      }
+  }
+  std::vector<int> component_of_root(count, -1);
+  for (int a = 0; a < count; ++a) {
+    const int root = sets.find(a);
+    if (component_of_root[root] < 0) {
+      component_of_root[root] = result.count();
+      result.size.push_back(0);
+    }
+    result.label[members[a]] = component_of_root[root];
+    ++result.size[component_of_root[root]];
+  }
+  return result;
+}
+
+FragmentSummary find_fragments(const Model& m, const State& s, double full_damage,
+                               int min_size) {
+  std::vector<char> intact(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) intact[i] = s.damage[i] < full_damage;
+  const Components c = connected_components(s.x, s.y, intact, interaction_radius(m));
+  FragmentSummary f;
+  for (int size : c.size)
+    if (size >= min_size) f.sizes.push_back(size);
+  std::sort(f.sizes.begin(), f.sizes.end(), std::greater<>());
+  f.fragments = static_cast<int>(f.sizes.size());
+  f.largest = f.sizes.empty() ? 0 : f.sizes.front();
+  f.particles_in_fragments = std::accumulate(f.sizes.begin(), f.sizes.end(), 0);
+  return f;
+}
+
+int largest_crack(const Model& m, const State& s, double threshold) {
+  std::vector<char> cracked(s.size());
+  bool any = false;
+  for (std::size_t i = 0; i < s.size(); ++i) any |= (cracked[i] = s.damage[i] >= threshold);
+  if (!any) return 0;
+  return connected_components(s.x, s.y, cracked, interaction_radius(m)).largest();
+}
+
+}  // namespace rockfrac
