@@ -22,9 +22,17 @@ function(rockfrac_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  gtest_discover_tests(${name}
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "${ROCKFRAC_TEST_ENV}" LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+  # gtest_discover_tests(PROPERTIES ...) flattens list values (CMake 3.25): every ENVIRONMENT
+  # entry after the first became a property name and LABELS was lost, so `ctest -L fast`
+  # found no test. Set the properties from a CTest include file on the discovered list.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS)
+  set(properties "${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake")
+  file(WRITE "${properties}"
+    "if(${name}_TESTS)\n"
+    "  set_tests_properties(\${${name}_TESTS} PROPERTIES\n"
+    "    ENVIRONMENT [==[${ROCKFRAC_TEST_ENV}]==] LABELS [==[${T_LABELS}]==] TIMEOUT ${T_TIMEOUT})\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${properties}")
 endfunction()
 
 add_subdirectory(engine)
