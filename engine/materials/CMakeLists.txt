@@ -2,4 +2,7 @@
 target_sources(rockfrac_engine PRIVATE
   registry.cpp
   elastic.cpp
+  utss.cpp
+  utss_damage.cpp
+  material_point.cpp
 )

@@ -1,0 +1,189 @@
+// rockfrac_bench_material: cost per particle of the utss_damage update (physics.md section 6,
+// stage 6), the call the SPH solver makes for every particle every step.
+//
+//   build/tests/bench/rockfrac_bench_material [sweeps]      (default 400 sweeps per timing)
+//
+// 12,000 particles of the default granite (minerals 6:3:1, mean-preserving Weibull w with
+// m = 50, 5, 10). Each case fills the stresses along random directions at a fraction of the
+// particle's current surface: elastic cases below it (0-0.9), plastic cases above it
+// (1.05-2). Plastic sweeps restore stress, damage and plastic strain from a copy before each
+// sweep; the restore is timed alone and subtracted. Each figure is the minimum of 7 timings
+// of thread CPU time.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <functional>
+#include <random>
+#include <vector>
+
+#include "engine/config.h"
+#include "engine/material.h"
+#include "engine/materials/utss.h"
+#include "engine/state.h"
+
+namespace rockfrac {
+namespace {
+
+constexpr int kParticles = 12000;
+
+struct Granite {
+  std::vector<MineralProperties> minerals = default_granite_minerals();
+  std::vector<int> mineral;
+  std::vector<double> strength_scale;
+  std::vector<double> youngs_modulus;
+
+  explicit Granite(std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < kParticles; ++i) {
+      const double pick = u(rng);
+      const int k = pick < 0.6 ? 0 : (pick < 0.9 ? 1 : 2);
+      const double m = minerals[k].weibull_m;
+      mineral.push_back(k);
+      strength_scale.push_back(std::pow(-std::log(1.0 - u(rng)), 1.0 / m) /
+                               std::tgamma(1.0 + 1.0 / m));
+      youngs_modulus.push_back(minerals[k].youngs_modulus);
+    }
+  }
+  MaterialInputs inputs() const {
+    return {&minerals, &mineral, &strength_scale, &youngs_modulus, 0.4e-3};
+  }
+};
+
+// Stresses along random directions at fraction [lo, hi) of each particle's surface for
+// damage drawn by `damage_of`. `compressive` keeps both in-plane principal stresses <= 0.
+State make_states(const Material& material, std::mt19937_64& rng, double lo, double hi,
+                  const std::function<double()>& damage_of, bool compressive) {
+  State s;
+  s.resize(kParticles);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> fraction(lo, hi);
+  for (int i = 0; i < kParticles; ++i) {
+    s.damage[i] = damage_of();
+    utss::PlaneStress d{g(rng), g(rng), g(rng)};
+    if (compressive)
+      d = {-std::abs(d.sxx) - std::abs(d.sxy), -std::abs(d.syy) - std::abs(d.sxy), d.sxy};
+    s.sxx[i] = 1e12 * d.sxx;  // far outside: project() puts it on the surface
+    s.syy[i] = 1e12 * d.syy;
+    s.sxy[i] = 1e12 * d.sxy;
+  }
+  material.project(s.damage.data(), StressSpan{s.sxx.data(), s.syy.data(), s.sxy.data()},
+                   Range{0, kParticles});
+  for (int i = 0; i < kParticles; ++i) {
+    const double f = fraction(rng);
+    s.sxx[i] *= f;
+    s.syy[i] *= f;
+    s.sxy[i] *= f;
+  }
+  return s;
+}
+
+double thread_cpu_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
+}
+
+// Thread CPU time (not wall time: the machine is shared, and descheduled time is not ours),
+// the minimum of 7 timings of `sweeps` sweeps, per particle [ns].
+double min_ns_per_particle(int sweeps, const std::function<void()>& sweep) {
+  double best = 1e300;
+  for (int t = 0; t < 7; ++t) {
+    const double start = thread_cpu_ns();
+    for (int n = 0; n < sweeps; ++n) sweep();
+    best = std::min(best, (thread_cpu_ns() - start) / (static_cast<double>(sweeps) * kParticles));
+  }
+  return best;
+}
+
+void restore(State& s, const State& from) {
+  std::copy(from.sxx.begin(), from.sxx.end(), s.sxx.begin());
+  std::copy(from.syy.begin(), from.syy.end(), s.syy.begin());
+  std::copy(from.sxy.begin(), from.sxy.end(), s.sxy.begin());
+  std::copy(from.damage.begin(), from.damage.end(), s.damage.begin());
+  std::copy(from.plastic_strain.begin(), from.plastic_strain.end(), s.plastic_strain.begin());
+}
+
+void run_case(const char* label, const Material& material, const State& initial, bool plastic,
+              int sweeps) {
+  State s = initial;
+  const Range all{0, kParticles};
+  double ns = 0.0;
+  if (!plastic) {
+    ns = min_ns_per_particle(sweeps, [&] { material.update(s, all); });
+  } else {
+    const double with_restore = min_ns_per_particle(sweeps, [&] {
+      restore(s, initial);
+      material.update(s, all);
+    });
+    const double restore_only = min_ns_per_particle(sweeps, [&] { restore(s, initial); });
+    ns = with_restore - restore_only;
+    restore(s, initial);
+    material.update(s, all);
+  }
+  // Checksum so the work cannot be optimised away, and a sanity figure of the case.
+  double sum = 0.0;
+  int yielded = 0;
+  for (int i = 0; i < kParticles; ++i) {
+    sum += s.sxx[i] + s.damage[i];
+    yielded += s.plastic_strain[i] > 0.0;
+  }
+  std::printf("%-44s %8.1f ns/particle   (yielded %5d of %d, checksum %.3e)\n", label, ns, yielded,
+              kParticles, sum);
+}
+
+}  // namespace
+}  // namespace rockfrac
+
+int main(int argc, char** argv) {
+  using namespace rockfrac;
+  const int sweeps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 400;
+  std::mt19937_64 rng(808359);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Granite granite(rng);
+  const auto material = make_material("utss_damage", granite.inputs());
+  const auto zero = [] { return 0.0; };
+  const auto partial = [&] { return 0.05 + 0.9 * u(rng); };
+  const auto broken = [] { return 1.0; };
+
+  std::printf(
+      "rockfrac_bench_material: %d particles, %d sweeps per timing, min of 7 (thread CPU time)\n",
+      kParticles, sweeps);
+  run_case("elastic, D = 0", *material, make_states(*material, rng, 0.0, 0.9, zero, false), false,
+           sweeps);
+  run_case("elastic, 0 < D < 1", *material, make_states(*material, rng, 0.0, 0.9, partial, false),
+           false, sweeps);
+  run_case("elastic, D = 1 (tension cut)", *material,
+           make_states(*material, rng, 0.0, 0.9, broken, false), false, sweeps);
+  run_case("plastic, D = 0 (closed-form k)", *material,
+           make_states(*material, rng, 1.05, 2.0, zero, false), true, sweeps);
+  run_case("plastic, 0 < D < 1, compression (Newton k)", *material,
+           make_states(*material, rng, 1.05, 2.0, partial, true), true, sweeps);
+
+  // The return scale alone: safeguarded Newton against the 50-step reference bisection on
+  // the same plastic compressive states with 0 < D < 1.
+  const utss::Surfaces surfaces(utss::TwinShear(1.0 / 16.0, 0.75), 0.8, 0.6);
+  const utss::PointStrength strength{10e6, 160e6};
+  std::vector<utss::PlaneStress> trials;
+  std::vector<double> damage;
+  for (int i = 0; i < kParticles; ++i) {
+    const double q = 100e6 + 300e6 * u(rng);
+    trials.push_back({-q, -q * u(rng), 0.2 * q * (u(rng) - 0.5)});
+    damage.push_back(0.05 + 0.9 * u(rng));
+  }
+  double sink = 0.0;
+  const int scale_sweeps = std::max(1, sweeps / 20);
+  const double newton = min_ns_per_particle(scale_sweeps, [&] {
+    for (int i = 0; i < kParticles; ++i)
+      sink += utss::return_to_surface(surfaces, strength, damage[i], 69e9, trials[i]).scale;
+  });
+  const double bisection = min_ns_per_particle(scale_sweeps, [&] {
+    for (int i = 0; i < kParticles; ++i)
+      sink += utss::return_scale_bisection(surfaces, strength, damage[i], trials[i]);
+  });
+  std::printf("%-44s %8.1f ns/particle\n", "return_to_surface (Newton), 0 < D < 1", newton);
+  std::printf("%-44s %8.1f ns/particle   (sink %.3e)\n", "return_scale_bisection, 50 steps",
+              bisection, sink);
+  return 0;
+}
