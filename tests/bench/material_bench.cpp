@@ -6,9 +6,9 @@
 // 12,000 particles of the default granite (minerals 6:3:1, mean-preserving Weibull w with
 // m = 50, 5, 10). Each case fills the stresses along random directions at a fraction of the
 // particle's current surface: elastic cases below it (0-0.9), plastic cases above it
-// (1.05-2). Plastic sweeps restore stress, damage and plastic strain from a copy before each
-// sweep; the restore is timed alone and subtracted. Each figure is the minimum of 7 timings
-// of thread CPU time.
+// (1.05-2). Sweeps that change the states (returns, tension cuts) restore stress, damage and
+// plastic strain from a copy before each sweep; the restore is timed alone and subtracted.
+// Each figure is the minimum of 7 timings of thread CPU time.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -52,9 +52,12 @@ struct Granite {
 };
 
 // Stresses along random directions at fraction [lo, hi) of each particle's surface for
-// damage drawn by `damage_of`. `compressive` keeps both in-plane principal stresses <= 0.
+// damage drawn by `damage_of`. `compressive` keeps both in-plane principal stresses <= 0;
+// `added_tension` [Pa] then adds an isotropic tension drawn in [0, added_tension), which the
+// tension cut removes again at D = 1.
 State make_states(const Material& material, std::mt19937_64& rng, double lo, double hi,
-                  const std::function<double()>& damage_of, bool compressive) {
+                  const std::function<double()>& damage_of, bool compressive,
+                  double added_tension = 0.0) {
   State s;
   s.resize(kParticles);
   std::normal_distribution<double> g(0.0, 1.0);
@@ -72,8 +75,9 @@ State make_states(const Material& material, std::mt19937_64& rng, double lo, dou
                    Range{0, kParticles});
   for (int i = 0; i < kParticles; ++i) {
     const double f = fraction(rng);
-    s.sxx[i] *= f;
-    s.syy[i] *= f;
+    const double t = added_tension * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    s.sxx[i] = f * s.sxx[i] + t;
+    s.syy[i] = f * s.syy[i] + t;
     s.sxy[i] *= f;
   }
   return s;
@@ -105,12 +109,14 @@ void restore(State& s, const State& from) {
   std::copy(from.plastic_strain.begin(), from.plastic_strain.end(), s.plastic_strain.begin());
 }
 
-void run_case(const char* label, const Material& material, const State& initial, bool plastic,
-              int sweeps) {
+// `restore_each_sweep`: the update changes the states (a return or the tension cut), so restore
+// them before each sweep and subtract the restore time.
+void run_case(const char* label, const Material& material, const State& initial,
+              bool restore_each_sweep, int sweeps) {
   State s = initial;
   const Range all{0, kParticles};
   double ns = 0.0;
-  if (!plastic) {
+  if (!restore_each_sweep) {
     ns = min_ns_per_particle(sweeps, [&] { material.update(s, all); });
   } else {
     const double with_restore = min_ns_per_particle(sweeps, [&] {
@@ -154,8 +160,10 @@ int main(int argc, char** argv) {
            sweeps);
   run_case("elastic, 0 < D < 1", *material, make_states(*material, rng, 0.0, 0.9, partial, false),
            false, sweeps);
-  run_case("elastic, D = 1 (tension cut)", *material,
-           make_states(*material, rng, 0.0, 0.9, broken, false), false, sweeps);
+  run_case("elastic, D = 1", *material, make_states(*material, rng, 0.0, 0.9, broken, false), false,
+           sweeps);
+  run_case("D = 1, + isotropic tension 0-20 MPa (cut)", *material,
+           make_states(*material, rng, 0.0, 0.9, broken, false, 20e6), true, sweeps);
   run_case("plastic, D = 0 (closed-form k)", *material,
            make_states(*material, rng, 1.05, 2.0, zero, false), true, sweeps);
   run_case("plastic, 0 < D < 1, compression (Newton k)", *material,
