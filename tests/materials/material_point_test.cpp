@@ -106,6 +106,23 @@ TEST(MaterialPoint, PureShearStrengthsOfBZeroAndOneBracketTheDefault) {
                      shear_peak[0] / kMPa, shear_peak[1] / kMPa, shear_peak[2] / kMPa}));
 }
 
+// physics.md 7 item 7: at the Brazilian disc centre the stress is (sigma, -3 sigma); UTSS
+// (b = 0.75, alpha = 1/16) gives sigma = sigma_t/(1 + 3 alpha/(1 + b)) = 0.9032 sigma_t. A
+// table path strained along C^-1 (1, -3, 0) peaks there (1%, as the other peaks).
+TEST(MaterialPoint, BrazilianCentreStressStatePeaksAtNinetyPercentOfSigmaT) {
+  MaterialPointConfig c = feldspar(MaterialPointPath::strain_increments, 0.0);
+  const double E = c.mineral.youngs_modulus, nu = c.mineral.poisson_ratio;
+  const double step = 0.1 * kMPa / E;  // 0.1 MPa of sxx per increment
+  for (int n = 0; n < 400; ++n)        // C^-1 (1, -3, 0) = (1 + 3 nu, -3 - nu, 0) / E
+    c.table.push_back({step * (1.0 + 3.0 * nu), step * (-3.0 - nu), 0.0});
+  const auto r = run_material_point(c);
+  const double tension_peak = peak(r, [](const auto& row) { return row.sxx; });
+  const double expected = 10 * kMPa / (1.0 + 3.0 / 16.0 / 1.75);
+  EXPECT_NEAR(expected / (10 * kMPa), 0.9032, 1e-4);
+  EXPECT_NEAR(tension_peak, expected, 0.01 * expected);
+  for (const auto& row : r.rows) EXPECT_NEAR(row.syy, -3.0 * row.sxx, 1e-6 * kMPa);
+}
+
 // Acceptance 3: damage never decreases and stays in [0, 1] along every standard path run far
 // past the peak, and each of them breaks the point completely (D reaches 1).
 TEST(MaterialPoint, DamageGrowsMonotonicallyToOneOnEveryStandardPath) {
