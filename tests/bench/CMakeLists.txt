@@ -7,3 +7,7 @@ target_link_libraries(rockfrac_bench_step PRIVATE rockfrac_settings rockfrac_eng
 # Specimen generation: N1 polycrystal plus the disc and block cuts (target < 1 s).
 add_executable(rockfrac_bench_specimen specimen_bench.cpp)
 target_link_libraries(rockfrac_bench_specimen PRIVATE rockfrac_settings rockfrac_engine)
+
+# Material update cost per particle (elastic early-out, plastic return, tension cut).
+add_executable(rockfrac_bench_material material_bench.cpp)
+target_link_libraries(rockfrac_bench_material PRIVATE rockfrac_settings rockfrac_engine)
