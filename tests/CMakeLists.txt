@@ -22,9 +22,20 @@ function(rockfrac_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
+  # The environment is set after discovery from a TEST_INCLUDE_FILES script: passed through
+  # gtest_discover_tests(PROPERTIES ENVIRONMENT ...) the ';'-separated list is split into
+  # separate arguments (CMake 3.25, however it is escaped), so only the first variable is
+  # set and the property/value pairs after it, LABELS included, are lost.
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "${ROCKFRAC_TEST_ENV}" LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+    TEST_LIST ${name}_TESTS
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+  set(env_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_environment.cmake")
+  file(WRITE "${env_script}"
+    "if(${name}_TESTS)\n"
+    "  set_tests_properties(\${${name}_TESTS} PROPERTIES ENVIRONMENT [==[${ROCKFRAC_TEST_ENV}]==])\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${env_script}")
 endfunction()
 
 add_subdirectory(engine)
