@@ -1,8 +1,9 @@
 // Renders a View (and optionally an Overlay) into an RGB image with offscreen OpenGL.
 //
-// A frame is: CPU splat of the particles into a field texture (render/splat.h), one
-// full-screen pass of shaders/field.frag that colour-maps it, then Dear ImGui (text,
-// colour-bar labels, legend, overlay panels) in the same framebuffer, then glReadPixels.
+// A frame is: CPU splat of the particles into a field texture (render/splat.h); a clear to
+// the background and shaders/field.frag, scissored to the specimen and the colour-bar strip,
+// which colour-maps it; platens and legend swatches as scissored clears; then Dear ImGui
+// (text, colour-bar labels, legend, overlay panels) in the same framebuffer; glReadPixels.
 #pragma once
 
 #include <memory>
