@@ -11,3 +11,7 @@ target_link_libraries(rockfrac_bench_specimen PRIVATE rockfrac_settings rockfrac
 # Material update cost per particle (elastic early-out, plastic return, tension cut).
 add_executable(rockfrac_bench_material material_bench.cpp)
 target_link_libraries(rockfrac_bench_material PRIVATE rockfrac_settings rockfrac_engine)
+
+# Frame cost of render/ (issue 5): render with overlay, PNG encode off the main thread.
+add_executable(rockfrac_bench_render render_bench.cpp)
+target_link_libraries(rockfrac_bench_render PRIVATE rockfrac_settings rockfrac_render)

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   setenv("LP_NUM_THREADS", "2", 0);               // deterministic llvmpipe thread pool
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);  // no shader cache written to $HOME
   setenv("OMP_WAIT_POLICY", "passive", 0);         // do not spin while llvmpipe renders
+  setenv("ROCKFRAC_SOURCE_DIR", ROCKFRAC_SOURCE_DIR, 0);  // scenarios/, tests/golden/
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
