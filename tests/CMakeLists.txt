@@ -22,9 +22,18 @@ function(rockfrac_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  gtest_discover_tests(${name}
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "${ROCKFRAC_TEST_ENV}" LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+  # The properties are set by a ctest include file rather than gtest_discover_tests
+  # PROPERTIES: CMake 3.25's GoogleTest module flattens that list, so every ENVIRONMENT
+  # entry after the first became a property name and LABELS was lost (ctest -L fast found
+  # nothing). The include file runs after the discovered tests are defined.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS)
+  set(properties_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake")
+  file(WRITE "${properties_file}"
+    "foreach(test_name IN LISTS ${name}_TESTS)\n"
+    "  set_tests_properties(\"\${test_name}\" PROPERTIES\n"
+    "    ENVIRONMENT \"${ROCKFRAC_TEST_ENV}\" LABELS \"${T_LABELS}\" TIMEOUT ${T_TIMEOUT})\n"
+    "endforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${properties_file}")
 endfunction()
 
 add_subdirectory(engine)
