@@ -33,6 +33,7 @@ struct MineralProperties {
   double damage_D1 = 0.02;                // D1, failure strain scale [DEFAULT]
   double damage_D2 = 1.0;                 // D2, failure strain exponent [DEFAULT]
   double fracture_energy = 30.0;          // G_f [N/m], crack-band regularisation [DEFAULT]
+  bool operator==(const MineralProperties&) const = default;
 };
 
 // The three minerals of Bukit Timah granite with the defaults of physics.md section 2.7,
@@ -44,6 +45,7 @@ struct LatticeConfig {
   double spacing = 0.4e-3;  // dx [m]          [D: 50 mm / 125]
   double width = 50.0e-3;   // N1 width [m]    [P]
   double height = 100.0e-3; // N1 height [m]   [P]
+  bool operator==(const LatticeConfig&) const = default;
 };
 
 // Which sample is cut from the N1 lattice (physics.md section 2.2).
@@ -62,6 +64,7 @@ struct SampleConfig {
   double block_y_max = 65.0e-3;                          // [m] (exclusive)
   double rectangle_width = 10.0e-3;                      // [m] (shape = rectangle)
   double rectangle_height = 10.0e-3;                     // [m] (shape = rectangle)
+  bool operator==(const SampleConfig&) const = default;
 };
 
 enum class WeibullConvention {
@@ -83,6 +86,7 @@ struct PolycrystalConfig {
   WeibullConvention weibull = WeibullConvention::mean_preserving;
   bool scatter_strength = true;        // scale sigma_c, sigma_t by w [P]
   bool scatter_modulus = false;        // also scale E by an independent draw [DEFAULT off]
+  bool operator==(const PolycrystalConfig&) const = default;
 };
 
 // Numerical parameters of the SPH solver (physics.md section 3).
@@ -95,6 +99,7 @@ struct SolverConfig {
   double av_eta2 = 0.01;                // eta^2 / h^2 in mu_ij [L]
   double smoothing = 0.05;              // conservative smoothing alpha_cs, 0 = off [DEFAULT]
   std::string material = "elastic";     // material model by name: elastic | utss_damage
+  bool operator==(const SolverConfig&) const = default;
 };
 
 enum class LoadingTest {
@@ -113,6 +118,7 @@ struct LoadingConfig {
   bool sticking_platens = false;       // false: free slip [DEFAULT]
   double stop_post_peak_fraction = 0.2;  // stop when P_avg < this * peak after the peak [DEFAULT]
   double stop_nominal_strain = 6.0e-3;   // stop at this nominal strain [DEFAULT: 3 eps_ref]
+  bool operator==(const LoadingConfig&) const = default;
 };
 
 // Everything the engine needs to build a Model.
@@ -123,6 +129,7 @@ struct SimulationConfig {
   PolycrystalConfig polycrystal;
   SolverConfig solver;
   LoadingConfig loading;
+  bool operator==(const SimulationConfig&) const = default;
 };
 
 // Nominal length L of the sample along the loading (y) direction [m].
