@@ -1,0 +1,102 @@
+// The full configuration of a rockfrac run: the engine's SimulationConfig plus what the
+// app does with it (name, outputs, stop criteria, threads).
+//
+// Plain data with defaults, like engine/config.h. Key names, units, ranges, live/restart
+// flags and provenance live in one table, app/config_schema.cpp; docs/scenarios.md is
+// generated from it. All quantities are SI.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/config.h"
+
+namespace rockfrac::app {
+
+struct ScenarioInfo {
+  std::string name;         // run name, used for output folders; defaults to the file stem
+  std::string description;  // free text, shown by `rockfrac check` and in the overlay
+  bool operator==(const ScenarioInfo&) const = default;
+};
+
+// Per-particle fields that can be drawn. Scalars are coloured through a range; mineral is
+// categorical.
+enum class RenderField {
+  damage,          // D [-]
+  mineral,         // mineral index (categorical)
+  sxx,             // sigma_xx [Pa], tension positive
+  syy,             // sigma_yy [Pa]
+  sxy,             // sigma_xy [Pa]
+  pressure,        // p_c = -(sxx + syy)/3 [Pa], compression positive (physics.md 4.1)
+  velocity,        // |v| [m/s]
+  plastic_strain,  // accumulated plastic strain [-]
+};
+inline constexpr int render_field_count = 8;
+
+// Stable names of the fields ("damage", ...), in enum order.
+const std::array<std::string_view, render_field_count>& render_field_names();
+std::string_view render_field_name(RenderField field);
+std::optional<RenderField> render_field_from_name(std::string_view name);
+// Whether a field is drawn through a colour range (every field but mineral).
+bool is_scalar_field(RenderField field);
+
+// Colour range of a scalar field: fitted to each frame's data, or fixed [min, max] (SI).
+struct ColourRange {
+  bool automatic = true;
+  double min = 0.0;
+  double max = 1.0;
+  bool operator==(const ColourRange&) const = default;
+};
+
+// How frames are spaced: by simulated time, or by nominal strain (equal strain increments
+// make frames comparable across strain rates).
+enum class FrameSchedule { strain, time };
+
+struct OutputConfig {
+  FrameSchedule frame_every = FrameSchedule::strain;
+  double frame_strain_interval = 1.0e-4;  // nominal strain between frames [-]
+  double frame_time_interval = 1.0e-5;    // simulated time between frames [s]
+  int image_width = 1024;                 // [px], even (ffmpeg yuv420p)
+  int image_height = 1024;                // [px], even
+  std::vector<RenderField> fields = {RenderField::damage, RenderField::mineral};
+  std::array<ColourRange, render_field_count> colour = default_colour_ranges();
+  bool overlay = true;     // the Dear ImGui overlay on every frame
+  int vtk_every = 0;       // write VTK every N frames; 0 = off
+  bool animation = true;   // encode the frames to a video at the end (ffmpeg)
+
+  static std::array<ColourRange, render_field_count> default_colour_ranges();
+  const ColourRange& range(RenderField f) const { return colour[static_cast<int>(f)]; }
+  bool operator==(const OutputConfig&) const = default;
+};
+
+// Stop criteria of the app; the loading criteria (post-peak force drop, nominal strain) are
+// in LoadingConfig. 0 switches a criterion off.
+struct StopConfig {
+  double end_time = 0.0;        // simulated time [s]
+  std::int64_t max_steps = 0;   // leap-frog steps
+  bool operator==(const StopConfig&) const = default;
+};
+
+struct RunSettings {
+  int threads = 0;  // OpenMP threads; 0 = the OpenMP default (all cores)
+  bool operator==(const RunSettings&) const = default;
+};
+
+struct ScenarioConfig {
+  ScenarioInfo scenario;
+  SimulationConfig simulation;
+  OutputConfig output;
+  StopConfig stop;
+  RunSettings run;
+  bool operator==(const ScenarioConfig&) const = default;
+};
+
+// Names of the three minerals of the default table ("feldspar", "quartz", "biotite"), in
+// engine order; scenario keys address minerals by these names.
+std::vector<std::string> mineral_names();
+
+}  // namespace rockfrac::app
