@@ -9,8 +9,14 @@ add_library(rockfrac_app_lib STATIC
   config_constraints.cpp
   schema_docs.cpp
   scenario.cpp
+  scenario_summary.cpp
   sweep.cpp
+  cli.cpp
 )
 target_link_libraries(rockfrac_app_lib
   PUBLIC rockfrac_settings rockfrac_engine
   PRIVATE tomlplusplus::tomlplusplus)
+target_compile_definitions(rockfrac_app_lib PRIVATE ROCKFRAC_VERSION="${PROJECT_VERSION}")
+
+add_executable(rockfrac main.cpp)
+target_link_libraries(rockfrac PRIVATE rockfrac_app_lib)
