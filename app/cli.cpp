@@ -113,9 +113,9 @@ Args parse_args(const Command& c, const std::vector<std::string>& argv) {
 
 const std::string& single_operand(const Command& c, const Args& args) {
   if (args.positionals.size() != 1)
-    throw UsageError{"expected one " + c.operands + ", got " +
-                     std::to_string(args.positionals.size()) +
-                     (args.positionals.empty() ? "" : " (" + join_text(args.positionals, " ") + ")")};
+    throw UsageError{
+        "expected one " + c.operands + ", got " + std::to_string(args.positionals.size()) +
+        (args.positionals.empty() ? "" : " (" + join_text(args.positionals, " ") + ")")};
   return args.positionals.front();
 }
 
@@ -137,7 +137,8 @@ std::int64_t positive_integer(const Args& args, const std::string& name, std::in
 
 // --out DIR, or runs/<name>; DIR must not be an existing file.
 fs::path out_dir(const Args& args, const std::string& name) {
-  const fs::path dir = args.value("--out") ? fs::path(*args.value("--out")) : fs::path("runs") / name;
+  const fs::path dir =
+      args.value("--out") ? fs::path(*args.value("--out")) : fs::path("runs") / name;
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw UsageError{"--out " + dir.string() + " exists and is not a folder"};
@@ -146,8 +147,8 @@ fs::path out_dir(const Args& args, const std::string& name) {
 
 int not_wired(const Context& ctx, const std::string& command, const std::string& what) {
   ctx.err << "rockfrac " << command << ": " << what
-          << "; this command is not wired into this build yet (exit code "
-          << exit_not_available << ")\n";
+          << "; this command is not wired into this build yet (exit code " << exit_not_available
+          << ")\n";
   return exit_not_available;
 }
 
@@ -258,7 +259,8 @@ int passthrough_command(const std::function<int(int, char**)>& hook, const Comma
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
-      {"run", "SCENARIO",
+      {"run",
+       "SCENARIO",
        "Run a scenario: the game loop steps the solver and writes frames, curves and a summary.",
        {{"--out", "DIR", "output folder (default runs/<scenario.name>)"},
         set_option,
@@ -268,12 +270,14 @@ const std::vector<Command>& commands() {
         {"--dump-config", "", "print the resolved configuration as TOML and exit"},
         help_option},
        run_command},
-      {"specimen", "SCENARIO",
+      {"specimen",
+       "SCENARIO",
        "Build the specimen of a scenario (grains, minerals, Weibull strengths) and write its "
        "images and statistics.",
        {{"--out", "DIR", "output folder (default runs/<scenario.name>)"}, set_option, help_option},
        specimen_command},
-      {"sweep", "SWEEP",
+      {"sweep",
+       "SWEEP",
        "Run every run of a sweep file (a base scenario times lists of values).",
        {{"--out", "DIR", "output folder (default runs/<sweep name>)"},
         {"--jobs", "N", "runs at the same time (default 1)"},
@@ -281,22 +285,35 @@ const std::vector<Command>& commands() {
         set_option,
         help_option},
        sweep_command},
-      {"diff", "A B ...", "Compare frames or runs image by image (provided by the renderer).",
-       {}, nullptr, true},
-      {"material-point", "...",
+      {"diff",
+       "A B ...",
+       "Compare frames or runs image by image (provided by the renderer).",
+       {},
+       nullptr,
+       true},
+      {"material-point",
+       "...",
        "Drive one material point of a constitutive model along a strain path (provided by the "
        "material models).",
-       {}, nullptr, true},
-      {"bench", "SCENARIO", "Time the solver on a scenario.",
+       {},
+       nullptr,
+       true},
+      {"bench",
+       "SCENARIO",
+       "Time the solver on a scenario.",
        {{"--steps", "N", "leap-frog steps to time (default 200)"}, set_option, help_option},
        bench_command},
-      {"check", "SCENARIO",
+      {"check",
+       "SCENARIO",
        "Validate a scenario or sweep file and print what it resolves to; runs nothing.",
-       {set_option, help_option}, check_command},
-      {"schema", "",
+       {set_option, help_option},
+       check_command},
+      {"schema",
+       "",
        "Print every scenario key with its default, allowed values, live/restart class and "
        "provenance.",
-       {{"--markdown", "", "print docs/scenarios.md"}, help_option}, schema_command},
+       {{"--markdown", "", "print docs/scenarios.md"}, help_option},
+       schema_command},
   };
   return list;
 }
@@ -309,8 +326,8 @@ void print_usage(std::ostream& out) {
     head.resize(16, ' ');
     out << "  " << head << c.summary << "\n";
   }
-  out << "\nexit codes: " << exit_ok << " ok, " << exit_run_failed << " run failed, "
-      << exit_usage << " usage or configuration error, " << exit_not_available
+  out << "\nexit codes: " << exit_ok << " ok, " << exit_run_failed << " run failed, " << exit_usage
+      << " usage or configuration error, " << exit_not_available
       << " command not available in this build\n";
 }
 

@@ -67,8 +67,7 @@ struct CommandHooks {
 };
 
 // Run the command line. Messages go to `out` (results, --help) and `err` (errors).
-int run_cli(int argc, char** argv, const CommandHooks& hooks, std::ostream& out,
-            std::ostream& err);
+int run_cli(int argc, char** argv, const CommandHooks& hooks, std::ostream& out, std::ostream& err);
 
 // "rockfrac 0.1.0 (scenario schema_version 1)"
 std::string version_text();

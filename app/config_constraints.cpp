@@ -40,9 +40,8 @@ class Checker {
 void check_lattice(Checker& ck) {
   const LatticeConfig& lattice = ck.config().simulation.lattice;
   const double dx = lattice.spacing;
-  for (const auto& [key, length, word] :
-       {std::tuple{"lattice.width", lattice.width, "wide"},
-        std::tuple{"lattice.height", lattice.height, "high"}}) {
+  for (const auto& [key, length, word] : {std::tuple{"lattice.width", lattice.width, "wide"},
+                                          std::tuple{"lattice.height", lattice.height, "high"}}) {
     const double ratio = length / dx;
     const double whole = std::round(ratio);
     if (std::abs(ratio - whole) > 1e-6 * ratio || whole < 1)
@@ -67,10 +66,9 @@ void check_disc(Checker& ck) {
                     s.disc_centre[1] - r >= -tol && s.disc_centre[1] + r <= lattice.height + tol;
   if (!fits)
     ck.fail({"sample.disc_diameter", "sample.disc_centre_x", "sample.disc_centre_y"},
-            "the disc of diameter " + mm(s.disc_diameter) + " centred at (" +
-                mm(s.disc_centre[0]) + ", " + mm(s.disc_centre[1]) +
-                ") does not fit in the N1 lattice of " + mm(lattice.width) + " x " +
-                mm(lattice.height));
+            "the disc of diameter " + mm(s.disc_diameter) + " centred at (" + mm(s.disc_centre[0]) +
+                ", " + mm(s.disc_centre[1]) + ") does not fit in the N1 lattice of " +
+                mm(lattice.width) + " x " + mm(lattice.height));
   if (s.disc_diameter < 2 * lattice.spacing)
     ck.fail({"sample.disc_diameter", "lattice.spacing"},
             show(ck.config(), "sample.disc_diameter") + " is less than 2 lattice spacings");
@@ -97,31 +95,41 @@ void check_rectangle(Checker& ck) {
         std::tuple{"sample.rectangle_height", s.rectangle_height, "lattice.height",
                    lattice.height}}) {
     if (size > limit + 1e-9)
-      ck.fail({key, limit_key}, show(ck.config(), key) + " is larger than " +
-                                    show(ck.config(), limit_key));
+      ck.fail({key, limit_key},
+              show(ck.config(), key) + " is larger than " + show(ck.config(), limit_key));
     if (size < 2 * lattice.spacing)
-      ck.fail({key, "lattice.spacing"}, show(ck.config(), key) + " is less than 2 lattice spacings");
+      ck.fail({key, "lattice.spacing"},
+              show(ck.config(), key) + " is less than 2 lattice spacings");
   }
 }
 
 void check_sample(Checker& ck) {
   switch (ck.config().simulation.sample.shape) {
-    case SampleShape::n1: break;
-    case SampleShape::disc: check_disc(ck); break;
-    case SampleShape::block: check_block(ck); break;
-    case SampleShape::rectangle: check_rectangle(ck); break;
+    case SampleShape::n1:
+      break;
+    case SampleShape::disc:
+      check_disc(ck);
+      break;
+    case SampleShape::block:
+      check_block(ck);
+      break;
+    case SampleShape::rectangle:
+      check_rectangle(ck);
+      break;
   }
 }
 
 void check_loading(Checker& ck) {
   const SampleShape shape = ck.config().simulation.sample.shape;
   switch (ck.config().simulation.loading.test) {
-    case LoadingTest::none: break;
+    case LoadingTest::none:
+      break;
     case LoadingTest::brazilian:
       if (shape != SampleShape::disc)
         ck.fail({"loading.test", "sample.shape"},
                 "loading.test = brazilian needs sample.shape = disc (Eq. 8 uses the disc "
-                "diameter), not " + show(ck.config(), "sample.shape"));
+                "diameter), not " +
+                    show(ck.config(), "sample.shape"));
       break;
     case LoadingTest::ucs:
       if (shape == SampleShape::disc)
@@ -141,11 +149,12 @@ void check_polycrystal(Checker& ck) {
                 show(ck.config(), "polycrystal.min_seed_distance"));
   double sum = 0.0;
   std::vector<std::string> keys;
-  for (const std::string& name : mineral_names()) keys.push_back("minerals." + name + ".volume_fraction");
+  for (const std::string& name : mineral_names())
+    keys.push_back("minerals." + name + ".volume_fraction");
   for (double f : p.target_fractions) sum += f;
   if (std::abs(sum - 1.0) > 1e-6)
-    ck.fail(keys, "the mineral volume fractions sum to " + format_number(sum) +
-                      ", not 1 (" + show(ck.config(), keys[0]) + ", ...)");
+    ck.fail(keys, "the mineral volume fractions sum to " + format_number(sum) + ", not 1 (" +
+                      show(ck.config(), keys[0]) + ", ...)");
 }
 
 void check_minerals(Checker& ck) {
@@ -163,7 +172,8 @@ void check_minerals(Checker& ck) {
 
 void check_output(Checker& ck) {
   const ScenarioConfig& c = ck.config();
-  if (c.output.frame_every == FrameSchedule::strain && c.simulation.loading.test == LoadingTest::none)
+  if (c.output.frame_every == FrameSchedule::strain &&
+      c.simulation.loading.test == LoadingTest::none)
     ck.fail({"output.frame_every", "loading.test"},
             "output.frame_every = strain needs a loading test (there is no nominal strain with "
             "loading.test = none); use frame_every = \"time\"");

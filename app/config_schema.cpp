@@ -16,7 +16,8 @@ namespace rockfrac::app {
 namespace {
 
 // Accessor of one member of ScenarioConfig, usable on const and non-const configs.
-#define FIELD(path) [](auto& c) -> auto& { return c.path; }
+#define FIELD(path) \
+  [](auto& c) -> auto& { return c.path; }
 
 Interval unbounded() { return {}; }
 Interval closed(double lo, double hi) { return {lo, hi, false, false}; }
@@ -49,8 +50,8 @@ Param quantity(std::string key, Access access, std::string unit, Interval range,
 }
 
 template <class Access>
-Param integer(std::string key, Access access, Interval range, Reload reload,
-              std::string provenance, std::string doc, std::int64_t multiple_of = 1) {
+Param integer(std::string key, Access access, Interval range, Reload reload, std::string provenance,
+              std::string doc, std::int64_t multiple_of = 1) {
   Param p = base(std::move(key), ParamType::integer, reload, std::move(provenance), std::move(doc));
   p.range = range;
   p.multiple_of = multiple_of;
@@ -65,8 +66,7 @@ Param integer(std::string key, Access access, Interval range, Reload reload,
 }
 
 template <class Access>
-Param flag(std::string key, Access access, Reload reload, std::string provenance,
-           std::string doc) {
+Param flag(std::string key, Access access, Reload reload, std::string provenance, std::string doc) {
   Param p = base(std::move(key), ParamType::boolean, reload, std::move(provenance), std::move(doc));
   p.get = [access](const ScenarioConfig& c) -> ParamValue { return static_cast<bool>(access(c)); };
   p.set = [access](ScenarioConfig& c, const ParamValue& v) { access(c) = std::get<bool>(v); };
@@ -92,11 +92,13 @@ Param choice(std::string key, Access access, std::vector<std::pair<std::string, 
 }
 
 template <class Access>
-Param text(std::string key, Access access, Reload reload, std::string provenance,
-           std::string doc, std::function<std::string(const std::string&)> check = {}) {
+Param text(std::string key, Access access, Reload reload, std::string provenance, std::string doc,
+           std::function<std::string(const std::string&)> check = {}) {
   Param p = base(std::move(key), ParamType::text, reload, std::move(provenance), std::move(doc));
   p.get = [access](const ScenarioConfig& c) -> ParamValue { return access(c); };
-  p.set = [access](ScenarioConfig& c, const ParamValue& v) { access(c) = std::get<std::string>(v); };
+  p.set = [access](ScenarioConfig& c, const ParamValue& v) {
+    access(c) = std::get<std::string>(v);
+  };
   p.check_text = std::move(check);
   return p;
 }
@@ -122,8 +124,8 @@ void add_scenario_keys(std::vector<Param>& t) {
                    "Run name; names the output folder. Default: the scenario file name "
                    "without .toml.",
                    check_run_name));
-  t.push_back(text("scenario.description", FIELD(scenario.description), Reload::live,
-                   "[DEFAULT]", "Free text shown by `rockfrac check` and in the overlay."));
+  t.push_back(text("scenario.description", FIELD(scenario.description), Reload::live, "[DEFAULT]",
+                   "Free text shown by `rockfrac check` and in the overlay."));
 }
 
 void add_lattice_keys(std::vector<Param>& t) {
@@ -133,15 +135,17 @@ void add_lattice_keys(std::vector<Param>& t) {
   t.push_back(quantity("lattice.width", FIELD(simulation.lattice.width), "mm", left_open(0, 1.0),
                        Reload::restart, "[P]",
                        "Width of the parent specimen N1; a whole number of spacings."));
-  t.push_back(quantity("lattice.height", FIELD(simulation.lattice.height), "mm",
-                       left_open(0, 1.0), Reload::restart, "[P]",
+  t.push_back(quantity("lattice.height", FIELD(simulation.lattice.height), "mm", left_open(0, 1.0),
+                       Reload::restart, "[P]",
                        "Height of N1 (the loading direction); a whole number of spacings."));
 }
 
 void add_sample_keys(std::vector<Param>& t) {
   t.push_back(choice<SampleShape>(
       "sample.shape", FIELD(simulation.sample.shape),
-      {{"n1", SampleShape::n1}, {"disc", SampleShape::disc}, {"block", SampleShape::block},
+      {{"n1", SampleShape::n1},
+       {"disc", SampleShape::disc},
+       {"block", SampleShape::block},
        {"rectangle", SampleShape::rectangle}},
       Reload::restart, "[P]",
       "Sample cut from the centre of N1: n1 (all of it), disc (Brazilian test), block "
@@ -155,9 +159,10 @@ void add_sample_keys(std::vector<Param>& t) {
                        closed(0, 1.0), Reload::restart, "[D]",
                        "Disc centre y: the lattice point j = 125, which gives the paper's 12281 "
                        "particles."));
-  t.push_back(quantity("sample.block_y_min", FIELD(simulation.sample.block_y_min), "mm",
-                       closed(0, 1.0), Reload::restart, "[D]",
-                       "Lowest particle row kept in the block (rows j = 87..161, physics.md 2.2)."));
+  t.push_back(
+      quantity("sample.block_y_min", FIELD(simulation.sample.block_y_min), "mm", closed(0, 1.0),
+               Reload::restart, "[D]",
+               "Lowest particle row kept in the block (rows j = 87..161, physics.md 2.2)."));
   t.push_back(quantity("sample.block_y_max", FIELD(simulation.sample.block_y_max), "mm",
                        closed(0, 1.0), Reload::restart, "[D]",
                        "Top of the block, exclusive: 30 mm high with block_y_min [P]."));
@@ -178,8 +183,8 @@ void add_polycrystal_keys(std::vector<Param>& t) {
                           FIELD(simulation.polycrystal.homogeneous_mineral), mineral_choices(),
                           Reload::restart, "[DEFAULT]",
                           "Mineral of the whole sample when enabled = false."));
-  t.push_back(integer("polycrystal.seed", FIELD(simulation.polycrystal.seed),
-                      closed(0, 9.2e18), Reload::restart, "[DEFAULT]",
+  t.push_back(integer("polycrystal.seed", FIELD(simulation.polycrystal.seed), closed(0, 9.2e18),
+                      Reload::restart, "[DEFAULT]",
                       "Seed of std::mt19937_64 for the grain seeds, minerals and Weibull draws."));
   t.push_back(quantity("polycrystal.min_seed_distance",
                        FIELD(simulation.polycrystal.min_seed_distance), "mm", left_open(0, 0.1),
@@ -220,7 +225,8 @@ void add_polycrystal_keys(std::vector<Param>& t) {
 }
 
 auto mineral_member(std::size_t k, double MineralProperties::*member) {
-  return [k, member](auto& c) -> auto& { return c.simulation.minerals[k].*member; };
+  auto access = [k, member](auto& c) -> auto& { return c.simulation.minerals[k].*member; };
+  return access;
 }
 
 void add_mineral_keys(std::vector<Param>& t) {
@@ -232,23 +238,22 @@ void add_mineral_keys(std::vector<Param>& t) {
     auto add = [&](const std::string& leaf, double MineralProperties::*member,
                    const std::string& unit, Interval range, const std::string& provenance,
                    const std::string& doc) {
-      t.push_back(quantity(prefix + leaf, mineral_member(k, member), unit, range,
-                           Reload::restart, provenance, doc));
+      t.push_back(quantity(prefix + leaf, mineral_member(k, member), unit, range, Reload::restart,
+                           provenance, doc));
     };
-    t.push_back(quantity(prefix + "volume_fraction",
-                         [k](auto& c) -> auto& {
-                           return c.simulation.polycrystal.target_fractions[k];
-                         },
-                         "", closed(0, 1), Reload::restart, "[P]",
-                         "Target area fraction of the mineral (6:3:1); the three sum to 1."));
-    add("density", &MineralProperties::density, "kg/m^3", left_open(0, 20000),
-        "[L:" + source + "]", "Density rho.");
+    t.push_back(quantity(
+        prefix + "volume_fraction",
+        [k](auto& c) -> auto& { return c.simulation.polycrystal.target_fractions[k]; }, "",
+        closed(0, 1), Reload::restart, "[P]",
+        "Target area fraction of the mineral (6:3:1); the three sum to 1."));
+    add("density", &MineralProperties::density, "kg/m^3", left_open(0, 20000), "[L:" + source + "]",
+        "Density rho.");
     add("youngs_modulus", &MineralProperties::youngs_modulus, "GPa", left_open(0, 1e12),
         "[L:" + source + " -> D]", "Young's modulus E from the aggregate K, G (physics.md 2.7).");
     add("poisson_ratio", &MineralProperties::poisson_ratio, "", open(-1, 0.5),
         "[L:" + source + " -> D]", "Poisson's ratio nu from the aggregate K, G.");
-    add("compressive_strength", &MineralProperties::compressive_strength, "MPa",
-        left_open(0, 1e10), "[DEFAULT]", "Mean uniaxial compressive strength sigma_c.");
+    add("compressive_strength", &MineralProperties::compressive_strength, "MPa", left_open(0, 1e10),
+        "[DEFAULT]", "Mean uniaxial compressive strength sigma_c.");
     add("tensile_strength", &MineralProperties::tensile_strength, "MPa", left_open(0, 1e10),
         "[DEFAULT]", "Mean tensile strength sigma_t (< sigma_c; alpha = sigma_t/sigma_c).");
     add("utss_b", &MineralProperties::utss_b, "", closed(0, 1), "[DEFAULT; P: 0.5..1 for rock]",
@@ -299,7 +304,8 @@ void add_solver_keys(std::vector<Param>& t) {
 void add_loading_keys(std::vector<Param>& t) {
   t.push_back(choice<LoadingTest>(
       "loading.test", FIELD(simulation.loading.test),
-      {{"none", LoadingTest::none}, {"brazilian", LoadingTest::brazilian},
+      {{"none", LoadingTest::none},
+       {"brazilian", LoadingTest::brazilian},
        {"ucs", LoadingTest::ucs}},
       Reload::restart, "[P]",
       "none (free body), brazilian (disc, sigma_t = 2 P / (pi D)), ucs (block, sigma_c = P / "
@@ -309,8 +315,8 @@ void add_loading_keys(std::vector<Param>& t) {
                        "Nominal strain rate after the ramp; platen speed v0 = rate L / 2 with "
                        "both platens moving (physics.md 5.2-5.3). Live: v0 changes at once, t0 "
                        "stays."));
-  t.push_back(quantity("loading.ramp_time", FIELD(simulation.loading.ramp_time), "s",
-                       closed(0, 10), Reload::restart, "[DEFAULT]",
+  t.push_back(quantity("loading.ramp_time", FIELD(simulation.loading.ramp_time), "s", closed(0, 10),
+                       Reload::restart, "[DEFAULT]",
                        "t0 of the linear velocity ramp; 0 = 0.1 reference_strain / strain_rate."));
   t.push_back(quantity("loading.reference_strain", FIELD(simulation.loading.reference_strain), "",
                        left_open(0, 1), Reload::restart, "[DEFAULT]",
@@ -326,9 +332,8 @@ void add_stop_keys(std::vector<Param>& t) {
   t.push_back(quantity("stop.nominal_strain", FIELD(simulation.loading.stop_nominal_strain), "",
                        closed(0, 1), Reload::live, "[DEFAULT: 3 eps_ref]",
                        "Stop at this nominal strain 2 u / L; 0 = off."));
-  t.push_back(quantity("stop.post_peak_fraction",
-                       FIELD(simulation.loading.stop_post_peak_fraction), "", right_open(0, 1),
-                       Reload::live, "[DEFAULT]",
+  t.push_back(quantity("stop.post_peak_fraction", FIELD(simulation.loading.stop_post_peak_fraction),
+                       "", right_open(0, 1), Reload::live, "[DEFAULT]",
                        "After the peak, stop when the average platen force falls below this "
                        "fraction of the peak; 0 = off."));
   t.push_back(quantity("stop.end_time", FIELD(stop.end_time), "s", closed(0, 100), Reload::live,
@@ -354,8 +359,7 @@ void add_output_keys(std::vector<Param>& t) {
   t.push_back(std::move(fields));
   t.push_back(choice<FrameSchedule>(
       "output.frame_every", FIELD(output.frame_every),
-      {{"strain", FrameSchedule::strain}, {"time", FrameSchedule::time}}, Reload::live,
-      "[DEFAULT]",
+      {{"strain", FrameSchedule::strain}, {"time", FrameSchedule::time}}, Reload::live, "[DEFAULT]",
       "Space frames by nominal strain (comparable across rates) or by simulated time."));
   t.push_back(quantity("output.frame_strain_interval", FIELD(output.frame_strain_interval), "",
                        left_open(0, 1), Reload::live, "[DEFAULT]",
@@ -382,9 +386,12 @@ std::string colour_unit(RenderField f) {
     case RenderField::sxx:
     case RenderField::syy:
     case RenderField::sxy:
-    case RenderField::pressure: return "MPa";
-    case RenderField::velocity: return "m/s";
-    default: return "";
+    case RenderField::pressure:
+      return "MPa";
+    case RenderField::velocity:
+      return "m/s";
+    default:
+      return "";
   }
 }
 
@@ -394,21 +401,23 @@ void add_colour_keys(std::vector<Param>& t) {
     if (!is_scalar_field(field)) continue;
     const std::string name(render_field_name(field));
     const std::string prefix = "colour." + name + ".";
-    t.push_back(flag(prefix + "auto", [i](auto& c) -> auto& { return c.output.colour[i].automatic; },
-                     Reload::live, "[DEFAULT]",
-                     "Fit the colour range of " + name + " to each frame; false: use min, max."));
-    t.push_back(quantity(prefix + "min", [i](auto& c) -> auto& { return c.output.colour[i].min; },
-                         colour_unit(field), unbounded(), Reload::live, "[DEFAULT]",
-                         "Value at the bottom of the colour map of " + name + " (auto = false)."));
-    t.push_back(quantity(prefix + "max", [i](auto& c) -> auto& { return c.output.colour[i].max; },
-                         colour_unit(field), unbounded(), Reload::live, "[DEFAULT]",
-                         "Value at the top of the colour map of " + name + " (auto = false)."));
+    t.push_back(flag(
+        prefix + "auto", [i](auto& c) -> auto& { return c.output.colour[i].automatic; },
+        Reload::live, "[DEFAULT]",
+        "Fit the colour range of " + name + " to each frame; false: use min, max."));
+    t.push_back(quantity(
+        prefix + "min", [i](auto& c) -> auto& { return c.output.colour[i].min; },
+        colour_unit(field), unbounded(), Reload::live, "[DEFAULT]",
+        "Value at the bottom of the colour map of " + name + " (auto = false)."));
+    t.push_back(quantity(
+        prefix + "max", [i](auto& c) -> auto& { return c.output.colour[i].max; },
+        colour_unit(field), unbounded(), Reload::live, "[DEFAULT]",
+        "Value at the top of the colour map of " + name + " (auto = false)."));
   }
 }
 
 void add_run_keys(std::vector<Param>& t) {
-  t.push_back(integer("run.threads", FIELD(run.threads), closed(0, 1024), Reload::live,
-                      "[DEFAULT]",
+  t.push_back(integer("run.threads", FIELD(run.threads), closed(0, 1024), Reload::live, "[DEFAULT]",
                       "OpenMP threads; 0 = the OpenMP default. Results do not depend on it."));
 }
 
@@ -453,7 +462,8 @@ bool inside(const Interval& r, double v) {
 
 std::string choice_error(const Param& p, const std::string& value) {
   std::string message = "'" + value + "' is not one of " + join_text(p.choices, ", ");
-  if (const auto near = nearest_name(value, p.choices)) message += "; did you mean '" + *near + "'?";
+  if (const auto near = nearest_name(value, p.choices))
+    message += "; did you mean '" + *near + "'?";
   return message;
 }
 
@@ -494,20 +504,23 @@ std::string check_value(const Param& p, const ParamValue& value) {
     }
     case ParamType::integer: {
       const auto v = std::get<std::int64_t>(value);
-      if (!inside(p.range, static_cast<double>(v))) return "out of range; allowed " + interval_text(p);
+      if (!inside(p.range, static_cast<double>(v)))
+        return "out of range; allowed " + interval_text(p);
       if (v % p.multiple_of != 0)
         return p.multiple_of == 2 ? "must be an even number"
                                   : "must be a multiple of " + std::to_string(p.multiple_of);
       return "";
     }
-    case ParamType::boolean: return "";
+    case ParamType::boolean:
+      return "";
     case ParamType::choice: {
       const auto& v = std::get<std::string>(value);
       if (std::find(p.choices.begin(), p.choices.end(), v) == p.choices.end())
         return choice_error(p, v);
       return "";
     }
-    case ParamType::text: return p.check_text ? p.check_text(std::get<std::string>(value)) : "";
+    case ParamType::text:
+      return p.check_text ? p.check_text(std::get<std::string>(value)) : "";
     case ParamType::choice_list: {
       const auto& items = std::get<std::vector<std::string>>(value);
       if (items.empty()) return "must list at least one of " + join_text(p.choices, ", ");
@@ -527,11 +540,10 @@ std::string check_value(const Param& p, const ParamValue& value) {
 std::string describe_allowed(const Param& p) {
   switch (p.type) {
     case ParamType::real: {
-      std::string s = p.unit.empty()
-                          ? std::string("a number")
-                          : dimension_name(p.dimension) + " (units " +
-                                dimension_units(p.dimension) + "; a plain number is in " +
-                                si_unit(p.dimension) + ")";
+      std::string s = p.unit.empty() ? std::string("a number")
+                                     : dimension_name(p.dimension) + " (units " +
+                                           dimension_units(p.dimension) +
+                                           "; a plain number is in " + si_unit(p.dimension) + ")";
       const std::string range = interval_text(p);
       return range.empty() ? s : s + ", " + range;
     }
@@ -540,10 +552,14 @@ std::string describe_allowed(const Param& p) {
       const std::string range = interval_text(p);
       return range.empty() ? s : s + ", " + range;
     }
-    case ParamType::boolean: return "true or false";
-    case ParamType::choice: return "one of " + join_text(p.choices, ", ");
-    case ParamType::text: return "a string";
-    case ParamType::choice_list: return "an array of distinct names from " + join_text(p.choices, ", ");
+    case ParamType::boolean:
+      return "true or false";
+    case ParamType::choice:
+      return "one of " + join_text(p.choices, ", ");
+    case ParamType::text:
+      return "a string";
+    case ParamType::choice_list:
+      return "an array of distinct names from " + join_text(p.choices, ", ");
   }
   return "";
 }
@@ -556,10 +572,14 @@ std::string describe_range(const Param& p) {
       if (range.empty()) range = "any";
       return p.multiple_of == 2 ? "even, " + range : range;
     }
-    case ParamType::boolean: return "true, false";
-    case ParamType::choice: return join_text(p.choices, ", ");
-    case ParamType::text: return "text";
-    case ParamType::choice_list: return "list of " + join_text(p.choices, ", ");
+    case ParamType::boolean:
+      return "true, false";
+    case ParamType::choice:
+      return join_text(p.choices, ", ");
+    case ParamType::text:
+      return "text";
+    case ParamType::choice_list:
+      return "list of " + join_text(p.choices, ", ");
   }
   return "";
 }
@@ -573,10 +593,13 @@ std::string format_toml_value(const Param& p, const ParamValue& value) {
       if (s.find_first_of(".e") == std::string::npos) s += ".0";
       return s;
     }
-    case ParamType::integer: return std::to_string(std::get<std::int64_t>(value));
-    case ParamType::boolean: return std::get<bool>(value) ? "true" : "false";
+    case ParamType::integer:
+      return std::to_string(std::get<std::int64_t>(value));
+    case ParamType::boolean:
+      return std::get<bool>(value) ? "true" : "false";
     case ParamType::choice:
-    case ParamType::text: return toml_quote(std::get<std::string>(value));
+    case ParamType::text:
+      return toml_quote(std::get<std::string>(value));
     case ParamType::choice_list: {
       std::vector<std::string> quoted;
       for (const std::string& s : std::get<std::vector<std::string>>(value))
@@ -589,17 +612,22 @@ std::string format_toml_value(const Param& p, const ParamValue& value) {
 
 std::string format_plain_value(const Param& p, const ParamValue& value) {
   switch (p.type) {
-    case ParamType::real: return format_quantity(std::get<double>(value), p.unit);
+    case ParamType::real:
+      return format_quantity(std::get<double>(value), p.unit);
     case ParamType::choice:
-    case ParamType::text: return std::get<std::string>(value);
-    case ParamType::choice_list: return join_text(std::get<std::vector<std::string>>(value), ", ");
-    default: return format_toml_value(p, value);
+    case ParamType::text:
+      return std::get<std::string>(value);
+    case ParamType::choice_list:
+      return join_text(std::get<std::vector<std::string>>(value), ", ");
+    default:
+      return format_toml_value(p, value);
   }
 }
 
 std::string format_bare_value(const Param& p, const ParamValue& value) {
   if (p.type == ParamType::real) return format_number_in(std::get<double>(value), p.unit);
-  if (p.type == ParamType::choice_list) return join_text(std::get<std::vector<std::string>>(value), "-");
+  if (p.type == ParamType::choice_list)
+    return join_text(std::get<std::vector<std::string>>(value), "-");
   return format_plain_value(p, value);
 }
 

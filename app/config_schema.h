@@ -28,7 +28,7 @@ enum class Reload { live, restart };
 std::string_view reload_name(Reload r);  // "live", "restart"
 
 enum class ParamType {
-  real,         // a number, with a unit when `unit` is not empty
+  real,  // a number, with a unit when `unit` is not empty
   integer,
   boolean,
   choice,       // one string of `choices`
@@ -47,16 +47,16 @@ struct Interval {
 };
 
 struct Param {
-  std::string key;            // dotted TOML path, e.g. "solver.av_alpha"
+  std::string key;  // dotted TOML path, e.g. "solver.av_alpha"
   ParamType type = ParamType::real;
-  std::string unit;           // real: unit used to write the value ("mm", "GPa", ""), SI-scaled
-  Dimension dimension;        // real: the dimension of `unit`
-  Interval range;             // real, integer
-  std::int64_t multiple_of = 1;        // integer: the value must be a multiple of this
-  std::vector<std::string> choices;    // choice, choice_list
+  std::string unit;              // real: unit used to write the value ("mm", "GPa", ""), SI-scaled
+  Dimension dimension;           // real: the dimension of `unit`
+  Interval range;                // real, integer
+  std::int64_t multiple_of = 1;  // integer: the value must be a multiple of this
+  std::vector<std::string> choices;  // choice, choice_list
   Reload reload = Reload::restart;
-  std::string provenance;     // [P], [D], [L:...], [DEFAULT] (docs/physics.md section 0)
-  std::string doc;            // one line
+  std::string provenance;  // [P], [D], [L:...], [DEFAULT] (docs/physics.md section 0)
+  std::string doc;         // one line
   std::function<ParamValue(const ScenarioConfig&)> get;
   std::function<void(ScenarioConfig&, const ParamValue&)> set;
   // Extra check of text values: empty when the value is fine, else what is wrong.

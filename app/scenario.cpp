@@ -86,7 +86,9 @@ class Loader {
     const Param* p = find_param("scenario.name");
     const std::string reason = check_value(*p, result_.config.scenario.name);
     if (!reason.empty())
-      error({top_label_, {}, "scenario.name",
+      error({top_label_,
+             {},
+             "scenario.name",
              "scenario.name defaults to the file name '" + result_.config.scenario.name +
                  "', which " + reason + "; set scenario.name",
              {}});
@@ -181,8 +183,12 @@ class Loader {
 
 ConvertedValue convert_real(const Param& p, const TomlValue& v, ConvertedValue out) {
   switch (v.kind) {
-    case TomlValue::Kind::integer: out.value = static_cast<double>(v.integer); return out;
-    case TomlValue::Kind::floating: out.value = v.floating; return out;
+    case TomlValue::Kind::integer:
+      out.value = static_cast<double>(v.integer);
+      return out;
+    case TomlValue::Kind::floating:
+      out.value = v.floating;
+      return out;
     case TomlValue::Kind::string:
       try {
         out.value = parse_quantity_as(v.text, p.dimension);
@@ -224,7 +230,8 @@ ConvertedValue convert_typed(const Param& p, const TomlValue& v) {
     return v.kind == kind;
   };
   switch (p.type) {
-    case ParamType::real: return convert_real(p, v, out);
+    case ParamType::real:
+      return convert_real(p, v, out);
     case ParamType::integer:
       if (expect(TomlValue::Kind::integer)) out.value = v.integer;
       return out;
@@ -235,7 +242,8 @@ ConvertedValue convert_typed(const Param& p, const TomlValue& v) {
     case ParamType::text:
       if (expect(TomlValue::Kind::string)) out.value = v.text;
       return out;
-    case ParamType::choice_list: return convert_list(p, v, out);
+    case ParamType::choice_list:
+      return convert_list(p, v, out);
   }
   return out;
 }
@@ -247,8 +255,7 @@ std::string source_location(const std::string& file, SourcePosition p) {
   return file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column);
 }
 
-std::optional<std::vector<TomlEntry>> read_toml_file(const fs::path& file,
-                                                     const std::string& label,
+std::optional<std::vector<TomlEntry>> read_toml_file(const fs::path& file, const std::string& label,
                                                      const std::vector<std::string>& notes,
                                                      std::vector<Diagnostic>& errors) {
   std::string text, reason;
@@ -270,10 +277,12 @@ void check_schema_version(const std::vector<TomlEntry>& entries, const std::stri
                                [](const TomlEntry& e) { return e.key == "schema_version"; });
   const std::string expected = "schema_version = " + std::to_string(scenario_schema_version);
   if (it == entries.end()) {
-    errors.push_back({label, {}, "schema_version",
-                      "missing required key 'schema_version'; every scenario file states " +
-                          expected,
-                      notes});
+    errors.push_back(
+        {label,
+         {},
+         "schema_version",
+         "missing required key 'schema_version'; every scenario file states " + expected,
+         notes});
     return;
   }
   if (it->value.kind != TomlValue::Kind::integer || it->value.integer != scenario_schema_version)
@@ -328,9 +337,12 @@ Override parse_override(std::string_view argument) {
   const std::string key = eq == std::string::npos ? "" : trim(arg.substr(0, eq));
   const std::string value = eq == std::string::npos ? "" : trim(arg.substr(eq + 1));
   if (eq == std::string::npos || key.empty() || value.empty())
-    throw ConfigError({{"--set " + arg, {}, key,
+    throw ConfigError({{"--set " + arg,
+                        {},
+                        key,
                         "expected --set key=value (e.g. --set loading.strain_rate=\"50 /s\"), "
-                        "got '" + arg + "'",
+                        "got '" +
+                            arg + "'",
                         {}}});
   return {arg, key, value};
 }
@@ -359,7 +371,8 @@ std::vector<Diagnostic> constraint_diagnostics(const ScenarioConfig& config,
         d.key = key;
         placed = true;
       } else {
-        d.notes.push_back(key + " is set at " + source_location(it->second.file, it->second.position));
+        d.notes.push_back(key + " is set at " +
+                          source_location(it->second.file, it->second.position));
       }
     }
     out.push_back(std::move(d));
@@ -392,7 +405,8 @@ std::string unknown_key_message(std::string_view key) {
       return m;
     }
   }
-  if (const auto near = nearest_name(key, names)) return message + "; did you mean '" + *near + "'?";
+  if (const auto near = nearest_name(key, names))
+    return message + "; did you mean '" + *near + "'?";
   const std::string leaf = leaf_of(key);
   for (const std::string& n : names)
     if (leaf_of(n) == leaf) return message + "; did you mean '" + n + "'?";
@@ -404,23 +418,30 @@ std::string unknown_key_message(std::string_view key) {
     if (std::find(sections.begin(), sections.end(), section) == sections.end())
       sections.push_back(section);
   }
-  if (!siblings.empty()) return message + "; the keys of [" + parent + "] are " + join_text(siblings, ", ");
+  if (!siblings.empty())
+    return message + "; the keys of [" + parent + "] are " + join_text(siblings, ", ");
   return message + "; the sections are " + join_text(sections, ", ") + " (docs/scenarios.md)";
 }
 
 std::string toml_value_text(const TomlValue& v) {
   switch (v.kind) {
-    case TomlValue::Kind::boolean: return v.boolean ? "true" : "false";
-    case TomlValue::Kind::integer: return std::to_string(v.integer);
-    case TomlValue::Kind::floating: return format_number(v.floating);
-    case TomlValue::Kind::string: return toml_quote(v.text);
+    case TomlValue::Kind::boolean:
+      return v.boolean ? "true" : "false";
+    case TomlValue::Kind::integer:
+      return std::to_string(v.integer);
+    case TomlValue::Kind::floating:
+      return format_number(v.floating);
+    case TomlValue::Kind::string:
+      return toml_quote(v.text);
     case TomlValue::Kind::array: {
       std::vector<std::string> items;
       for (const TomlValue& item : v.items) items.push_back(toml_value_text(item));
       return "[" + join_text(items, ", ") + "]";
     }
-    case TomlValue::Kind::table: return "{...}";
-    case TomlValue::Kind::date_time: return v.text;
+    case TomlValue::Kind::table:
+      return "{...}";
+    case TomlValue::Kind::date_time:
+      return v.text;
   }
   return "";
 }

@@ -29,10 +29,10 @@
 namespace rockfrac::app {
 
 struct Diagnostic {
-  std::string file;          // file as named by the user, or "--set <argument>"
-  SourcePosition position;   // 0 = no line
-  std::string key;           // the key concerned ("" for file-level errors)
-  std::string message;       // self-contained: names the key and value
+  std::string file;                // file as named by the user, or "--set <argument>"
+  SourcePosition position;         // 0 = no line
+  std::string key;                 // the key concerned ("" for file-level errors)
+  std::string message;             // self-contained: names the key and value
   std::vector<std::string> notes;  // e.g. "included from scenarios/brazilian.toml:2:11"
 
   // "file:line:column: error: message" and one "  note: ..." line per note.

@@ -25,7 +25,7 @@ std::array<ColourRange, render_field_count> OutputConfig::default_colour_ranges(
   std::array<ColourRange, render_field_count> r{};
   r[static_cast<int>(RenderField::damage)] = {false, 0.0, 1.0};  // D in [0, 1]
   for (RenderField stress : {RenderField::sxx, RenderField::syy, RenderField::sxy})
-    r[static_cast<int>(stress)] = {true, -200.0e6, 200.0e6};     // [Pa] ~ sigma_c of feldspar
+    r[static_cast<int>(stress)] = {true, -200.0e6, 200.0e6};  // [Pa] ~ sigma_c of feldspar
   r[static_cast<int>(RenderField::pressure)] = {true, -50.0e6, 200.0e6};  // [Pa]
   r[static_cast<int>(RenderField::velocity)] = {true, 0.0, 5.0};          // [m/s] ~ fastest platen
   r[static_cast<int>(RenderField::plastic_strain)] = {true, 0.0, 0.01};   // [-] ~ eps_f_min

@@ -64,9 +64,9 @@ struct OutputConfig {
   int image_height = 1024;                // [px], even
   std::vector<RenderField> fields = {RenderField::damage, RenderField::mineral};
   std::array<ColourRange, render_field_count> colour = default_colour_ranges();
-  bool overlay = true;     // the Dear ImGui overlay on every frame
-  int vtk_every = 0;       // write VTK every N frames; 0 = off
-  bool animation = true;   // encode the frames to a video at the end (ffmpeg)
+  bool overlay = true;    // the Dear ImGui overlay on every frame
+  int vtk_every = 0;      // write VTK every N frames; 0 = off
+  bool animation = true;  // encode the frames to a video at the end (ffmpeg)
 
   static std::array<ColourRange, render_field_count> default_colour_ranges();
   const ColourRange& range(RenderField f) const { return colour[static_cast<int>(f)]; }
@@ -76,8 +76,8 @@ struct OutputConfig {
 // Stop criteria of the app; the loading criteria (post-peak force drop, nominal strain) are
 // in LoadingConfig. 0 switches a criterion off.
 struct StopConfig {
-  double end_time = 0.0;        // simulated time [s]
-  std::int64_t max_steps = 0;   // leap-frog steps
+  double end_time = 0.0;       // simulated time [s]
+  std::int64_t max_steps = 0;  // leap-frog steps
   bool operator==(const StopConfig&) const = default;
 };
 

@@ -24,7 +24,8 @@ std::string on_off(bool b) { return b ? "on" : "off"; }
 
 std::string sample_text(const SimulationConfig& s) {
   switch (s.sample.shape) {
-    case SampleShape::n1: return "the whole N1";
+    case SampleShape::n1:
+      return "the whole N1";
     case SampleShape::disc:
       return "disc, D = " + mm(s.sample.disc_diameter) + ", centre (" +
              mm(s.sample.disc_centre[0]) + ", " + mm(s.sample.disc_centre[1]) + ")";
@@ -43,17 +44,19 @@ void describe_specimen(std::ostream& out, const SimulationConfig& s) {
   out << "specimen:  " << sample_text(s)
       << (s.sample.shape == SampleShape::n1 ? ", " : ", cut from N1 ") << mm(s.lattice.width)
       << " x " << mm(s.lattice.height) << "\n"
-      << "           lattice " << lattice.nx << " x " << lattice.ny << " at dx = "
-      << mm(s.lattice.spacing) << ", h = " << format_number(s.solver.smoothing_length_ratio)
-      << " dx = " << mm(s.solver.smoothing_length_ratio * s.lattice.spacing) << "; "
-      << particles << " particles in the sample\n";
+      << "           lattice " << lattice.nx << " x " << lattice.ny
+      << " at dx = " << mm(s.lattice.spacing)
+      << ", h = " << format_number(s.solver.smoothing_length_ratio)
+      << " dx = " << mm(s.solver.smoothing_length_ratio * s.lattice.spacing) << "; " << particles
+      << " particles in the sample\n";
   const std::vector<std::string> names = mineral_names();
   if (s.polycrystal.enabled) {
     out << "grains:    polycrystal on, seed " << s.polycrystal.seed << ", l_min "
-        << mm(s.polycrystal.min_seed_distance) << ", l_max "
-        << mm(s.polycrystal.max_seed_distance) << ", target fractions";
+        << mm(s.polycrystal.min_seed_distance) << ", l_max " << mm(s.polycrystal.max_seed_distance)
+        << ", target fractions";
     for (std::size_t k = 0; k < names.size(); ++k)
-      out << (k ? ", " : " ") << names[k] << " " << format_number(s.polycrystal.target_fractions[k]);
+      out << (k ? ", " : " ") << names[k] << " "
+          << format_number(s.polycrystal.target_fractions[k]);
     out << "\n";
   } else {
     out << "grains:    polycrystal off: homogeneous "
@@ -79,24 +82,26 @@ void describe_loading(std::ostream& out, const ScenarioConfig& c) {
     const double length = nominal_length(c.simulation.sample, c.simulation.lattice);
     const double t0 = effective_ramp_time(l);
     // eps_dot = 2 v0 / L with both platens moving, v0 / L with one (physics.md 5.2).
-    const double speed = l.one_platen_moving ? l.strain_rate * length : 0.5 * l.strain_rate * length;
+    const double speed =
+        l.one_platen_moving ? l.strain_rate * length : 0.5 * l.strain_rate * length;
     out << "loading:   " << (l.test == LoadingTest::brazilian ? "brazilian" : "ucs")
-        << ", strain rate " << format_quantity(l.strain_rate, "/s") << " after the ramp, L = "
-        << mm(length) << "\n"
-        << "           platen speed v0 = "
-        << (l.one_platen_moving ? "rate L = " : "rate L / 2 = ") << approx(speed, "m/s")
+        << ", strain rate " << format_quantity(l.strain_rate, "/s")
+        << " after the ramp, L = " << mm(length) << "\n"
+        << "           platen speed v0 = " << (l.one_platen_moving ? "rate L = " : "rate L / 2 = ")
+        << approx(speed, "m/s")
         << (l.one_platen_moving ? " (one platen moves)" : " each (both platens move)") << ", "
         << (l.sticking_platens ? "sticking" : "free slip") << "\n"
         << "           ramp t0 = "
-        << (l.ramp_time > 0 ? "loading.ramp_time = " : "0.1 eps_ref / rate = ")
-        << approx(t0, "s") << "\n";
+        << (l.ramp_time > 0 ? "loading.ramp_time = " : "0.1 eps_ref / rate = ") << approx(t0, "s")
+        << "\n";
     out << "stop:      ";
     if (l.stop_nominal_strain > 0)
       out << "nominal strain " << format_number(l.stop_nominal_strain) << " (t = eps / rate + "
           << "t0 / 2 = " << approx(time_at_strain(l.stop_nominal_strain, l.strain_rate, t0), "s")
           << "); ";
     if (l.stop_post_peak_fraction > 0)
-      out << "force below " << format_number(l.stop_post_peak_fraction) << " x peak after the peak; ";
+      out << "force below " << format_number(l.stop_post_peak_fraction)
+          << " x peak after the peak; ";
   }
   if (l.test == LoadingTest::none) out << "stop:      ";
   out << "end time " << (stop.end_time > 0 ? format_quantity(stop.end_time, "s") : "off")
@@ -109,7 +114,8 @@ void describe_output(std::ostream& out, const ScenarioConfig& c) {
   if (o.frame_every == FrameSchedule::strain) {
     out << format_number(o.frame_strain_interval) << " nominal strain";
     if (c.simulation.loading.stop_nominal_strain > 0)
-      out << " (" << std::floor(c.simulation.loading.stop_nominal_strain / o.frame_strain_interval + 1e-9)
+      out << " ("
+          << std::floor(c.simulation.loading.stop_nominal_strain / o.frame_strain_interval + 1e-9)
           << " frames to the stop strain)";
   } else {
     out << format_quantity(o.frame_time_interval, "s") << " of simulated time";
@@ -121,7 +127,8 @@ void describe_output(std::ostream& out, const ScenarioConfig& c) {
       << "; VTK " << (o.vtk_every > 0 ? "every " + std::to_string(o.vtk_every) + " frames" : "off")
       << "; animation " << on_off(o.animation) << "\n";
   out << "threads:   "
-      << (c.run.threads > 0 ? std::to_string(c.run.threads) : std::string("OpenMP default")) << "\n";
+      << (c.run.threads > 0 ? std::to_string(c.run.threads) : std::string("OpenMP default"))
+      << "\n";
 }
 
 }  // namespace

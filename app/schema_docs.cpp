@@ -119,11 +119,16 @@ std::string unit_cell(const Param& p) {
       const std::string name = dimension_name(p.dimension);  // "a length"
       return name.substr(name.find(' ') + 1) + ", " + p.unit;
     }
-    case ParamType::integer: return "integer";
-    case ParamType::boolean: return "boolean";
-    case ParamType::choice: return "name";
-    case ParamType::text: return "text";
-    case ParamType::choice_list: return "names";
+    case ParamType::integer:
+      return "integer";
+    case ParamType::boolean:
+      return "boolean";
+    case ParamType::choice:
+      return "name";
+    case ParamType::text:
+      return "text";
+    case ParamType::choice_list:
+      return "names";
   }
   return "";
 }
@@ -142,12 +147,12 @@ std::string schema_markdown() {
           << "| key | default | unit | allowed | reload | provenance | description |\n"
           << "|---|---|---|---|---|---|---|\n";
     }
-    const std::string shown_default =
-        p.key == "scenario.name" ? std::string("the file name") : format_plain_value(p, p.get(defaults));
+    const std::string shown_default = p.key == "scenario.name"
+                                          ? std::string("the file name")
+                                          : format_plain_value(p, p.get(defaults));
     out << "| `" << p.key.substr(section.size() + 1) << "` | "
-        << escape_cell(shown_default.empty() ? "\"\"" : shown_default) << " | "
-        << unit_cell(p) << " | " << escape_cell(describe_range(p)) << " | "
-        << reload_name(p.reload) << " | "
+        << escape_cell(shown_default.empty() ? "\"\"" : shown_default) << " | " << unit_cell(p)
+        << " | " << escape_cell(describe_range(p)) << " | " << reload_name(p.reload) << " | "
         << escape_cell(p.provenance) << " | " << escape_cell(p.doc) << " |\n";
   }
   return out.str();

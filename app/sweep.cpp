@@ -70,7 +70,8 @@ class SweepLoader {
   }
 
  private:
-  void error(SourcePosition p, std::string key, std::string message, std::vector<std::string> notes = {}) {
+  void error(SourcePosition p, std::string key, std::string message,
+             std::vector<std::string> notes = {}) {
     errors_.push_back({label_, p, std::move(key), std::move(message), std::move(notes)});
   }
 
@@ -81,9 +82,9 @@ class SweepLoader {
       ++vary_entries_;
       return add_axis(e, e.key.substr(5));
     }
-    for (auto [key, setting] : {std::pair{"sweep.name", &name_}, std::pair{"sweep.base", &base_},
-                                std::pair{"sweep.mode", &mode_},
-                                std::pair{"sweep.run_name", &run_name_}}) {
+    for (auto [key, setting] :
+         {std::pair{"sweep.name", &name_}, std::pair{"sweep.base", &base_},
+          std::pair{"sweep.mode", &mode_}, std::pair{"sweep.run_name", &run_name_}}) {
       if (e.key != key) continue;
       if (e.value.kind != TomlValue::Kind::string) {
         error(e.value.position, e.key,
@@ -100,8 +101,9 @@ class SweepLoader {
     if (const auto near = nearest_name(e.key, known))
       message += "; did you mean '" + *near + "'?";
     else
-      message += "; a sweep has [sweep] name, base, mode, run_name, and the tables [set] and "
-                 "[vary] of scenario keys";
+      message +=
+          "; a sweep has [sweep] name, base, mode, run_name, and the tables [set] and "
+          "[vary] of scenario keys";
     error(e.key_position, e.key, message);
   }
 
@@ -147,8 +149,8 @@ class SweepLoader {
         if (a.values.size() != axes_.front().values.size())
           error(a.position, a.param->key,
                 "sweep.mode = \"zip\" needs lists of equal length: " + a.param->key + " has " +
-                    count_of(a.values.size(), "value") + ", " + axes_.front().param->key +
-                    " has " + std::to_string(axes_.front().values.size()));
+                    count_of(a.values.size(), "value") + ", " + axes_.front().param->key + " has " +
+                    std::to_string(axes_.front().values.size()));
     }
   }
 
@@ -248,13 +250,15 @@ class SweepLoader {
       std::string failure;
       run.name = expand(pattern, run.scenario.config, r, failure);
       if (!failure.empty()) {
-        error(run_name_.position, "sweep.run_name", "sweep.run_name = \"" + pattern + "\": " + failure);
+        error(run_name_.position, "sweep.run_name",
+              "sweep.run_name = \"" + pattern + "\": " + failure);
         return;
       }
       run.scenario.config.scenario.name = run.name;
       run.scenario.origins["scenario.name"] = {label_, run_name_.position};
       const std::string note = "in run " + std::to_string(r + 1) + " '" + run.name + "'";
-      for (Diagnostic& d : constraint_diagnostics(run.scenario.config, run.scenario.origins, label_)) {
+      for (Diagnostic& d :
+           constraint_diagnostics(run.scenario.config, run.scenario.origins, label_)) {
         d.notes.push_back(note);
         errors_.push_back(std::move(d));
       }

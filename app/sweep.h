@@ -47,7 +47,8 @@ struct SweepPlan {
 
 // Load and validate a sweep; `overrides` (--set) apply to every run, after the sweep's
 // own values. Throws ConfigError.
-SweepPlan load_sweep(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
+SweepPlan load_sweep(const std::filesystem::path& file,
+                     const std::vector<Override>& overrides = {});
 
 // Whether a TOML file is a sweep (has a [sweep] table). False for unreadable or invalid
 // files, so that the scenario loader reports what is wrong with them.

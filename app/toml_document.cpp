@@ -2,12 +2,12 @@
 // shared library, so this file compiles in seconds).
 #include "app/toml_document.h"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cstdio>
-#include <utility>
 #include <sstream>
-
-#include <toml++/toml.h>
+#include <utility>
 
 namespace rockfrac::app {
 
@@ -63,15 +63,16 @@ TomlValue convert(const toml::node& node) {
       v.kind = TomlValue::Kind::date_time;
       v.text = stream_text(node.as_date_time()->get());
       break;
-    case toml::node_type::none: break;
+    case toml::node_type::none:
+      break;
   }
   return v;
 }
 
 void flatten(const toml::table& table, const std::string& prefix, std::vector<TomlEntry>& out) {
   for (auto&& [key, node] : table) {
-    const std::string path = prefix.empty() ? std::string(key.str())
-                                            : prefix + "." + std::string(key.str());
+    const std::string path =
+        prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
     if (const toml::table* sub = node.as_table()) {
       flatten(*sub, path, out);
     } else {
@@ -92,13 +93,20 @@ toml::table parse_or_throw(std::string_view text, std::string_view source_name) 
 
 std::string toml_kind_name(TomlValue::Kind kind) {
   switch (kind) {
-    case TomlValue::Kind::boolean: return "a boolean";
-    case TomlValue::Kind::integer: return "an integer";
-    case TomlValue::Kind::floating: return "a floating-point number";
-    case TomlValue::Kind::string: return "a string";
-    case TomlValue::Kind::array: return "an array";
-    case TomlValue::Kind::table: return "a table";
-    case TomlValue::Kind::date_time: return "a date/time";
+    case TomlValue::Kind::boolean:
+      return "a boolean";
+    case TomlValue::Kind::integer:
+      return "an integer";
+    case TomlValue::Kind::floating:
+      return "a floating-point number";
+    case TomlValue::Kind::string:
+      return "a string";
+    case TomlValue::Kind::array:
+      return "an array";
+    case TomlValue::Kind::table:
+      return "a table";
+    case TomlValue::Kind::date_time:
+      return "a date/time";
   }
   return "a value";
 }
@@ -127,11 +135,21 @@ std::string toml_quote(std::string_view text) {
   std::string out = "\"";
   for (const char c : text) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
           char buf[8];

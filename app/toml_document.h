@@ -31,8 +31,8 @@ struct TomlValue {
 std::string toml_kind_name(TomlValue::Kind kind);
 
 struct TomlEntry {
-  std::string key;               // dotted path, e.g. "minerals.quartz.density"
-  SourcePosition key_position;   // of the last key segment
+  std::string key;              // dotted path, e.g. "minerals.quartz.density"
+  SourcePosition key_position;  // of the last key segment
   TomlValue value;
 };
 

@@ -64,7 +64,13 @@ struct Prefix {
 };
 
 constexpr std::array<Prefix, 7> prefixes = {{
-    {'G', 9}, {'M', 6}, {'k', 3}, {'c', -2}, {'m', -3}, {'u', -6}, {'n', -9},
+    {'G', 9},
+    {'M', 6},
+    {'k', 3},
+    {'c', -2},
+    {'m', -3},
+    {'u', -6},
+    {'n', -9},
 }};
 
 const BaseUnit* find_base(std::string_view symbol) {
@@ -110,9 +116,8 @@ std::string_view trim(std::string_view s) {
 std::string normalise_micro(std::string_view text) {
   std::string out;
   for (std::size_t i = 0; i < text.size(); ++i) {
-    const bool micro = i + 1 < text.size() &&
-                       ((text[i] == '\xC2' && text[i + 1] == '\xB5') ||
-                        (text[i] == '\xCE' && text[i + 1] == '\xBC'));
+    const bool micro = i + 1 < text.size() && ((text[i] == '\xC2' && text[i + 1] == '\xB5') ||
+                                               (text[i] == '\xCE' && text[i + 1] == '\xBC'));
     if (micro) {
       out += 'u';
       ++i;
@@ -253,8 +258,8 @@ struct ShortestDigits {
 
 ShortestDigits shortest_digits(double v) {
   std::array<char, 64> buf{};
-  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v,
-                                       std::chars_format::scientific);
+  const auto [end, ec] =
+      std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::scientific);
   (void)ec;
   std::string_view s(buf.data(), static_cast<std::size_t>(end - buf.data()));
   ShortestDigits out;
@@ -311,8 +316,8 @@ std::string dimension_units(Dimension d) {
 std::string si_unit(Dimension d) {
   if (const NamedDimension* n = find_named(d)) return n->si;
   std::string s;
-  for (const std::string& part : {power_text("kg", d.mass), power_text("m", d.length),
-                                  power_text("s", d.time)})
+  for (const std::string& part :
+       {power_text("kg", d.mass), power_text("m", d.length), power_text("s", d.time)})
     if (!part.empty()) s += (s.empty() ? "" : " ") + part;
   return s;
 }
@@ -326,8 +331,7 @@ Quantity parse_quantity(std::string_view text) {
   const std::string_view trimmed = trim(text);
   DecimalText number;
   const std::size_t length = scan_number(trimmed, number);
-  if (length == 0)
-    throw UnitError{"'" + std::string(text) + "' does not start with a number"};
+  if (length == 0) throw UnitError{"'" + std::string(text) + "' does not start with a number"};
   const std::string_view unit_text = trim(trimmed.substr(length));
   const Unit unit = parse_unit(unit_text);
   number.exponent += unit.decimal_exponent;

@@ -25,10 +25,10 @@ namespace dim {
 inline constexpr Dimension none{0, 0, 0};
 inline constexpr Dimension length{1, 0, 0};
 inline constexpr Dimension time{0, 0, 1};
-inline constexpr Dimension rate{0, 0, -1};          // 1/s
-inline constexpr Dimension velocity{1, 0, -1};      // m/s
-inline constexpr Dimension density{-3, 1, 0};       // kg/m^3
-inline constexpr Dimension stress{-1, 1, -2};       // Pa
+inline constexpr Dimension rate{0, 0, -1};             // 1/s
+inline constexpr Dimension velocity{1, 0, -1};         // m/s
+inline constexpr Dimension density{-3, 1, 0};          // kg/m^3
+inline constexpr Dimension stress{-1, 1, -2};          // Pa
 inline constexpr Dimension energy_per_area{0, 1, -2};  // N/m = J/m^2
 }  // namespace dim
 

@@ -1,14 +1,14 @@
 // The rockfrac command line: malformed scenarios through `rockfrac check`, and every
 // command's arguments, help, hooks and exit codes.
+#include "app/cli.h"
+
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
-#include <gtest/gtest.h>
-
-#include "app/cli.h"
 #include "test_support.h"
 
 namespace rockfrac::app {
@@ -51,104 +51,162 @@ const std::string header = "schema_version = 1\n";
 
 const std::vector<MalformedCase>& malformed_cases() {
   static const std::vector<MalformedCase> cases = {
-      {"bad TOML syntax", {{"bad.toml", header + "[solver\nav_alpha = 1\n"}}, {},
+      {"bad TOML syntax",
+       {{"bad.toml", header + "[solver\nav_alpha = 1\n"}},
+       {},
        {"/bad.toml:2:8: error: TOML syntax error: Error while parsing table header: expected ']'"}},
-      {"unknown key", {{"bad.toml", header + "[solver]\nfoo_bar_baz = 1\n"}}, {},
+      {"unknown key",
+       {{"bad.toml", header + "[solver]\nfoo_bar_baz = 1\n"}},
+       {},
        {"/bad.toml:3:1: error: unknown key 'solver.foo_bar_baz'; the keys of [solver] are "
         "material, smoothing_length_ratio, courant"}},
-      {"misspelled key", {{"bad.toml", header + "[solver]\nav_alpah = 1\n"}}, {},
+      {"misspelled key",
+       {{"bad.toml", header + "[solver]\nav_alpah = 1\n"}},
+       {},
        {"/bad.toml:3:1: error: unknown key 'solver.av_alpah'; did you mean 'solver.av_alpha'?"}},
-      {"misspelled section", {{"bad.toml", header + "[slover]\nav_alpha = 1\n"}}, {},
+      {"misspelled section",
+       {{"bad.toml", header + "[slover]\nav_alpha = 1\n"}},
+       {},
        {"/bad.toml:3:1: error: unknown key 'slover.av_alpha'; did you mean 'solver.av_alpha'?"}},
-      {"key in the wrong section", {{"bad.toml", header + "[solver]\nstrain_rate = 5\n"}}, {},
+      {"key in the wrong section",
+       {{"bad.toml", header + "[solver]\nstrain_rate = 5\n"}},
+       {},
        {"/bad.toml:3:1: error: unknown key 'solver.strain_rate'; did you mean "
         "'loading.strain_rate'?"}},
-      {"misspelled mineral", {{"bad.toml", header + "[minerals.qartz]\ndensity = 2650\n"}}, {},
+      {"misspelled mineral",
+       {{"bad.toml", header + "[minerals.qartz]\ndensity = 2650\n"}},
+       {},
        {"/bad.toml:3:1: error: unknown key 'minerals.qartz.density': 'qartz' is not a mineral of "
         "the table (feldspar, quartz, biotite); did you mean 'quartz'?"}},
       {"wrong type: string for a boolean",
-       {{"bad.toml", header + "[polycrystal]\nenabled = \"yes\"\n"}}, {},
-       {"/bad.toml:3:11: error: polycrystal.enabled = \"yes\": expected true or false, got a string"}},
+       {{"bad.toml", header + "[polycrystal]\nenabled = \"yes\"\n"}},
+       {},
+       {"/bad.toml:3:11: error: polycrystal.enabled = \"yes\": expected true or false, got a "
+        "string"}},
       {"wrong type: float for an integer",
-       {{"bad.toml", header + "[output]\nimage_width = 1024.5\n"}}, {},
+       {{"bad.toml", header + "[output]\nimage_width = 1024.5\n"}},
+       {},
        {"/bad.toml:3:15: error: output.image_width = 1024.5: expected an even integer, 16 <= "
         "value <= 8192, got a floating-point number"}},
-      {"wrong type: array for a quantity", {{"bad.toml", header + "[lattice]\nspacing = [1]\n"}},
+      {"wrong type: array for a quantity",
+       {{"bad.toml", header + "[lattice]\nspacing = [1]\n"}},
        {},
        {"/bad.toml:3:11: error: lattice.spacing = [1]: expected a length (units m, cm, mm, um; a "
         "plain number is in m), 0 mm < value <= 10 mm, got an array"}},
-      {"bad unit", {{"bad.toml", header + "[lattice]\nspacing = \"0.4 mmm\"\n"}}, {},
+      {"bad unit",
+       {{"bad.toml", header + "[lattice]\nspacing = \"0.4 mmm\"\n"}},
+       {},
        {"/bad.toml:3:11: error: lattice.spacing = \"0.4 mmm\": unknown unit 'mmm'; "
         "lattice.spacing takes a length (units m, cm, mm, um; a plain number is in m), 0 mm < "
         "value <= 10 mm"}},
-      {"wrong dimension", {{"bad.toml", header + "[lattice]\nspacing = \"0.4 GPa\"\n"}}, {},
+      {"wrong dimension",
+       {{"bad.toml", header + "[lattice]\nspacing = \"0.4 GPa\"\n"}},
+       {},
        {"/bad.toml:3:11: error: lattice.spacing = \"0.4 GPa\": '0.4 GPa' is a stress, not a "
         "length; lattice.spacing takes a length (units m, cm, mm, um"}},
-      {"unit on a dimensionless key", {{"bad.toml", header + "[solver]\ncourant = \"0.3 s\"\n"}},
+      {"unit on a dimensionless key",
+       {{"bad.toml", header + "[solver]\ncourant = \"0.3 s\"\n"}},
        {},
        {"/bad.toml:3:11: error: solver.courant = \"0.3 s\": '0.3 s' is a time, not a "
         "dimensionless number"}},
-      {"out of range", {{"bad.toml", header + "[solver]\ncourant = 1.5\n"}}, {},
+      {"out of range",
+       {{"bad.toml", header + "[solver]\ncourant = 1.5\n"}},
+       {},
        {"/bad.toml:3:11: error: solver.courant = 1.5: out of range; allowed 0 < value <= 1"}},
-      {"negative length", {{"bad.toml", header + "[sample]\ndisc_diameter = \"-50 mm\"\n"}}, {},
+      {"negative length",
+       {{"bad.toml", header + "[sample]\ndisc_diameter = \"-50 mm\"\n"}},
+       {},
        {"/bad.toml:3:17: error: sample.disc_diameter = \"-50 mm\": out of range; allowed 0 mm < "
         "value <= 1000 mm"}},
-      {"not finite", {{"bad.toml", header + "[lattice]\nspacing = inf\n"}}, {},
+      {"not finite",
+       {{"bad.toml", header + "[lattice]\nspacing = inf\n"}},
+       {},
        {"/bad.toml:3:11: error: lattice.spacing = inf: must be a finite number"}},
-      {"odd image size", {{"bad.toml", header + "[output]\nimage_width = 1023\n"}}, {},
+      {"odd image size",
+       {{"bad.toml", header + "[output]\nimage_width = 1023\n"}},
+       {},
        {"/bad.toml:3:15: error: output.image_width = 1023: must be an even number"}},
-      {"bad enum value", {{"bad.toml", header + "[sample]\nshape = \"disk\"\n"}}, {},
+      {"bad enum value",
+       {{"bad.toml", header + "[sample]\nshape = \"disk\"\n"}},
+       {},
        {"/bad.toml:3:9: error: sample.shape = \"disk\": 'disk' is not one of n1, disc, block, "
         "rectangle; did you mean 'disc'?"}},
-      {"bad item in a list", {{"bad.toml", header + "[output]\nfields = [\"damage\", \"stress\"]\n"}},
+      {"bad item in a list",
+       {{"bad.toml", header + "[output]\nfields = [\"damage\", \"stress\"]\n"}},
        {},
        {"/bad.toml:3:10: error: output.fields = [\"damage\", \"stress\"]: 'stress' is not one of "
         "damage, mineral, sxx"}},
-      {"missing required key", {{"bad.toml", "[solver]\nav_alpha = 1\n"}}, {},
+      {"missing required key",
+       {{"bad.toml", "[solver]\nav_alpha = 1\n"}},
+       {},
        {"/bad.toml: error: missing required key 'schema_version'; every scenario file states "
         "schema_version = 1"}},
-      {"unsupported schema version", {{"bad.toml", "schema_version = 2\n"}}, {},
+      {"unsupported schema version",
+       {{"bad.toml", "schema_version = 2\n"}},
+       {},
        {"/bad.toml:1:18: error: schema_version = 2 is not supported; this rockfrac reads "
         "schema_version = 1"}},
-      {"empty file", {{"bad.toml", ""}}, {},
-       {"/bad.toml: error: missing required key 'schema_version'"}},
-      {"binary garbage", {{"bad.toml", std::string("\x00\xff\xfe\x01garbage\x89PNG\r\n", 16)}}, {},
-       {"/bad.toml:1:1: error: TOML syntax error: Encountered invalid utf-8 sequence"}},
-      {"duplicate key", {{"bad.toml", header + "[solver]\nav_alpha = 1\nav_alpha = 2\n"}}, {},
-       {"/bad.toml:4:", "error: TOML syntax error: ", "cannot redefine existing integer 'av_alpha'"}},
-      {"include cycle",
-       {{"a.toml", header + "include = \"b.toml\"\n"}, {"b.toml", header + "include = \"a.toml\"\n"}},
+      {"empty file",
+       {{"bad.toml", ""}},
        {},
-       {"/b.toml:2:11: error: include cycle: a.toml -> b.toml -> a.toml",
-        "note: included from ", "/a.toml:2:11"}},
-      {"missing include", {{"bad.toml", header + "include = \"nope.toml\"\n"}}, {},
-       {"/nope.toml: error: cannot read ", "/nope.toml: it does not exist",
-        "note: included from ", "/bad.toml:2:11"}},
+       {"/bad.toml: error: missing required key 'schema_version'"}},
+      {"binary garbage",
+       {{"bad.toml", std::string("\x00\xff\xfe\x01garbage\x89PNG\r\n", 16)}},
+       {},
+       {"/bad.toml:1:1: error: TOML syntax error: Encountered invalid utf-8 sequence"}},
+      {"duplicate key",
+       {{"bad.toml", header + "[solver]\nav_alpha = 1\nav_alpha = 2\n"}},
+       {},
+       {"/bad.toml:4:", "error: TOML syntax error: ",
+        "cannot redefine existing integer 'av_alpha'"}},
+      {"include cycle",
+       {{"a.toml", header + "include = \"b.toml\"\n"},
+        {"b.toml", header + "include = \"a.toml\"\n"}},
+       {},
+       {"/b.toml:2:11: error: include cycle: a.toml -> b.toml -> a.toml", "note: included from ",
+        "/a.toml:2:11"}},
+      {"missing include",
+       {{"bad.toml", header + "include = \"nope.toml\"\n"}},
+       {},
+       {"/nope.toml: error: cannot read ", "/nope.toml: it does not exist", "note: included from ",
+        "/bad.toml:2:11"}},
       {"error inside an included file",
        {{"bad.toml", header + "include = [\"base.toml\"]\n"},
         {"base.toml", header + "[solver]\ncourant = 2\n"}},
        {},
        {"/base.toml:3:11: error: solver.courant = 2: out of range; allowed 0 < value <= 1",
         "note: included from ", "/bad.toml:2:12"}},
-      {"include of a number", {{"bad.toml", header + "include = 5\n"}}, {},
+      {"include of a number",
+       {{"bad.toml", header + "include = 5\n"}},
+       {},
        {"/bad.toml:2:11: error: include = 5: expected a file name or an array of file names"}},
-      {"rule across keys", {{"bad.toml", header + "[sample]\nshape = \"block\"\n"}}, {},
+      {"rule across keys",
+       {{"bad.toml", header + "[sample]\nshape = \"block\"\n"}},
+       {},
        {"/bad.toml:3:1: error: loading.test = brazilian needs sample.shape = disc (Eq. 8 uses the "
         "disc diameter), not sample.shape = block"}},
       {"fractions do not sum to one",
-       {{"bad.toml", header + "[minerals.feldspar]\nvolume_fraction = 0.5\n"}}, {},
+       {{"bad.toml", header + "[minerals.feldspar]\nvolume_fraction = 0.5\n"}},
+       {},
        {"/bad.toml:3:1: error: the mineral volume fractions sum to 0.9", ", not 1"}},
       {"every error of a file at once",
-       {{"bad.toml", header + "[solver]\ncourant = 0\nav_beta = -1\n"}}, {},
+       {{"bad.toml", header + "[solver]\ncourant = 0\nav_beta = -1\n"}},
+       {},
        {"/bad.toml:3:11: error: solver.courant = 0: out of range",
         "/bad.toml:4:11: error: solver.av_beta = -1: out of range; allowed 0 <= value <= 20"}},
       {"no such file", {}, {}, {"/none.toml: error: cannot read ", "it does not exist"}},
-      {"bad --set syntax", {{"ok.toml", header}}, {"--set", "solver.av_alpha"},
+      {"bad --set syntax",
+       {{"ok.toml", header}},
+       {"--set", "solver.av_alpha"},
        {"--set solver.av_alpha: error: expected --set key=value"}},
-      {"--set unknown key", {{"ok.toml", header}}, {"--set", "solver.av_alpah=1"},
+      {"--set unknown key",
+       {{"ok.toml", header}},
+       {"--set", "solver.av_alpah=1"},
        {"--set solver.av_alpah=1: error: unknown key 'solver.av_alpah'; did you mean "
         "'solver.av_alpha'?"}},
-      {"--set bad value", {{"ok.toml", header}}, {"--set", "loading.strain_rate=fast"},
+      {"--set bad value",
+       {{"ok.toml", header}},
+       {"--set", "loading.strain_rate=fast"},
        {"--set loading.strain_rate=fast: error: loading.strain_rate = \"fast\": 'fast' does not "
         "start with a number; loading.strain_rate takes a rate (units 1/s, /s, Hz"}},
   };
@@ -225,7 +283,8 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_NE(r.err.find("usage: rockfrac COMMAND"), std::string::npos);
   r = run_rockfrac({"chek", "x.toml"});
   EXPECT_EQ(r.code, exit_usage);
-  EXPECT_NE(r.err.find("unknown command 'chek'; did you mean 'check'?"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("unknown command 'chek'; did you mean 'check'?"), std::string::npos)
+      << r.err;
   const std::string scenario = (test::source_dir() / "scenarios" / "brazilian.toml").string();
   r = run_rockfrac({"run", scenario, "--wacth"});
   EXPECT_EQ(r.code, exit_usage);
@@ -242,7 +301,8 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   r = run_rockfrac({"run", scenario, "--watch=yes"});
   EXPECT_EQ(r.code, exit_usage);
   EXPECT_NE(r.err.find("--watch takes no value"), std::string::npos);
-  const std::string sweep = (test::source_dir() / "scenarios" / "sweeps" / "ucs_fast_rates.toml").string();
+  const std::string sweep =
+      (test::source_dir() / "scenarios" / "sweeps" / "ucs_fast_rates.toml").string();
   r = run_rockfrac({"sweep", sweep, "--jobs", "0"});
   EXPECT_EQ(r.code, exit_usage);
   EXPECT_NE(r.err.find("--jobs 0: expected a positive integer"), std::string::npos) << r.err;
@@ -254,16 +314,21 @@ TEST(Cli, UsageErrorsExitWithTwo) {
 // so with exit code 3.
 TEST(Cli, CommandsWithoutTheirHookReportNotAvailable) {
   const std::string scenario = (test::source_dir() / "scenarios" / "brazilian.toml").string();
-  const std::string sweep = (test::source_dir() / "scenarios" / "sweeps" / "brazilian_rates.toml").string();
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"run", scenario}, {"specimen", scenario}, {"sweep", sweep},
-        {"bench", scenario}, {"diff", "a.png", "b.png"}, {"material-point", "--rate", "1"}}) {
+  const std::string sweep =
+      (test::source_dir() / "scenarios" / "sweeps" / "brazilian_rates.toml").string();
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"run", scenario},
+                                               {"specimen", scenario},
+                                               {"sweep", sweep},
+                                               {"bench", scenario},
+                                               {"diff", "a.png", "b.png"},
+                                               {"material-point", "--rate", "1"}}) {
     const CliResult r = run_rockfrac(args);
     EXPECT_EQ(r.code, exit_not_available) << args[0] << ": " << r.err;
     EXPECT_NE(r.err.find("not wired into this build yet"), std::string::npos) << r.err;
   }
   const CliResult run = run_rockfrac({"run", scenario});
-  EXPECT_NE(run.err.find("scenario 'brazilian' (" + scenario + ") is valid, output would go to "
+  EXPECT_NE(run.err.find("scenario 'brazilian' (" + scenario +
+                         ") is valid, output would go to "
                          "runs/brazilian, but the game loop is missing"),
             std::string::npos)
       << run.err;
@@ -271,7 +336,8 @@ TEST(Cli, CommandsWithoutTheirHookReportNotAvailable) {
 
 TEST(Cli, RunHandsTheValidatedRequestToTheLoop) {
   ScratchDir dir;
-  const std::string scenario = (test::source_dir() / "scenarios" / "fast" / "ucs_fast.toml").string();
+  const std::string scenario =
+      (test::source_dir() / "scenarios" / "fast" / "ucs_fast.toml").string();
   RunRequest seen;
   CommandHooks hooks;
   hooks.run = [&](const RunRequest& r) {
@@ -297,28 +363,30 @@ TEST(Cli, RunHandsTheValidatedRequestToTheLoop) {
   run_rockfrac({"run", scenario, "--resume", (dir.path() / "old_run").string()}, hooks);
   EXPECT_EQ(seen.resume_dir, dir.path() / "old_run");
   EXPECT_EQ(seen.out_dir, dir.path() / "old_run");
-  const CliResult both =
-      run_rockfrac({"run", scenario, "--resume", (dir.path() / "old_run").string(), "--out", "x"}, hooks);
+  const CliResult both = run_rockfrac(
+      {"run", scenario, "--resume", (dir.path() / "old_run").string(), "--out", "x"}, hooks);
   EXPECT_EQ(both.code, exit_usage);
 }
 
 TEST(Cli, DumpConfigLoadsBackToTheSameConfiguration) {
   ScratchDir dir;
   const fs::path scenario = test::source_dir() / "scenarios" / "brazilian_50.toml";
-  const CliResult r =
-      run_rockfrac({"run", scenario.string(), "--dump-config", "--set", "minerals.quartz.weibull_m=7"});
+  const CliResult r = run_rockfrac(
+      {"run", scenario.string(), "--dump-config", "--set", "minerals.quartz.weibull_m=7"});
   EXPECT_EQ(r.code, exit_ok) << r.err;
   EXPECT_EQ(r.out.rfind("# rockfrac 0.1.0", 0), 0u);
   EXPECT_NE(r.out.find("\n# --set minerals.quartz.weibull_m=7\n"), std::string::npos);
   EXPECT_NE(r.out.find("\nstrain_rate = \"50 /s\"  # live [DEFAULT]\n"), std::string::npos);
   const LoadedScenario reloaded = load_scenario(dir.write("dump.toml", r.out));
-  const LoadedScenario direct = load_scenario(scenario, {parse_override("minerals.quartz.weibull_m=7")});
+  const LoadedScenario direct =
+      load_scenario(scenario, {parse_override("minerals.quartz.weibull_m=7")});
   EXPECT_TRUE(reloaded.config == direct.config);
   EXPECT_EQ(reloaded.config.simulation.minerals[1].weibull_m, 7.0);
 }
 
 TEST(Cli, SweepListsRunsAndPassesThePlan) {
-  const std::string sweep = (test::source_dir() / "scenarios" / "sweeps" / "brazilian_fast_rates.toml").string();
+  const std::string sweep =
+      (test::source_dir() / "scenarios" / "sweeps" / "brazilian_fast_rates.toml").string();
   CliResult r = run_rockfrac({"sweep", sweep, "--list"});
   EXPECT_EQ(r.code, exit_ok) << r.err;
   EXPECT_NE(r.out.find("  brazilian_fast_50: loading.strain_rate = 50 /s;\n"), std::string::npos);
@@ -336,7 +404,8 @@ TEST(Cli, SweepListsRunsAndPassesThePlan) {
 }
 
 TEST(Cli, BenchAndSpecimenPassTheirRequests) {
-  const std::string scenario = (test::source_dir() / "scenarios" / "fast" / "rectangle_fast.toml").string();
+  const std::string scenario =
+      (test::source_dir() / "scenarios" / "fast" / "rectangle_fast.toml").string();
   BenchRequest bench;
   SpecimenRequest specimen;
   CommandHooks hooks;
@@ -375,8 +444,9 @@ TEST(Cli, SchemaMarkdownIsTheDocsText) {
   EXPECT_EQ(r.code, exit_ok);
   EXPECT_EQ(r.out, schema_markdown());
   const CliResult plain = run_rockfrac({"schema"});
-  EXPECT_NE(plain.out.find("solver.av_alpha = 1  (live, [DEFAULT; L:S5]) a number, 0 <= value <= 10\n"),
-            std::string::npos)
+  EXPECT_NE(
+      plain.out.find("solver.av_alpha = 1  (live, [DEFAULT; L:S5]) a number, 0 <= value <= 10\n"),
+      std::string::npos)
       << plain.out.substr(0, 2000);
 }
 
@@ -395,7 +465,8 @@ TEST(CliExecutable, ExitCodesReachTheShell) {
   std::ifstream in(err);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, bad.string() + ":3:11: error: solver.courant = 9: out of range; allowed 0 < value <= 1");
+  EXPECT_EQ(line, bad.string() +
+                      ":3:11: error: solver.courant = 9: out of range; allowed 0 < value <= 1");
   EXPECT_EQ(status(exe + " run " + (test::source_dir() / "scenarios/brazilian.toml").string() +
                    " 2> /dev/null"),
             3);

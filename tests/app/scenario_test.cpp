@@ -1,10 +1,11 @@
 // Scenario files: the project's scenarios, includes, overrides, the dump round trip and
 // the live/restart diff.
-#include <fstream>
+#include "app/scenario.h"
 
 #include <gtest/gtest.h>
 
-#include "app/scenario.h"
+#include <fstream>
+
 #include "app/sweep.h"
 #include "test_support.h"
 
@@ -17,7 +18,8 @@ using test::ScratchDir;
 std::vector<fs::path> scenario_files() {
   std::vector<fs::path> files;
   for (const auto& entry : fs::recursive_directory_iterator(test::source_dir() / "scenarios"))
-    if (entry.is_regular_file() && entry.path().extension() == ".toml") files.push_back(entry.path());
+    if (entry.is_regular_file() && entry.path().extension() == ".toml")
+      files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   return files;
 }
@@ -61,7 +63,8 @@ TEST(Scenarios, RateVariantsFollowPhysicsSection53) {
       EXPECT_EQ(sim.sample.shape, test == "brazilian" ? SampleShape::disc : SampleShape::block);
     }
   }
-  EXPECT_EQ(load_scenario(dir / "brazilian_quasistatic.toml").config.simulation.loading.strain_rate, 0.1);
+  EXPECT_EQ(load_scenario(dir / "brazilian_quasistatic.toml").config.simulation.loading.strain_rate,
+            0.1);
   EXPECT_EQ(load_scenario(dir / "ucs_quasistatic.toml").config.simulation.loading.strain_rate, 0.1);
 }
 
@@ -86,11 +89,10 @@ TEST(Scenarios, FastVariantsAreSmallAndElastic) {
 
 TEST(Scenario, IncludesApplyFirstAndRecordWhereEachKeyWasSet) {
   ScratchDir dir;
-  dir.write("base/common.toml",
-            "schema_version = 1\n[solver]\nav_alpha = 0.5\nav_beta = 1.0\n");
-  const fs::path top = dir.write(
-      "job.toml",
-      "schema_version = 1\ninclude = \"base/common.toml\"\n\n[solver]\nav_beta = 1.5\n");
+  dir.write("base/common.toml", "schema_version = 1\n[solver]\nav_alpha = 0.5\nav_beta = 1.0\n");
+  const fs::path top =
+      dir.write("job.toml",
+                "schema_version = 1\ninclude = \"base/common.toml\"\n\n[solver]\nav_beta = 1.5\n");
   const LoadedScenario s = load_scenario(top);
   EXPECT_EQ(s.config.simulation.solver.av_alpha, 0.5);  // from the base
   EXPECT_EQ(s.config.simulation.solver.av_beta, 1.5);   // the including file wins
@@ -106,10 +108,11 @@ TEST(Scenario, OverridesGoThroughTheTable) {
   ScratchDir dir;
   const fs::path file = dir.write("s.toml", "schema_version = 1\n[solver]\nav_alpha = 0.5\n");
   const LoadedScenario s = load_scenario(
-      file, {parse_override("solver.av_alpha=0.25"), parse_override("loading.strain_rate=50 /s"),
-             parse_override("polycrystal.enabled=false"), parse_override("output.fields=damage,sxx"),
-             parse_override("scenario.name=2024"), parse_override("sample.shape=\"disc\""),
-             parse_override("lattice.spacing = \"0.5 mm\"")});
+      file,
+      {parse_override("solver.av_alpha=0.25"), parse_override("loading.strain_rate=50 /s"),
+       parse_override("polycrystal.enabled=false"), parse_override("output.fields=damage,sxx"),
+       parse_override("scenario.name=2024"), parse_override("sample.shape=\"disc\""),
+       parse_override("lattice.spacing = \"0.5 mm\"")});
   EXPECT_EQ(s.config.simulation.solver.av_alpha, 0.25);
   EXPECT_EQ(s.config.simulation.loading.strain_rate, 50.0);
   EXPECT_FALSE(s.config.simulation.polycrystal.enabled);

@@ -1,9 +1,9 @@
 // The parameter table: completeness, consistency with the config structs, the docs.
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <set>
 #include <sstream>
-
-#include <gtest/gtest.h>
 
 #include "app/config_schema.h"
 #include "engine/material.h"
@@ -28,12 +28,14 @@ ParamValue other_value(const Param& p, const ParamValue& current) {
         if (candidate != v && check_value(p, candidate).empty()) return candidate;
       break;
     }
-    case ParamType::boolean: return !std::get<bool>(current);
+    case ParamType::boolean:
+      return !std::get<bool>(current);
     case ParamType::choice:
       for (const std::string& c : p.choices)
         if (c != std::get<std::string>(current)) return c;
       break;
-    case ParamType::text: return std::get<std::string>(current) + "_changed";
+    case ParamType::text:
+      return std::get<std::string>(current) + "_changed";
     case ParamType::choice_list: {
       auto list = std::get<std::vector<std::string>>(current);
       for (const std::string& c : p.choices)
@@ -168,10 +170,11 @@ TEST(Schema, ConstraintsAcrossKeys) {
             "(minerals.feldspar.volume_fraction = 0.5, ...)");
   c = ScenarioConfig{};
   c.simulation.minerals[2].tensile_strength = 90e6;
-  EXPECT_EQ(first_message(c),
-            "minerals.biotite.tensile_strength: minerals.biotite.tensile_strength = 90 MPa must be "
-            "less than minerals.biotite.compressive_strength = 80 MPa (UTSS needs alpha = sigma_t / "
-            "sigma_c < 1)");
+  EXPECT_EQ(
+      first_message(c),
+      "minerals.biotite.tensile_strength: minerals.biotite.tensile_strength = 90 MPa must be "
+      "less than minerals.biotite.compressive_strength = 80 MPa (UTSS needs alpha = sigma_t / "
+      "sigma_c < 1)");
   c = ScenarioConfig{};
   c.simulation.loading.test = LoadingTest::none;
   const auto v = check_constraints(c);
@@ -185,10 +188,10 @@ TEST(Schema, ConstraintsAcrossKeys) {
 
 TEST(Schema, NearestNameFindsMisspellings) {
   const std::vector<std::string> names = all_key_names();
-  EXPECT_EQ(nearest_name("solver.av_alpah", names), "solver.av_alpha");    // transposition
+  EXPECT_EQ(nearest_name("solver.av_alpah", names), "solver.av_alpha");  // transposition
   EXPECT_EQ(nearest_name("slover.av_alpha", names), "solver.av_alpha");
-  EXPECT_EQ(nearest_name("lattice.spaceing", names), "lattice.spacing");   // insertion
-  EXPECT_EQ(nearest_name("shema_version", names), "schema_version");       // deletion
+  EXPECT_EQ(nearest_name("lattice.spaceing", names), "lattice.spacing");  // insertion
+  EXPECT_EQ(nearest_name("shema_version", names), "schema_version");      // deletion
   EXPECT_EQ(nearest_name("minerals.quartz.fractured_b", names), "minerals.quartz.fractured_B");
   EXPECT_EQ(nearest_name("completely.different", names), std::nullopt);
 }

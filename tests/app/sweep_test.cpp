@@ -1,7 +1,8 @@
 // Sweep files: product and zip of value lists, run names, validation through the table.
+#include "app/sweep.h"
+
 #include <gtest/gtest.h>
 
-#include "app/sweep.h"
 #include "test_support.h"
 
 namespace rockfrac::app {
@@ -82,22 +83,30 @@ TEST(Sweep, ErrorsNameTheSweepFileAndLine) {
     const char* expected;
   };
   const Case cases[] = {
-      {"schema_version = 1\n[sweep]\nbase = \"base.toml\"\n[vary]\nloading.strain_rate = [\"1 /s\", \"fast\"]\n",
-       "s.toml:5:32: error: [vary] loading.strain_rate = \"fast\": 'fast' does not start with a number"},
+      {"schema_version = 1\n[sweep]\nbase = \"base.toml\"\n[vary]\nloading.strain_rate = [\"1 "
+       "/s\", \"fast\"]\n",
+       "s.toml:5:32: error: [vary] loading.strain_rate = \"fast\": 'fast' does not start with a "
+       "number"},
       {"schema_version = 1\n[sweep]\nbase = \"base.toml\"\n[vary]\nloading.strain_rat = [1]\n",
-       "s.toml:5:9: error: [vary] unknown key 'loading.strain_rat'; did you mean 'loading.strain_rate'?"},
-      {"schema_version = 1\n[sweep]\nbase = \"base.toml\"\nmood = \"zip\"\n[vary]\npolycrystal.seed = [1]\n",
+       "s.toml:5:9: error: [vary] unknown key 'loading.strain_rat'; did you mean "
+       "'loading.strain_rate'?"},
+      {"schema_version = 1\n[sweep]\nbase = \"base.toml\"\nmood = "
+       "\"zip\"\n[vary]\npolycrystal.seed = [1]\n",
        "s.toml:4:1: error: unknown key 'sweep.mood' in a sweep file; did you mean 'sweep.mode'?"},
-      {"schema_version = 1\n[sweep]\nbase = \"base.toml\"\nrun_name = \"same\"\n[vary]\npolycrystal.seed = [1, 2]\n",
+      {"schema_version = 1\n[sweep]\nbase = \"base.toml\"\nrun_name = "
+       "\"same\"\n[vary]\npolycrystal.seed = [1, 2]\n",
        "s.toml:4:12: error: runs 1 and 2 are both named 'same'"},
-      {"schema_version = 1\n[sweep]\nbase = \"base.toml\"\nmode = \"zip\"\n[vary]\npolycrystal.seed = [1, 2]\nloading.strain_rate = [1]\n",
-       "s.toml:7:9: error: sweep.mode = \"zip\" needs lists of equal length: loading.strain_rate has 1 "
+      {"schema_version = 1\n[sweep]\nbase = \"base.toml\"\nmode = "
+       "\"zip\"\n[vary]\npolycrystal.seed = [1, 2]\nloading.strain_rate = [1]\n",
+       "s.toml:7:9: error: sweep.mode = \"zip\" needs lists of equal length: loading.strain_rate "
+       "has 1 "
        "value, polycrystal.seed has 2"},
       {"schema_version = 1\n[sweep]\nbase = \"missing.toml\"\n[vary]\npolycrystal.seed = [1]\n",
        "missing.toml: error: cannot read"},
       {"schema_version = 1\n[vary]\npolycrystal.seed = [1]\n",
        "s.toml: error: missing required key 'sweep.base'"},
-      {"schema_version = 1\n[sweep]\nbase = \"base.toml\"\n[vary]\nsample.shape = [\"disc\", \"block\"]\n",
+      {"schema_version = 1\n[sweep]\nbase = \"base.toml\"\n[vary]\nsample.shape = [\"disc\", "
+       "\"block\"]\n",
        "s.toml:5:25: error: loading.test = brazilian needs sample.shape = disc"},
       {"schema_version = 1\n[sweep]\nbase = \"base.toml\"\n[vary]\npolycrystal.seed = 3\n",
        "s.toml:5:20: error: [vary] polycrystal.seed = 3: expected a non-empty array"},

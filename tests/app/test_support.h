@@ -1,14 +1,13 @@
 // Helpers of the app tests: a scratch folder of scenario files and the repository root.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace rockfrac::app::test {
 

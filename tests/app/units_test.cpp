@@ -1,10 +1,10 @@
 // Quantities with units: parsing, dimensions, and the exact round trip of formatting.
-#include <cmath>
-#include <random>
+#include "app/units.h"
 
 #include <gtest/gtest.h>
 
-#include "app/units.h"
+#include <cmath>
+#include <random>
 
 namespace rockfrac::app {
 namespace {
@@ -18,16 +18,26 @@ TEST(Units, ParsesTheQuantitiesOfScenarioFilesExactly) {
     Dimension dimension;
   };
   const Case cases[] = {
-      {"0.4 mm", 0.4e-3, dim::length},         {"69 GPa", 69.0e9, dim::stress},
-      {"10 /s", 10.0, dim::rate},              {"2e-5 s", 2.0e-5, dim::time},
-      {"2630 kg/m^3", 2630.0, dim::density},   {"30 N/m", 30.0, dim::energy_per_area},
-      {"160 MPa", 160.0e6, dim::stress},       {"1.5 m/s", 1.5, dim::velocity},
-      {"50.2 mm", 50.2e-3, dim::length},       {"0.348", 0.348, dim::none},
-      {"2.65 g/cm^3", 2650.0, dim::density},   {"30 J/m^2", 30.0, dim::energy_per_area},
-      {"20 us", 20.0e-6, dim::time},           {"20 \xC2\xB5s", 20.0e-6, dim::time},
-      {"3 1/s", 3.0, dim::rate},               {"4 Hz", 4.0, dim::rate},
-      {"5 m*s^-1", 5.0, dim::velocity},        {"-3.5mm", -3.5e-3, dim::length},
-      {"1e3 kPa", 1.0e6, dim::stress},         {"+7 N m^-1", 7.0, dim::energy_per_area},
+      {"0.4 mm", 0.4e-3, dim::length},
+      {"69 GPa", 69.0e9, dim::stress},
+      {"10 /s", 10.0, dim::rate},
+      {"2e-5 s", 2.0e-5, dim::time},
+      {"2630 kg/m^3", 2630.0, dim::density},
+      {"30 N/m", 30.0, dim::energy_per_area},
+      {"160 MPa", 160.0e6, dim::stress},
+      {"1.5 m/s", 1.5, dim::velocity},
+      {"50.2 mm", 50.2e-3, dim::length},
+      {"0.348", 0.348, dim::none},
+      {"2.65 g/cm^3", 2650.0, dim::density},
+      {"30 J/m^2", 30.0, dim::energy_per_area},
+      {"20 us", 20.0e-6, dim::time},
+      {"20 \xC2\xB5s", 20.0e-6, dim::time},
+      {"3 1/s", 3.0, dim::rate},
+      {"4 Hz", 4.0, dim::rate},
+      {"5 m*s^-1", 5.0, dim::velocity},
+      {"-3.5mm", -3.5e-3, dim::length},
+      {"1e3 kPa", 1.0e6, dim::stress},
+      {"+7 N m^-1", 7.0, dim::energy_per_area},
   };
   for (const Case& c : cases) {
     const Quantity q = parse_quantity(c.text);
