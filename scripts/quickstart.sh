@@ -8,4 +8,4 @@ build="${1:-build}"
 bash scripts/install-deps.sh
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j"$(nproc)"
-"$build/app/rockfrac"
+"$build/app/rockfrac" run scenarios/brazilian.toml --out runs/brazilian
