@@ -186,7 +186,7 @@ Scratch make_scratch(const Model& m) {
   w.ghosts.source.assign(2 * n, 0);
   w.ghosts.wall.assign(2 * n, 0);
   for (auto* v : {&w.lxx, &w.lxy, &w.lyx, &w.lyy, &w.wall_fx[0], &w.wall_fx[1], &w.wall_fy[0],
-                  &w.wall_fy[1], &w.smooth_vx, &w.smooth_vy, &w.smooth_rho, &w.smooth_e})
+                  &w.wall_fy[1], &w.trial_sxx, &w.trial_syy, &w.trial_sxy, &w.smooth_vx, &w.smooth_vy, &w.smooth_rho, &w.smooth_e})
     v->assign(n, 0.0);
   return w;
 }

@@ -56,6 +56,8 @@ struct Scratch {
   std::vector<double> lxx, lxy, lyx, lyy;
   // per-particle share of each platen force (summed in index order for determinism) [N/m]
   std::vector<double> wall_fx[2], wall_fy[2];
+  // elastic trial stress before the material update, for the dissipation [Pa]
+  std::vector<double> trial_sxx, trial_syy, trial_sxy;
   // Jacobi copies for conservative smoothing (physics.md 3.8)
   std::vector<double> smooth_vx, smooth_vy, smooth_rho, smooth_e;
   PlatenForces platen_forces;

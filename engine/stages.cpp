@@ -231,8 +231,25 @@ void correct_to_half_step(const Model& m, State& s) {
                         ", syy=" + std::to_string(s.syy[bad]) + ")");
 }
 
-void update_strength_and_damage(const Model& m, State& s) {
-  for_each_chunk(m.particle_count, [&](Range r) { m.material->update(s, r); });
+void update_strength_and_damage(const Model& m, State& s, Scratch& w) {
+  for_each_chunk(m.particle_count, [&](Range r) {
+    for (int i = r.begin; i < r.end; ++i) {
+      w.trial_sxx[i] = s.sxx[i];
+      w.trial_syy[i] = s.syy[i];
+      w.trial_sxy[i] = s.sxy[i];
+    }
+    m.material->update(s, r);
+    for (int i = r.begin; i < r.end; ++i) {
+      // plastic strain increment C^-1 (sigma_trial - sigma_new), plane stress
+      const double dxx = w.trial_sxx[i] - s.sxx[i], dyy = w.trial_syy[i] - s.syy[i];
+      const double dxy = w.trial_sxy[i] - s.sxy[i];
+      if (dxx == 0.0 && dyy == 0.0 && dxy == 0.0) continue;
+      const double E = m.youngs_modulus[i], nu = m.poisson_ratio[i];
+      const double exx = (dxx - nu * dyy) / E, eyy = (dyy - nu * dxx) / E;
+      const double exy = (1.0 + nu) / E * dxy;
+      s.dissipation[i] += (s.sxx[i] * exx + s.syy[i] * eyy + 2.0 * s.sxy[i] * exy) / s.rho[i];
+    }
+  });
 }
 
 void smooth_conservatively(const Model& m, State& s, Scratch& w) {

@@ -32,8 +32,9 @@ void compute_stress_rate(const Model& m, State& s, const Scratch& w);
 //    a non-finite value.
 void correct_to_half_step(const Model& m, State& s);
 
-// 6. Strength check, return mapping and damage (material model, section 4).
-void update_strength_and_damage(const Model& m, State& s);
+// 6. Strength check, return mapping and damage (material model, section 4). Adds the plastic
+//    work sigma_new : C^-1 (sigma_trial - sigma_new) / rho to the dissipation field.
+void update_strength_and_damage(const Model& m, State& s, Scratch& w);
 
 // 7. Conservative smoothing of vx, vy, rho, e over real pairs, Jacobi (3.8).
 void smooth_conservatively(const Model& m, State& s, Scratch& w);

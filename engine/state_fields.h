@@ -21,6 +21,7 @@
   X(e, "J/kg", "specific internal energy (half step)")                                \
   X(damage, "-", "scalar damage D in [0, 1]")                                         \
   X(plastic_strain, "-", "accumulated equivalent plastic strain")                     \
+  X(dissipation, "J/kg", "plastic work per unit mass, sum of sigma : d eps_p / rho")    \
   X(rate_vx, "m/s^2", "leap-frog rate R^{n-1}: dvx/dt")                               \
   X(rate_vy, "m/s^2", "leap-frog rate R^{n-1}: dvy/dt")                               \
   X(rate_rho, "kg/m^3/s", "leap-frog rate R^{n-1}: drho/dt")                          \

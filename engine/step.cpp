@@ -61,7 +61,7 @@ void step(const Model& m, State& s, Scratch& w) {
   timed(w, Stage::stress_rate, [&] { compute_stress_rate(m, s, w); });
   // Q to t_{n+1/2}, then strength, damage and conservative smoothing
   timed(w, Stage::correct, [&] { correct_to_half_step(m, s); });
-  timed(w, Stage::material, [&] { update_strength_and_damage(m, s); });
+  timed(w, Stage::material, [&] { update_strength_and_damage(m, s, w); });
   timed(w, Stage::smoothing, [&] { smooth_conservatively(m, s, w); });
   // x to t_{n+1}, platens move; the fixed dt must still satisfy the CFL condition
   timed(w, Stage::drift, [&] { drift_and_move_platens(m, s); });

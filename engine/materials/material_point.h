@@ -43,7 +43,7 @@ struct MaterialPointConfig {
   std::string material = "utss_damage";  // registered material name
   MineralProperties mineral;             // default: feldspar of physics.md 2.7
   double strength_scale = 1.0;           // Weibull w of the particle [-]
-  double smoothing_length = 0.4e-3;      // h [m] (crack band eps_f_min = G_f/(sigma_t h)) [P]
+  double smoothing_length = 0.4e-3;      // h [m] (crack band eps_f_min, utss.h) [P]
   double initial_damage = 0.0;           // D at the start, in [0, 1]
   MaterialPointPath path = MaterialPointPath::uniaxial_compression;
   // Standard paths: magnitude of the leading strain component (exx for the uniaxial and

@@ -162,4 +162,11 @@ double return_scale_bisection(const Surfaces& m, const PointStrength& p, double 
   return 0.5 * (lo + hi);
 }
 
+double softening_area(double alpha) {
+  const double c = (1.0 - alpha) / 3.0;  // in [0, 1/3] for alpha in [0, 1]
+  double sum = 0.0, power = 1.0;
+  for (int k = 0; k < 40; ++k, power *= c) sum += power / ((k + 1.0) * (k + 2.0));  // c^40 < 1e-19
+  return sum;
+}
+
 }  // namespace rockfrac::utss

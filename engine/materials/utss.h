@@ -243,11 +243,19 @@ struct DamageLaw {
   double D2 = 1.0;   // [-]
 };
 
-// Crack-band minimum failure strain eps_f_min = G_f / (sigma_t h) [-]: the energy G_f [N/m]
-// released over a band of width 2h by a linear softening to zero: G_f = 0.5 sigma_t eps_f 2h.
+// Area factor of the uniaxial-tension softening curve: the work to D = 1 per unit volume is
+// softening_area(alpha) sigma_t eps_f. With sigma(D) = (1-D) sigma_t / (1 - c D),
+// c = (1-alpha)/3 (the intact surface depends on p_c), it is int_0^1 (1-D)/(1-cD) dD
+// = sum_k c^k / ((k+1)(k+2)): 0.5622 for alpha = 1/16, 0.5 (linear softening) for alpha = 1.
+double softening_area(double alpha);
+
+// Crack-band minimum failure strain eps_f_min [-] such that a band of width 2h softening in
+// uniaxial tension dissipates exactly G_f [N/m]: G_f = softening_area(alpha) sigma_t eps_f 2h.
+// physics.md 4.5 writes G_f/(sigma_t h), which assumes linear softening (area 0.5) and would
+// dissipate 1.124 G_f with this model's curved softening; docs/materials.md section 5.
 inline double crack_band_failure_strain(double fracture_energy, double sigma_t,
-                                        double smoothing_length) {
-  return fracture_energy / (sigma_t * smoothing_length);
+                                        double smoothing_length, double alpha) {
+  return fracture_energy / (2.0 * softening_area(alpha) * sigma_t * smoothing_length);
 }
 
 // eps_f(p_c) = max(eps_f_min, D1 (p_c/sigma_c + sigma_t/sigma_c)^D2); eps_f_min where the

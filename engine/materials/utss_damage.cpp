@@ -7,7 +7,7 @@
 //
 // Per particle i of mineral k with Weibull scale w_i:
 //   sigma_t,i = w_i sigma_t,k,  sigma_c,i = w_i sigma_c,k,  alpha_k = sigma_t,k / sigma_c,k,
-//   eps_f_min,i = G_f,k / (sigma_t,i h).
+//   eps_f_min,i = G_f,k / (2 A(alpha_k) sigma_t,i h), A the softening area (utss.h).
 // Elastic moduli are not degraded: damage only shrinks the strength surface.
 #include <cmath>
 #include <stdexcept>
@@ -76,7 +76,8 @@ class UtssDamageMaterial final : public Material {
       const MineralProperties& props = (*in.minerals)[k];
       strength_[i] = {w * props.tensile_strength, w * props.compressive_strength};
       min_failure_strain_[i] = utss::crack_band_failure_strain(
-          props.fracture_energy, strength_[i].sigma_t, in.smoothing_length);
+          props.fracture_energy, strength_[i].sigma_t, in.smoothing_length,
+          props.tensile_strength / props.compressive_strength);
     }
   }
 

@@ -12,3 +12,6 @@ rockfrac_add_test(rockfrac_engine_verification_tests
 # Own executable: it replaces the global operator new.
 rockfrac_add_test(rockfrac_allocation_tests SOURCES allocation_test.cpp LIBS rockfrac_engine
   LABELS unit)
+# The damage model in SPH (issue 4 acceptance 5-6), coarse lattice.
+rockfrac_add_test(rockfrac_damage_sph_tests SOURCES damage_sph_test.cpp LIBS rockfrac_engine
+  LABELS verification)

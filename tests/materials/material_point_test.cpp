@@ -229,11 +229,10 @@ TEST(MaterialPoint, DissipationIsNonNegativeOnRandomStrainPaths) {
   RecordProperty("min_dissipation_increment", testing::PrintToString(min_increment));
 }
 
-// Crack band (4.5): in uniaxial tension eps_f = eps_f_min = G_f/(sigma_t h) = 7.5e-3, so D
-// reaches 1 when the plastic strain reaches 7.5e-3 (within one 1e-5 increment). The work
-// dissipated per unit volume is then sigma_t eps_f int_0^1 (1-D)/(1-cD) dD with
-// c = (1-alpha)/3, since Y_i in uniaxial tension is (1-D) sigma_t/(1 - D c): 0.5622 sigma_t
-// eps_f, not the 0.5 of a linear softening (1% tolerance for the increment discretisation).
+// Crack band (4.5, utss.h): in uniaxial tension eps_f = eps_f_min = G_f/(2 A sigma_t h), so D
+// reaches 1 when the plastic strain reaches it (within one 1e-5 increment), and the work
+// dissipated per unit volume is A sigma_t eps_f = G_f / (2h): a band of width 2h dissipates
+// exactly G_f (1% tolerance for the increment discretisation).
 TEST(MaterialPoint, UniaxialTensionBreaksAtTheCrackBandStrain) {
   MaterialPointConfig c = feldspar(MaterialPointPath::uniaxial_tension, 0.01);
   c.increments = 4000;
@@ -241,14 +240,11 @@ TEST(MaterialPoint, UniaxialTensionBreaksAtTheCrackBandStrain) {
   const auto broken =
       std::find_if(r.rows.begin(), r.rows.end(), [](const auto& row) { return row.damage == 1.0; });
   ASSERT_NE(broken, r.rows.end());
-  const double eps_f = 30.0 / (10 * kMPa * 0.4e-3);
+  const double eps_f = 30.0 / (2.0 * utss::softening_area(1.0 / 16.0) * 10 * kMPa * 0.4e-3);
   const double increment = c.final_strain / c.increments;
   EXPECT_NEAR(broken->plastic_strain, eps_f, increment);
 
-  const double cc = (1.0 - 1.0 / 16.0) / 3.0;
-  const double shape = 1.0 / cc + (1.0 - 1.0 / cc) * -std::log(1.0 - cc) / cc;
-  EXPECT_NEAR(shape, 0.5622, 1e-4);
-  const double expected = shape * 10 * kMPa * eps_f;
+  const double expected = 30.0 / (2.0 * 0.4e-3);  // G_f / (2h) [J/m^3]
   EXPECT_NEAR(broken->dissipation, expected, 0.01 * expected);
   RecordProperty("dissipation_to_break_J_per_m3", testing::PrintToString(broken->dissipation));
 }

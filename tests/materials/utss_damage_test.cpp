@@ -69,10 +69,12 @@ TEST(UtssDamageMaterial, UpdateReproducesSampleReturns) {
   EXPECT_EQ(s.damage[2], 0.0);
   EXPECT_EQ(s.plastic_strain[2], 0.0);
   EXPECT_NEAR(s.syy[3], -160 * kMPa, 1e-12 * 160 * kMPa);
-  // Tension: d_eps_p = 10 MPa / E, eps_f = eps_f_min = 30/(10 MPa 0.4 mm) = 7.5e-3.
+  // Tension: d_eps_p = 10 MPa / E, eps_f = eps_f_min = 30/(2 A 10 MPa 0.4 mm) = 6.671e-3
+  // (A = 0.5622, the softening area of utss.h).
   const double dep = 10 * kMPa / in.minerals[0].youngs_modulus;
+  const double eps_f = 30.0 / (2.0 * utss::softening_area(1.0 / 16.0) * 10 * kMPa * 0.4e-3);
   EXPECT_NEAR(s.plastic_strain[0], dep, 1e-12 * dep);
-  EXPECT_NEAR(s.damage[0], dep / 7.5e-3, 1e-12 * dep / 7.5e-3);
+  EXPECT_NEAR(s.damage[0], dep / eps_f, 1e-12 * dep / eps_f);
 
   State broken = state_with({{20 * kMPa, 0, 0}, {-400 * kMPa, 0, 0}}, 1.0);
   material->update(broken, Range{0, 2});
@@ -127,9 +129,10 @@ TEST(UtssDamageMaterial, StrengthScalesWithTheWeibullFactor) {
   State s = state_with({{50 * kMPa, 0, 0}}, 0.0);
   material->update(s, Range{0, 1});
   EXPECT_NEAR(s.sxx[0], 13 * kMPa, 1e-12 * 13 * kMPa);
-  // eps_f_min,i = G_f/(sigma_t,i h) scales with 1/w.
+  // eps_f_min,i = G_f/(2 A sigma_t,i h) scales with 1/w.
   const double dep = 37 * kMPa / in.minerals[0].youngs_modulus;
-  EXPECT_NEAR(s.damage[0], dep / (30.0 / (13 * kMPa * 0.4e-3)), 1e-12);
+  const double eps_f = 30.0 / (2.0 * utss::softening_area(1.0 / 16.0) * 13 * kMPa * 0.4e-3);
+  EXPECT_NEAR(s.damage[0], dep / eps_f, 1e-12);
 }
 
 TEST(UtssDamageMaterial, RejectsInvalidInputs) {

@@ -200,13 +200,27 @@ TEST(DamagedSurfaces, ResidualUniaxialStrengthLiesOnTheFracturedSurface) {
   EXPECT_EQ(fractured_strength(m, p, -1.0 * kMPa, 0.3), 0.0);
 }
 
-// physics.md 4.5 numbers: crack band 30 N/m / (10 MPa * 0.4 mm) = 7.5e-3; D1 term in
-// uniaxial compression at the peak p_c = sigma_c/3: 0.02 (1/3 + 1/16) = 7.917e-3; the floor
-// where the bracket is <= 0. Exact formulas, so rounding tolerance.
+// Softening area (utss.h): int_0^1 (1-D)/(1-cD) dD, c = (1-alpha)/3, against its closed
+// form 1/c + (1 - 1/c)(-ln(1-c))/c; linear softening (0.5) at alpha = 1.
+TEST(DamageLaw, SofteningAreaMatchesTheClosedForm) {
+  for (double alpha : {1.0 / 16.0, 0.1, 0.5, 0.9}) {
+    const double c = (1.0 - alpha) / 3.0;
+    const double closed = 1.0 / c + (1.0 - 1.0 / c) * -std::log(1.0 - c) / c;
+    EXPECT_NEAR(softening_area(alpha), closed, 1e-13);
+  }
+  EXPECT_NEAR(softening_area(1.0 / 16.0), 0.5622, 1e-4);
+  EXPECT_DOUBLE_EQ(softening_area(1.0), 0.5);
+}
+
+// physics.md 4.5 numbers: the crack band 30 N/m / (2 A sigma_t h), A = 0.5622 the softening
+// area, = 6.671e-3 (physics.md's linear-softening 30 / (10 MPa 0.4 mm) = 7.5e-3, divided by
+// 2A = 1.124); D1 term in uniaxial compression at the peak p_c = sigma_c/3:
+// 0.02 (1/3 + 1/16) = 7.917e-3; the floor where the bracket is <= 0. Exact formulas.
 TEST(DamageLaw, FailureStrainNumbers) {
   const PointStrength p = sample_strength();
-  const double floor = crack_band_failure_strain(30.0, p.sigma_t, 0.4e-3);
-  EXPECT_NEAR(floor, 7.5e-3, 1e-15);
+  const double floor = crack_band_failure_strain(30.0, p.sigma_t, 0.4e-3, 1.0 / 16.0);
+  EXPECT_NEAR(floor, 7.5e-3 / (2.0 * softening_area(1.0 / 16.0)), 1e-15);
+  EXPECT_NEAR(floor, 6.671e-3, 1e-6);
   const DamageLaw law{0.02, 1.0};
   EXPECT_NEAR(failure_strain(law, p, floor, p.sigma_c / 3.0), 0.02 * (1.0 / 3.0 + 1.0 / 16.0),
               1e-15);
