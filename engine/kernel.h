@@ -44,6 +44,21 @@ class CubicSplineKernel {
     return 0.0;
   }
 
+  // W(r) and (dW/dr)/r together, sharing q (the neighbour search evaluates both per pair).
+  void evaluate(double r, double& w, double& gradient) const {
+    const double q = r * inv_h_;
+    if (q < 1.0) {
+      w = norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+      gradient = norm_ * inv_h_ * inv_h_ * (-3.0 + 2.25 * q);
+    } else if (q < 2.0) {
+      const double t = 2.0 - q;
+      w = norm_ * 0.25 * t * t * t;
+      gradient = -norm_ * inv_h_ * 0.75 * t * t / r;
+    } else {
+      w = gradient = 0.0;
+    }
+  }
+
   // (dW/dr) / r [1/m^4], so that grad_i W_ij = gradient_factor(r) * (x_i - x_j).
   // Finite at r -> 0 for q < 1: (dW/dr)/r = alpha_D/h^2 (-3 + 2.25 q).
   double gradient_factor(double r) const {

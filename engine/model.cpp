@@ -59,10 +59,16 @@ Extent extent_of(const std::vector<double>& x, const std::vector<double>& y) {
 
 // The neighbour grid: the reference extent plus a margin for platen ghosts (2h beyond the
 // planes) and moderate particle motion; anything further is clamped (neighbours.h).
-CellGrid make_grid(const Extent& e, double h, int capacity) {
+CellGrid make_grid(const Extent& e, double h, double cell_size, int capacity) {
   const double margin = 4.0 * h + 0.1 * std::max(e.width(), e.height());
   return CellGrid(e.x_min - margin, e.x_max + margin, e.y_min - margin, e.y_max + margin,
-                  2.0 * h, capacity);
+                  cell_size, capacity);
+}
+
+// Row capacity for items within `radius`: twice the lattice count, plus slack for compaction.
+int row_capacity(double radius, double spacing) {
+  const double r = radius / spacing;
+  return 2 * static_cast<int>(std::ceil(std::numbers::pi * r * r)) + 8;
 }
 
 // Engine order: particles sorted by cell (row-major over the grid), ties by specimen order,
@@ -140,7 +146,8 @@ Model build_model(const SimulationConfig& config, const Specimen& specimen) {
   m.minerals = config.minerals;
   m.sample_extent = extent_of(specimen.x, specimen.y);
 
-  const CellGrid grid = make_grid(m.sample_extent, m.smoothing_length, 1);
+  const CellGrid grid =
+      make_grid(m.sample_extent, m.smoothing_length, 2.0 * m.smoothing_length, 1);
   fill_particles(m, config, specimen, cell_order(specimen, grid));
   set_up_platens(m, config);
   m.dt = config.solver.courant * m.smoothing_length /
@@ -168,25 +175,29 @@ State initial_state(const Model& m) {
   return s;
 }
 
-Scratch make_scratch(const Model& m) {
+Scratch make_scratch(const Model& m, double skin_fraction) {
   const int n = m.particle_count;
-  const int items = 3 * n;  // real particles + at most two ghosts each
+  const int items = 3 * n;  // real particles + a ghost slot per particle and platen
+  const double support = m.kernel.support();
   Scratch w;
-  w.grid = make_grid(m.sample_extent, m.smoothing_length, items);
-  // Row capacity: twice the lattice neighbour count within 2h, plus slack for compaction.
-  const double ratio = m.smoothing_length / m.spacing;
-  const int lattice_neighbours = static_cast<int>(std::ceil(std::numbers::pi * 4.0 * ratio * ratio));
-  w.neighbours.reserve(n, 2 * lattice_neighbours + 8);
+  CandidateRows& c = w.candidates;
+  c.skin = skin_fraction * m.smoothing_length;
+  w.grid = make_grid(m.sample_extent, m.smoothing_length, support + c.skin, items);
+  c.rows.reserve(n, row_capacity(support + c.skin, m.spacing));
+  c.x.assign(n, 0.0);
+  c.y.assign(n, 0.0);
+  c.binned.reserve(items);
+  w.neighbours.reserve(n, row_capacity(support, m.spacing));
+  w.ghosts.active.reserve(2 * n);
   PairInputs& p = w.pair;
   auto resize = [items](auto&... v) { (v.assign(items, 0.0), ...); };
   resize(p.x, p.y, p.vx, p.vy, p.rho, p.sxx, p.syy, p.sxy, p.sxx_rho2, p.syy_rho2, p.sxy_rho2,
          p.volume, p.mass, p.sound_speed, p.e);
   std::copy(m.mass.begin(), m.mass.end(), p.mass.begin());
   std::copy(m.sound_speed.begin(), m.sound_speed.end(), p.sound_speed.begin());
-  w.ghosts.source.assign(2 * n, 0);
-  w.ghosts.wall.assign(2 * n, 0);
   for (auto* v : {&w.lxx, &w.lxy, &w.lyx, &w.lyy, &w.wall_fx[0], &w.wall_fx[1], &w.wall_fy[0],
-                  &w.wall_fy[1], &w.trial_sxx, &w.trial_syy, &w.trial_sxy, &w.smooth_vx, &w.smooth_vy, &w.smooth_rho, &w.smooth_e})
+                  &w.wall_fy[1], &w.trial_sxx, &w.trial_syy, &w.trial_sxy, &w.smooth_vx,
+                  &w.smooth_vy, &w.smooth_rho, &w.smooth_e})
     v->assign(n, 0.0);
   return w;
 }

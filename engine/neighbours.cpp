@@ -25,6 +25,19 @@ int CellGrid::cell_y(double y) const {
   return c < 0 ? 0 : (c >= ny ? ny - 1 : static_cast<int>(c));
 }
 
+void CellGrid::bin(const double* x, const double* y, const int* items, int count) {
+  std::fill(cell_start.begin(), cell_start.end(), 0);
+  for (int k = 0; k < count; ++k) {
+    item_cell[k] = cell_of(x[items[k]], y[items[k]]);
+    ++cell_start[item_cell[k] + 1];
+  }
+  for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
+  // cell_start[c] is used as the running cursor of cell c - 1 and restored afterwards.
+  for (int k = 0; k < count; ++k) cell_items[cell_start[item_cell[k]]++] = items[k];
+  for (std::size_t c = cell_start.size() - 1; c > 0; --c) cell_start[c] = cell_start[c - 1];
+  cell_start[0] = 0;
+}
+
 void CellGrid::bin(const double* x, const double* y, int count) {
   std::fill(cell_start.begin(), cell_start.end(), 0);
   for (int k = 0; k < count; ++k) {
@@ -32,11 +45,15 @@ void CellGrid::bin(const double* x, const double* y, int count) {
     ++cell_start[item_cell[k] + 1];
   }
   for (std::size_t c = 1; c < cell_start.size(); ++c) cell_start[c] += cell_start[c - 1];
-  // Stable placement: items of one cell keep ascending index order. cell_start[c] is used
-  // as the running cursor of cell c - 1 and restored afterwards.
   for (int k = 0; k < count; ++k) cell_items[cell_start[item_cell[k]]++] = k;
   for (std::size_t c = cell_start.size() - 1; c > 0; --c) cell_start[c] = cell_start[c - 1];
   cell_start[0] = 0;
+}
+
+void IndexRows::reserve(int rows, int row_capacity) {
+  stride = row_capacity;
+  count.assign(rows, 0);
+  index.assign(static_cast<std::size_t>(rows) * row_capacity, 0);
 }
 
 void NeighbourList::reserve(int particles, int row_capacity) {
@@ -48,32 +65,53 @@ void NeighbourList::reserve(int particles, int row_capacity) {
   gradient.assign(size, 0.0);
 }
 
-int find_neighbours(const CellGrid& grid, const double* x, const double* y,
-                    const CubicSplineKernel& kernel, NeighbourList& list, Range range) {
-  const double support2 = kernel.support() * kernel.support();
+int find_candidates(const CellGrid& grid, const double* x, const double* y, double radius,
+                    IndexRows& rows, Range range) {
+  const double radius2 = radius * radius;
   int longest = 0;
 #pragma omp parallel for schedule(static) reduction(max : longest)
   for (int i = range.begin; i < range.end; ++i) {
     const int cx = grid.cell_x(x[i]), cy = grid.cell_y(y[i]);
-    const int row = i * list.stride;
+    int* row = rows.index.data() + static_cast<std::size_t>(i) * rows.stride;
     int found = 0;
-    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, grid.ny - 1); ++gy) {
+    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, grid.ny - 1); ++gy)
       for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, grid.nx - 1); ++gx) {
         const int c = gy * grid.nx + gx;
         for (int s = grid.cell_start[c]; s < grid.cell_start[c + 1]; ++s) {
           const int j = grid.cell_items[s];
           const double dx = x[i] - x[j], dy = y[i] - y[j];
-          const double r2 = dx * dx + dy * dy;
-          if (r2 >= support2 || j == i) continue;
-          if (found < list.stride) {
-            const double r = std::sqrt(r2);
-            list.index[row + found] = j;
-            list.kernel[row + found] = kernel.value(r);
-            list.gradient[row + found] = kernel.gradient_factor(r);
-          }
+          if (j == i || dx * dx + dy * dy >= radius2) continue;
+          if (found < rows.stride) row[found] = j;
           ++found;
         }
       }
+    rows.count[i] = std::min(found, rows.stride);
+    std::sort(row, row + rows.count[i]);
+    longest = std::max(longest, found);
+  }
+  return longest;
+}
+
+int select_neighbours(const IndexRows& candidates, const double* x, const double* y,
+                      const CubicSplineKernel& kernel, NeighbourList& list, Range range) {
+  const double support2 = kernel.support() * kernel.support();
+  int longest = 0;
+#pragma omp parallel for schedule(static) reduction(max : longest)
+  for (int i = range.begin; i < range.end; ++i) {
+    const int* cand = candidates.index.data() + static_cast<std::size_t>(i) * candidates.stride;
+    const std::size_t row = static_cast<std::size_t>(i) * list.stride;
+    int found = 0;
+    for (int k = 0; k < candidates.count[i]; ++k) {
+      const int j = cand[k];
+      const double dx = x[i] - x[j], dy = y[i] - y[j];
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= support2) continue;
+      if (found < list.stride) {
+        const double r = std::sqrt(r2);
+        list.index[row + found] = j;
+        kernel.evaluate(r, list.kernel[row + found], list.gradient[row + found]);
+      }
+      ++found;
     }
     list.count[i] = std::min(found, list.stride);
     longest = std::max(longest, found);

@@ -11,7 +11,7 @@ namespace rockfrac {
 
 struct Model;
 
-// Pair-loop inputs for real particles [0, n) and wall ghosts [n, n + ghosts): the leap-frog
+// Pair-loop inputs for real particles [0, n) and wall ghosts [n, 3n) (ghost_item): the leap-frog
 // prediction Q* at t_n (physics.md 3.10) and derived per-item constants.
 struct PairInputs {
   std::vector<double> x, y;            // positions [m]
@@ -25,11 +25,26 @@ struct PairInputs {
   std::vector<double> e;               // predicted specific energy (real only) [J/kg]
 };
 
-// Mirror ghosts of real particles near the platens (physics.md 5.4).
+// Mirror ghosts of real particles near the platens (physics.md 5.4) live in fixed item slots:
+// item n + 2 i + w is particle i's mirror image in platen w (0 top, 1 bottom).
+inline int ghost_item(int n, int particle, int wall) { return n + 2 * particle + wall; }
+
 struct WallGhosts {
-  int count = 0;
-  std::vector<int> source;  // real particle mirrored by ghost g
-  std::vector<int> wall;    // 0 top, 1 bottom
+  std::vector<int> active;  // ghost items in use since the last candidate rebuild, ascending
+};
+
+// The Verlet candidate rows (neighbours.h) and the state they were built from. They are
+// rebuilt when max particle displacement + max platen travel since then reaches skin/2:
+// until then every pair within 2h (real or ghost) is still among the candidates.
+struct CandidateRows {
+  IndexRows rows;                   // items within 2h + skin at the rebuild
+  double skin = 0.0;                // [m]
+  bool valid = false;
+  bool rebuild_due = true;          // decided at the start of each step
+  std::vector<double> x, y;         // real positions at the rebuild [m]
+  double platen_y[2] = {0, 0};      // platen planes at the rebuild [m]
+  std::vector<int> binned;          // items binned at the rebuild: reals, then active ghosts
+  long rebuilds = 0;
 };
 
 // Platen reaction of the last step, evaluated at its start time t_n (physics.md 5.5).
@@ -49,6 +64,7 @@ const char* stage_name(Stage stage);
 
 struct Scratch {
   CellGrid grid;
+  CandidateRows candidates;
   NeighbourList neighbours;
   PairInputs pair;
   WallGhosts ghosts;
@@ -66,6 +82,11 @@ struct Scratch {
   double stage_seconds[static_cast<int>(Stage::count)] = {};
 };
 
-Scratch make_scratch(const Model& model);
+// Verlet skin of the candidate rows, as a fraction of h. Results do not depend on it (rows are
+// canonical, neighbours.h); 0.2 keeps the 12 lattice candidates of h = dx (the next shell is
+// at 2.24 h) and lets a 5 m/s platen go ~100 steps between rebuilds.
+inline constexpr double kCandidateSkin = 0.2;
+
+Scratch make_scratch(const Model& model, double skin_fraction = kCandidateSkin);
 
 }  // namespace rockfrac

@@ -68,53 +68,100 @@ void predict_to_full_step(const Model& m, const State& s, Scratch& w) {
   }
 }
 
-void make_wall_ghosts(const Model& m, const State& s, Scratch& w) {
-  WallGhosts& g = w.ghosts;
-  g.count = 0;
+namespace {
+
+// Largest particle displacement plus platen travel since the candidate rows were built [m].
+double travel_since_rebuild(const Model& m, const State& s, const CandidateRows& c) {
+  double moved2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : moved2)
+  for (int i = 0; i < m.particle_count; ++i) {
+    const double dx = s.x[i] - c.x[i], dy = s.y[i] - c.y[i];
+    moved2 = std::max(moved2, dx * dx + dy * dy);
+  }
+  return std::sqrt(moved2) + std::max(std::abs(s.platen_y[0] - c.platen_y[0]),
+                                      std::abs(s.platen_y[1] - c.platen_y[1]));
+}
+
+// Ghost items of the particles within `reach` of a platen plane, ascending (serial: the list
+// must not depend on the thread count; O(n) compares at a rebuild only).
+void choose_ghosts(const Model& m, const State& s, double reach, WallGhosts& g) {
+  g.active.clear();  // keeps its capacity (2n): no allocation
   if (!m.platens.enabled) return;
   const int n = m.particle_count;
-  const double reach = m.kernel.support();
-  // Serial: ghost numbering must not depend on the thread count; this is O(n) compares.
   for (int i = 0; i < n; ++i) {
-    if (s.platen_y[0] - s.y[i] < reach) {
-      g.source[g.count] = i;
-      g.wall[g.count++] = 0;
-    }
-    if (s.y[i] - s.platen_y[1] < reach) {
-      g.source[g.count] = i;
-      g.wall[g.count++] = 1;
-    }
+    if (s.platen_y[0] - s.y[i] < reach) g.active.push_back(ghost_item(n, i, 0));
+    if (s.y[i] - s.platen_y[1] < reach) g.active.push_back(ghost_item(n, i, 1));
   }
+}
+
+}  // namespace
+
+void make_wall_ghosts(const Model& m, const State& s, Scratch& w) {
+  CandidateRows& c = w.candidates;
+  c.rebuild_due = !c.valid || travel_since_rebuild(m, s, c) >= 0.5 * c.skin;
+  if (c.rebuild_due) {
+    choose_ghosts(m, s, m.kernel.support() + c.skin, w.ghosts);
+    c.platen_y[0] = s.platen_y[0];
+    c.platen_y[1] = s.platen_y[1];
+  }
+  const int n = m.particle_count;
+  const std::vector<int>& active = w.ghosts.active;
   PairInputs& p = w.pair;
   const double wall_vy[2] = {m.platens.velocity(0, s.time), m.platens.velocity(1, s.time)};
   const double shear_sign = m.platens.sticking ? 1.0 : -1.0;
 #pragma omp parallel for schedule(static)
-  for (int k = 0; k < g.count; ++k) {
-    const int i = g.source[k], wall = g.wall[k], gi = n + k;
-    p.x[gi] = p.x[i];
-    p.y[gi] = 2.0 * s.platen_y[wall] - p.y[i];
+  for (std::size_t k = 0; k < active.size(); ++k) {
+    const int g = active[k], i = (g - n) / 2, wall = (g - n) % 2;
+    p.x[g] = p.x[i];
+    p.y[g] = 2.0 * s.platen_y[wall] - p.y[i];
     // free slip: tangential velocity copied; sticking: mirrored about the (still) platen
-    p.vx[gi] = m.platens.sticking ? -p.vx[i] : p.vx[i];
-    p.vy[gi] = 2.0 * wall_vy[wall] - p.vy[i];
-    p.rho[gi] = p.rho[i];
-    p.sxx_rho2[gi] = p.sxx_rho2[i];
-    p.syy_rho2[gi] = p.syy_rho2[i];
-    p.sxy_rho2[gi] = shear_sign * p.sxy_rho2[i];
-    p.volume[gi] = p.volume[i];
-    p.mass[gi] = p.mass[i];
-    p.sound_speed[gi] = p.sound_speed[i];
+    p.vx[g] = m.platens.sticking ? -p.vx[i] : p.vx[i];
+    p.vy[g] = 2.0 * wall_vy[wall] - p.vy[i];
+    p.rho[g] = p.rho[i];
+    p.sxx_rho2[g] = p.sxx_rho2[i];
+    p.syy_rho2[g] = p.syy_rho2[i];
+    p.sxy_rho2[g] = shear_sign * p.sxy_rho2[i];
+    p.volume[g] = p.volume[i];
+    p.mass[g] = p.mass[i];
+    p.sound_speed[g] = p.sound_speed[i];
   }
 }
 
-void find_pair_neighbours(const Model& m, Scratch& w) {
+namespace {
+
+// Bin reals and active ghosts and build the candidate rows (2h + skin), growing them if
+// particles compacted beyond their capacity (rare; counted).
+void rebuild_candidates(const Model& m, Scratch& w) {
   const int n = m.particle_count;
-  const int items = n + w.ghosts.count;
-  w.grid.bin(w.pair.x.data(), w.pair.y.data(), items);
+  CandidateRows& c = w.candidates;
+  c.binned.resize(n);  // capacity 3n reserved: no allocation
+  for (int i = 0; i < n; ++i) c.binned[i] = i;
+  c.binned.insert(c.binned.end(), w.ghosts.active.begin(), w.ghosts.active.end());
+  w.grid.bin(w.pair.x.data(), w.pair.y.data(), c.binned.data(), static_cast<int>(c.binned.size()));
+  const double radius = m.kernel.support() + c.skin;
   for (;;) {
-    const int longest = find_neighbours(w.grid, w.pair.x.data(), w.pair.y.data(), m.kernel,
-                                        w.neighbours, Range{0, n});
+    const int longest =
+        find_candidates(w.grid, w.pair.x.data(), w.pair.y.data(), radius, c.rows, Range{0, n});
+    if (longest <= c.rows.stride) break;
+    c.rows.reserve(n, std::max(2 * c.rows.stride, longest));
+    ++w.neighbours.regrowths;
+  }
+  std::copy(w.pair.x.begin(), w.pair.x.begin() + n, c.x.begin());
+  std::copy(w.pair.y.begin(), w.pair.y.begin() + n, c.y.begin());
+  c.valid = true;
+  ++c.rebuilds;
+}
+
+}  // namespace
+
+void find_pair_neighbours(const Model& m, Scratch& w) {
+  CandidateRows& c = w.candidates;
+  if (c.rebuild_due) rebuild_candidates(m, w);
+  const int n = m.particle_count;
+  for (;;) {
+    const int longest = select_neighbours(c.rows, w.pair.x.data(), w.pair.y.data(), m.kernel,
+                                          w.neighbours, Range{0, n});
     if (longest <= w.neighbours.stride) return;
-    // Particles compacted beyond the reserved row length: grow (rare, counted) and redo.
     const int regrowths = w.neighbours.regrowths + 1;
     w.neighbours.reserve(n, std::max(2 * w.neighbours.stride, longest));
     w.neighbours.regrowths = regrowths;
@@ -128,7 +175,6 @@ void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
   const double h = m.smoothing_length;
   const double eta2 = m.solver.av_eta2 * h * h;
   const double alpha = m.solver.av_alpha, beta = m.solver.av_beta;
-  const int* wall_of_ghost = w.ghosts.wall.data();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i];
@@ -169,7 +215,7 @@ void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
       de += -mj * (sxxi * vxij * gwx + sxyi * (vxij * gwy + vyij * gwx) + syyi * vyij * gwy) +
             0.5 * mj * visc * v_dot_gw;
       if (j >= n) {
-        const int wall = wall_of_ghost[j - n];
+        const int wall = (j - n) % 2;  // ghost_item
         wall_fx[wall] += fx;
         wall_fy[wall] += fy;
       }

@@ -14,10 +14,12 @@ namespace rockfrac::stages {
 //    damage frozen; fills the real part of scratch.pair.
 void predict_to_full_step(const Model& m, const State& s, Scratch& w);
 
-// 1. Mirror ghosts of particles within 2h of a platen plane (physics.md 5.4).
+// 1. Decide whether the candidate rows must be rebuilt; if so, choose the mirror ghosts (every
+//    particle within 2h + skin of a platen plane). Fill the active ghosts (physics.md 5.4).
 void make_wall_ghosts(const Model& m, const State& s, Scratch& w);
 
-// 2. Cell-list neighbour rows of every real particle over real particles and ghosts.
+// 2. Neighbour rows of every real particle over real particles and ghosts: rebuild the
+//    candidates with the cell list when due, then keep those within 2h.
 void find_pair_neighbours(const Model& m, Scratch& w);
 
 // 3. Pair sums: continuity (3.2), velocity gradient (3.4), momentum with artificial

@@ -48,6 +48,30 @@ TEST(Determinism, CheckpointRoundTripThenResumeMatchesUninterruptedRun) {
   EXPECT_EQ(hash_hex(state_hash(restored)), hash_hex(state_hash(straight.state)));
 }
 
+TEST(Determinism, StateDoesNotDependOnTheVerletSkin) {
+  // Neighbour rows are canonical (neighbours.h): rebuilding the candidates every step (skin 0)
+  // or rarely (skins 0.2 h, 0.5 h) gives bitwise the same state.
+  SimulationConfig c =
+      testing::homogeneous_config(SampleShape::disc, LoadingTest::brazilian);
+  c.loading.strain_rate = 200.0;
+  c.lattice.spacing = 1e-3;
+  std::uint64_t hashes[3];
+  long rebuilds[3];
+  const double skins[3] = {0.0, 0.2, 0.5};
+  for (int k = 0; k < 3; ++k) {
+    const Model m = build_model(c, build_specimen(c));
+    State s = initial_state(m);
+    Scratch w = make_scratch(m, skins[k]);
+    for (int n = 0; n < 600; ++n) step(m, s, w);
+    hashes[k] = state_hash(s);
+    rebuilds[k] = w.candidates.rebuilds;
+  }
+  EXPECT_EQ(hash_hex(hashes[0]), hash_hex(hashes[1]));
+  EXPECT_EQ(hash_hex(hashes[0]), hash_hex(hashes[2]));
+  EXPECT_EQ(rebuilds[0], 600);
+  EXPECT_LT(rebuilds[1], 60);  // the point of the skin
+}
+
 TEST(Determinism, CorruptCheckpointIsRejectedWithAMessage) {
   std::stringstream junk("definitely not a checkpoint");
   EXPECT_THROW(

@@ -47,6 +47,10 @@ TEST(CubicSplineKernel, GradientIsAntisymmetricAndMatchesTheDerivative) {
     EXPECT_NEAR(kernel.derivative(r), numeric, 1e-5 * std::abs(kernel.derivative(h)));
     EXPECT_NEAR(kernel.gradient_factor(r) * r, kernel.derivative(r),
                 1e-12 * std::abs(kernel.derivative(h)));
+    double w = 0, gradient = 0;  // the combined evaluation is the same arithmetic
+    kernel.evaluate(r, w, gradient);
+    EXPECT_EQ(w, kernel.value(r));
+    EXPECT_EQ(gradient, kernel.gradient_factor(r));
   }
   EXPECT_EQ(kernel.value(2.0 * h), 0.0);  // compact support 2h
   EXPECT_EQ(kernel.derivative(2.0 * h), 0.0);

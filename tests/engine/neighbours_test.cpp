@@ -26,12 +26,21 @@ TEST(NeighbourSearch, EqualsBruteForceOnTenThousandRandomParticles) {
     x[i] = uniform(0.0, 40e-3);
     y[i] = uniform(0.0, 40e-3);
   }
-  CellGrid grid(5e-3, 35e-3, 5e-3, 35e-3, 2 * h, n);
+  // Candidates within 2h + 0.2h (the Verlet skin), then the neighbours within 2h.
+  const double radius = 2.2 * h;
+  CellGrid grid(5e-3, 35e-3, 5e-3, 35e-3, radius, n);
   grid.bin(x.data(), y.data(), n);
+  IndexRows candidates;
+  candidates.reserve(n, 64);
+  ASSERT_LE(find_candidates(grid, x.data(), y.data(), radius, candidates, Range{0, n}), 64);
   NeighbourList list;
   list.reserve(n, 64);
-  const int longest = find_neighbours(grid, x.data(), y.data(), kernel, list, Range{0, n});
+  const int longest =
+      select_neighbours(candidates, x.data(), y.data(), kernel, list, Range{0, n});
   ASSERT_LE(longest, list.stride);
+  for (int i = 0; i < n; ++i)  // rows are canonical: ascending j
+    for (int k = 1; k < list.count[i]; ++k)
+      ASSERT_LT(list.index[i * list.stride + k - 1], list.index[i * list.stride + k]);
 
   std::set<std::pair<int, int>> found, expected;
   for (int i = 0; i < n; ++i)
