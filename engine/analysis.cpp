@@ -28,9 +28,10 @@ class DisjointSets {
   std::vector<int> parent_;
 };
 
-// Pairs the SPH sums see: r < 2h. A pair at r = 2h (two lattice particles either side of a
-// one-particle crack) has W = 0 and is excluded even when rounding puts it a hair inside.
-double interaction_radius(const Model& m) { return m.kernel.support() * (1.0 - 1e-6); }
+// Bond length of fragments (orthogonal lattice neighbours at dx; diagonals at 1.41 dx are
+// out) and reach of cracks (the 8 neighbours; the next shell at 2 dx is out).
+double bond_length(const Model& m) { return 1.2 * m.spacing; }
+double crack_reach(const Model& m) { return 1.5 * m.spacing; }
 
 }  // namespace
 
@@ -90,7 +91,7 @@ FragmentSummary find_fragments(const Model& m, const State& s, double full_damag
                                int min_size) {
   std::vector<char> intact(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) intact[i] = s.damage[i] < full_damage;
-  const Components c = connected_components(s.x, s.y, intact, interaction_radius(m));
+  const Components c = connected_components(s.x, s.y, intact, bond_length(m));
   FragmentSummary f;
   for (int size : c.size)
     if (size >= min_size) f.sizes.push_back(size);
@@ -106,7 +107,7 @@ int largest_crack(const Model& m, const State& s, double threshold) {
   bool any = false;
   for (std::size_t i = 0; i < s.size(); ++i) any |= (cracked[i] = s.damage[i] >= threshold);
   if (!any) return 0;
-  return connected_components(s.x, s.y, cracked, interaction_radius(m)).largest();
+  return connected_components(s.x, s.y, cracked, crack_reach(m)).largest();
 }
 
 }  // namespace rockfrac

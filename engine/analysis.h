@@ -1,10 +1,15 @@
 // Post-processing of a state: fragments and cracks as connected sets of particles.
 //
-// Two particles are connected when they are closer than the kernel support 2h (the pairs
-// the SPH sums see). A crack is a connected set of cracked particles (D >= threshold, 0.99
-// by default: physics.md 4.6 "D >= 0.99 means cracked"). A fragment is a connected set of
-// particles joined by pairs in which neither particle is fully damaged (issue 7). Pairs at
-// r >= 2h (1 - 1e-6) do not count: their kernel weight is zero.
+// Connectivity is that of the particle lattice, so that it does not depend on h:
+// - a fragment is a set of particles that are not fully damaged, joined by bonds between
+//   nearest lattice neighbours (current distance < 1.2 dx: the 4 orthogonal neighbours);
+// - a crack is a set of cracked particles (D >= threshold, 0.99 by default: physics.md 4.6
+//   "D >= 0.99 means cracked") joined within 1.5 dx (the 8 surrounding lattice neighbours).
+// On a square lattice a 4-connected path of intact particles cannot cross an 8-connected
+// chain of cracked ones, so a crack one particle wide, even a diagonal staircase, separates
+// two fragments. (SPH pairs within 2h would not: with h = dx the diagonal particles either side
+// of a staircase crack still interact.) A bond stretched beyond 1.2 dx by particles moving
+// apart is broken as well.
 #pragma once
 
 #include <vector>
@@ -33,12 +38,12 @@ struct FragmentSummary {
   int particles_in_fragments = 0; // sum of sizes
 };
 
-// Fragments of the state: components of particles with D < full_damage, counted from
-// min_size particles up.
-FragmentSummary find_fragments(const Model& m, const State& s, double full_damage = 1.0,
+// Fragments of the state: components of particles with D < full_damage (default: cracked,
+// D < 0.99) joined by nearest-neighbour bonds, counted from min_size particles up.
+FragmentSummary find_fragments(const Model& m, const State& s, double full_damage = 0.99,
                                int min_size = 10);
 
-// Particles in the largest connected set with D >= threshold (0 when none is cracked).
+// Particles in the largest 8-connected set with D >= threshold (0 when none is cracked).
 int largest_crack(const Model& m, const State& s, double threshold = 0.99);
 
 }  // namespace rockfrac

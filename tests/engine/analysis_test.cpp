@@ -39,11 +39,31 @@ TEST(Fragments, SmallPiecesAreBelowTheMinimumSize) {
     const bool ring = (x < 1.3e-3 && y < 36.3e-3) && !(x < 0.7e-3 && y < 35.7e-3);
     if (ring) sim.state.damage[i] = 1.0;
   }
-  const FragmentSummary all = find_fragments(sim.model, sim.state, 1.0, 1);
-  const FragmentSummary big = find_fragments(sim.model, sim.state, 1.0, 10);
+  const FragmentSummary all = find_fragments(sim.model, sim.state, 0.99, 1);
+  const FragmentSummary big = find_fragments(sim.model, sim.state, 0.99, 10);
   EXPECT_EQ(all.fragments, 2);
   EXPECT_EQ(all.sizes.back(), 4);
   EXPECT_EQ(big.fragments, 1);
+}
+
+TEST(Fragments, ADiagonalStaircaseCrackOneParticleWideSeparates) {
+  testing::Simulation sim = block();  // 125 x 75: x = (i + 0.5) dx, y = 35 mm + j dx
+  const double dx = sim.model.spacing;
+  // Cracked particles on the diagonal i - j = 20 (8-connected through corners only).
+  int cracked = 0;
+  for (std::size_t i = 0; i < sim.state.size(); ++i) {
+    const long col = std::lround(sim.state.x[i] / dx - 0.5);
+    const long row = std::lround((sim.state.y[i] - 35e-3) / dx);  // first row at y = 35.0 mm
+    if (col - row == 20) {
+      sim.state.damage[i] = 1.0;
+      ++cracked;
+    }
+  }
+  ASSERT_EQ(cracked, 75);
+  EXPECT_EQ(largest_crack(sim.model, sim.state), 75);  // one crack through the corners
+  const FragmentSummary f = find_fragments(sim.model, sim.state);
+  ASSERT_EQ(f.fragments, 2);
+  EXPECT_EQ(f.particles_in_fragments, 9375 - 75);
 }
 
 TEST(Cracks, ScatteredDamageIsNotOneCrack) {
