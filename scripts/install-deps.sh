@@ -16,6 +16,7 @@
 #   libtomlplusplus-dev         the TOML parser for scenario files (toml++ 3.3, header-only)
 #   ffmpeg                      animation.mp4 / .gif from the PNG frames (optional at run time)
 #   gnuplot-nox                 the reproduction figures (force-displacement, DIF plots)
+#   fonts-dejavu-core           the font gnuplot's pngcairo terminal draws its labels with
 #   ccache                      faster rebuilds on 2 cores (used automatically when present)
 set -euo pipefail
 
@@ -23,7 +24,7 @@ packages=(
   g++ cmake make pkg-config
   libeigen3-dev libcgal-dev libosmesa6-dev libimgui-dev libpng-dev
   libgtest-dev libgmock-dev libtomlplusplus-dev
-  ffmpeg gnuplot-nox ccache
+  ffmpeg gnuplot-nox fonts-dejavu-core ccache
 )
 
 missing=()

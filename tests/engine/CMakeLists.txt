@@ -15,3 +15,6 @@ rockfrac_add_test(rockfrac_allocation_tests SOURCES allocation_test.cpp LIBS roc
 # The damage model in SPH (issue 4 acceptance 5-6), coarse lattice.
 rockfrac_add_test(rockfrac_damage_sph_tests SOURCES damage_sph_test.cpp LIBS rockfrac_engine
   LABELS verification)
+# The same at the paper's resolution, and the polycrystal disc (issue 4 acceptance 6-7).
+rockfrac_add_test(rockfrac_damage_sph_long_tests SOURCES damage_sph_long_test.cpp
+  LIBS rockfrac_engine LABELS long TIMEOUT 3600)
