@@ -317,7 +317,13 @@ void add_loading_keys(std::vector<Param>& t) {
                        "stays."));
   t.push_back(quantity("loading.ramp_time", FIELD(simulation.loading.ramp_time), "s", closed(0, 10),
                        Reload::restart, "[DEFAULT]",
-                       "t0 of the linear velocity ramp; 0 = 0.1 reference_strain / strain_rate."));
+                       "t0 of the linear velocity ramp; 0 = max(0.1 reference_strain / "
+                       "strain_rate, ramp_transit_times L / c_max)."));
+  t.push_back(quantity("loading.ramp_transit_times",
+                       FIELD(simulation.loading.ramp_transit_times), "", closed(0, 100),
+                       Reload::restart, "[DEFAULT]",
+                       "Lower bound of the derived t0 in longitudinal wave transits L / c_max: a "
+                       "shorter ramp is an impact (rho c v into the sample); 0 = off."));
   t.push_back(quantity("loading.reference_strain", FIELD(simulation.loading.reference_strain), "",
                        left_open(0, 1), Reload::restart, "[DEFAULT]",
                        "eps_ref ~ sigma_c,mix / E_mix, sets the derived ramp time."));
@@ -336,6 +342,11 @@ void add_stop_keys(std::vector<Param>& t) {
                        "", right_open(0, 1), Reload::live, "[DEFAULT]",
                        "After the peak, stop when the average platen force falls below this "
                        "fraction of the peak; 0 = off."));
+  t.push_back(quantity("stop.post_peak_strain_ratio",
+                       FIELD(simulation.loading.stop_post_peak_strain_ratio), "", closed(0, 1000),
+                       Reload::live, "[DEFAULT]",
+                       "Stop when the nominal strain reaches this multiple of the strain at the "
+                       "peak force (a disc keeps ~25 % of its peak load after it splits); 0 = off."));
   t.push_back(quantity("stop.end_time", FIELD(stop.end_time), "s", closed(0, 100), Reload::live,
                        "[DEFAULT]", "Stop at this simulated time; 0 = off."));
   t.push_back(integer("stop.max_steps", FIELD(stop.max_steps), closed(0, 1e12), Reload::live,

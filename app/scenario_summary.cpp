@@ -1,5 +1,6 @@
 #include "app/scenario_summary.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -80,7 +81,10 @@ void describe_loading(std::ostream& out, const ScenarioConfig& c) {
     out << "loading:   none (free body)\n";
   } else {
     const double length = nominal_length(c.simulation.sample, c.simulation.lattice);
-    const double t0 = effective_ramp_time(l);
+    double c_max = 0.0;  // fastest mineral, unscattered moduli (the Model uses each particle's)
+    for (const MineralProperties& m : c.simulation.minerals)
+      c_max = std::max(c_max, longitudinal_wave_speed(m));
+    const double t0 = effective_ramp_time(l, length, c_max);
     // eps_dot = 2 v0 / L with both platens moving, v0 / L with one (physics.md 5.2).
     const double speed =
         l.one_platen_moving ? l.strain_rate * length : 0.5 * l.strain_rate * length;
@@ -92,7 +96,9 @@ void describe_loading(std::ostream& out, const ScenarioConfig& c) {
         << (l.one_platen_moving ? " (one platen moves)" : " each (both platens move)") << ", "
         << (l.sticking_platens ? "sticking" : "free slip") << "\n"
         << "           ramp t0 = "
-        << (l.ramp_time > 0 ? "loading.ramp_time = " : "0.1 eps_ref / rate = ") << approx(t0, "s")
+        << (l.ramp_time > 0 ? "loading.ramp_time = "
+                            : "max(0.1 eps_ref / rate, ramp_transit_times L / c_max) = ")
+        << approx(t0, "s")
         << "\n";
     out << "stop:      ";
     if (l.stop_nominal_strain > 0)

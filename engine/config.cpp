@@ -1,5 +1,8 @@
 #include "engine/config.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace rockfrac {
 
 std::vector<MineralProperties> default_granite_minerals() {
@@ -35,6 +38,12 @@ std::vector<MineralProperties> default_granite_minerals() {
   return {feldspar, quartz, biotite};
 }
 
+double longitudinal_wave_speed(const MineralProperties& m, double modulus_scale) {
+  const double E = m.youngs_modulus * modulus_scale, nu = m.poisson_ratio;
+  const double bulk = E / (3.0 * (1.0 - 2.0 * nu)), shear = E / (2.0 * (1.0 + nu));
+  return std::sqrt((bulk + 4.0 * shear / 3.0) / m.density);
+}
+
 double nominal_length(const SampleConfig& sample, const LatticeConfig& lattice) {
   switch (sample.shape) {
     case SampleShape::n1: return lattice.height;
@@ -45,9 +54,12 @@ double nominal_length(const SampleConfig& sample, const LatticeConfig& lattice) 
   return lattice.height;
 }
 
-double effective_ramp_time(const LoadingConfig& loading) {
+double effective_ramp_time(const LoadingConfig& loading, double nominal_length,
+                           double max_sound_speed) {
   if (loading.ramp_time > 0.0) return loading.ramp_time;
-  return 0.1 * loading.reference_strain / loading.strain_rate;  // physics.md 5.3 [DEFAULT]
+  const double by_strain = 0.1 * loading.reference_strain / loading.strain_rate;  // physics 5.3
+  const double by_transit = loading.ramp_transit_times * nominal_length / max_sound_speed;
+  return std::max(by_strain, by_transit);
 }
 
 }  // namespace rockfrac

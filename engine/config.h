@@ -121,6 +121,11 @@ struct LoadingConfig {
   double strain_rate = 10.0;           // nominal strain rate after the ramp [1/s]
   double ramp_time = 0.0;              // t0 [s]; 0 = derive 0.1 * reference_strain / strain_rate
   double reference_strain = 2.0e-3;    // eps_ref ~ sigma_c,mix / E_mix [DEFAULT]
+  // Lower bound of the derived t0 in longitudinal wave transits L / c_max of the sample. A ramp
+  // shorter than a transit is an impact (a 3 m/s platen sends rho c v ~ 48 MPa into the block
+  // at 200 /s), which defeats the ramp's purpose [P]: equilibrium and no premature failure.
+  // 0 = off. Applies only when ramp_time = 0. [DEFAULT]
+  double ramp_transit_times = 2.0;
   bool one_platen_moving = false;      // false: both move, eps_dot = 2 v0 / L [DEFAULT]
   bool sticking_platens = false;       // false: free slip [DEFAULT]
   double stop_post_peak_fraction = 0.2;  // stop when P_avg < this * peak after the peak [DEFAULT]
@@ -143,10 +148,17 @@ struct SimulationConfig {
   bool operator==(const SimulationConfig&) const = default;
 };
 
+// Longitudinal wave speed c = sqrt((K + 4G/3)/rho) of a mineral [m/s] (physics.md 3.9,
+// DEFAULT), for Young's modulus scaled by modulus_scale.
+double longitudinal_wave_speed(const MineralProperties& mineral, double modulus_scale = 1.0);
+
 // Nominal length L of the sample along the loading (y) direction [m].
 double nominal_length(const SampleConfig& sample, const LatticeConfig& lattice);
 
-// Ramp time t0 actually used [s]: the configured one, or the derived default.
-double effective_ramp_time(const LoadingConfig& loading);
+// Ramp time t0 actually used [s]: loading.ramp_time when set, else
+// max(0.1 eps_ref / eps_dot, ramp_transit_times L / c_max) for a sample of nominal length L [m]
+// whose fastest longitudinal wave speed is c_max [m/s].
+double effective_ramp_time(const LoadingConfig& loading, double nominal_length,
+                           double max_sound_speed);
 
 }  // namespace rockfrac

@@ -93,14 +93,13 @@ void fill_particles(Model& m, const SimulationConfig& c, const Specimen& sp,
     const int k = order[i];
     const MineralProperties& mp = c.minerals[sp.mineral[k]];
     const double E = mp.youngs_modulus * sp.modulus_scale[k], nu = mp.poisson_ratio;
-    const double bulk = E / (3.0 * (1.0 - 2.0 * nu)), shear = E / (2.0 * (1.0 + nu));
     m.x0[i] = sp.x[k];
     m.y0[i] = sp.y[k];
     m.density0[i] = mp.density;
     m.mass[i] = mp.density * m.spacing * m.spacing;
     m.youngs_modulus[i] = E;
     m.poisson_ratio[i] = nu;
-    m.sound_speed[i] = std::sqrt((bulk + 4.0 * shear / 3.0) / mp.density);
+    m.sound_speed[i] = longitudinal_wave_speed(mp, sp.modulus_scale[k]);
     m.stiffness_11[i] = E / (1.0 - nu * nu);
     m.stiffness_12[i] = nu * E / (1.0 - nu * nu);
     m.stiffness_shear[i] = E / (1.0 + nu);
@@ -125,7 +124,7 @@ void set_up_platens(Model& m, const SimulationConfig& c) {
   p.moving[0] = true;
   p.moving[1] = !c.loading.one_platen_moving;
   p.speed = platen_speed_for_rate(c.loading, m.nominal_length);
-  p.ramp_time = effective_ramp_time(c.loading);
+  p.ramp_time = effective_ramp_time(c.loading, m.nominal_length, m.max_sound_speed);
   p.sticking = c.loading.sticking_platens;
 }
 

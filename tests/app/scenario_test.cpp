@@ -2,6 +2,7 @@
 // the live/restart diff.
 #include "app/scenario.h"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -44,8 +45,9 @@ TEST(Scenarios, EveryFileLoadsAndValidates) {
   }
 }
 
-// The default cases of physics.md 5.3: each file runs its rate with t0 = 0.1 eps_ref / rate
-// (the table's t0, to the last bit of a double: 1e-15 relative) on the paper's specimen.
+// The default cases of physics.md 5.3: each file runs its rate with the table's
+// t0 = 0.1 eps_ref / rate, raised to 2 longitudinal transits of the sample where that is
+// longer (loading.ramp_transit_times, engine/config.h; 1e-15 relative) on the paper's specimen.
 TEST(Scenarios, RateVariantsFollowPhysicsSection53) {
   const fs::path dir = test::source_dir() / "scenarios";
   const std::pair<const char*, double> cases[] = {
@@ -55,7 +57,12 @@ TEST(Scenarios, RateVariantsFollowPhysicsSection53) {
       const LoadedScenario s = load_scenario(dir / (test + "_" + rate + ".toml"));
       const SimulationConfig& sim = s.config.simulation;
       EXPECT_EQ(sim.loading.strain_rate, std::stod(rate));
-      EXPECT_NEAR(effective_ramp_time(sim.loading), t0, 1e-15 * t0) << test << " " << rate;
+      const double length = nominal_length(sim.sample, sim.lattice);
+      double c_max = 0.0;
+      for (const auto& m : sim.minerals) c_max = std::max(c_max, longitudinal_wave_speed(m));
+      const double expected = std::max(t0, 2.0 * length / c_max);
+      EXPECT_NEAR(effective_ramp_time(sim.loading, length, c_max), expected, 1e-15 * expected)
+          << test << " " << rate;
       EXPECT_EQ(sim.solver.material, "utss_damage");
       EXPECT_TRUE(sim.polycrystal.enabled);
       EXPECT_EQ(sim.lattice.spacing, 0.4e-3);
