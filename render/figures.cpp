@@ -17,8 +17,15 @@ View particle_view(const Particles& particles, const FigureFrame& frame,
   view.y = particles.y;
   view.splat_radius = 0.5 * particles.spacing;
   view.plot_area = layout.plot_area;
+  // The title sits at the top-left of the plot area: fit the specimen below it.
+  const int title_band = title.empty() ? 0 : 22;  // one ProggyClean line with padding [px]
+  PixelRect below_title = layout.plot_area;
+  below_title.height = std::max(1, below_title.height - title_band);
   view.camera = fit_camera_to_particles(view.x, view.y, view.splat_radius,
-                                        frame.margin_fraction, layout.plot_area);
+                                        frame.margin_fraction, below_title);
+  // The camera centres the specimen in the whole plot area; move the view up by half the
+  // band so the specimen sits centred in the part below the title.
+  view.camera.centre_y += 0.5 * title_band * view.camera.metres_per_pixel;
   view.color_bar.area = layout.color_bar;
   if (!title.empty()) view.annotations.push_back(title);
   return view;

@@ -5,8 +5,9 @@
 #   cmake --build build --target update_goldens
 # and look at the new PNGs before committing them (docs/rendering.md, "Golden images").
 
-add_library(rockfrac_render_test_scenes STATIC render_scenes.cpp)
-target_link_libraries(rockfrac_render_test_scenes PUBLIC rockfrac_settings rockfrac_render)
+add_library(rockfrac_render_test_scenes STATIC render_scenes.cpp specimen_scenes.cpp)
+target_link_libraries(rockfrac_render_test_scenes
+  PUBLIC rockfrac_settings rockfrac_render rockfrac_engine)
 
 # Renders one scene in a fresh process (thread-count invariance, docs/images).
 add_executable(rockfrac_render_snapshot render_snapshot_main.cpp)

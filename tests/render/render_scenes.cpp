@@ -147,7 +147,8 @@ Scene overlay_scene(int width, int height) {
 }
 
 std::vector<Scene> golden_scenes() {
-  return {gap_scene(), mineral_scene(), stress_scene(), overlay_scene()};
+  return {gap_scene(),     mineral_scene(),          stress_scene(),
+          overlay_scene(), specimen_mineral_scene(), damage_frame_scene()};
 }
 
 Scene scene_by_name(const std::string& name, int width, int height) {
@@ -156,7 +157,11 @@ Scene scene_by_name(const std::string& name, int width, int height) {
   if (name == "minerals") return sized ? mineral_scene(width, height) : mineral_scene();
   if (name == "stress") return sized ? stress_scene(width, height) : stress_scene();
   if (name == "overlay") return sized ? overlay_scene(width, height) : overlay_scene();
-  throw std::invalid_argument("unknown scene '" + name + "' (gap, minerals, stress, overlay)");
+  if (name == "specimen_minerals")
+    return sized ? specimen_mineral_scene(width, height) : specimen_mineral_scene();
+  if (name == "damage_frame") return sized ? damage_frame_scene(width, height) : damage_frame_scene();
+  throw std::invalid_argument("unknown scene '" + name +
+                              "' (gap, minerals, stress, overlay, specimen_minerals, damage_frame)");
 }
 
 }  // namespace rockfrac::render::test

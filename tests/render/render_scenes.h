@@ -1,5 +1,6 @@
 // Small deterministic scenes shared by the render tests, the golden images and the
-// snapshot tool. Everything is analytic or built from fixed lists: no randomness, no engine.
+// snapshot tool. The first four are analytic or built from fixed lists (no engine); the last
+// two come from the engine (specimen_scenes.cpp).
 #pragma once
 
 #include <optional>
@@ -37,6 +38,11 @@ Scene stress_scene(int width = 256, int height = 256);
 // The gap scene in a 640 x 360 frame with the full overlay: run panel, a stress-strain
 // curve with its marker, parameters and an error message.
 Scene overlay_scene(int width = 640, int height = 360);
+
+// The mineral map of the default polycrystal N1 on the coarse 1 mm lattice.
+Scene specimen_mineral_scene(int width = 256, int height = 256);
+// The damage of the coarse (1 mm) default-granite disc at 50 /s just past its peak load.
+Scene damage_frame_scene(int width = 256, int height = 256);
 
 // Every scene with a golden image, in a fixed order.
 std::vector<Scene> golden_scenes();
