@@ -8,7 +8,7 @@ include(GoogleTest)
 # The main of every test executable: it sets the environment the tests rely on
 # (tests/support/test_main.cpp), so they behave the same under ctest and by hand.
 add_library(rockfrac_test_main STATIC support/test_main.cpp)
-target_link_libraries(rockfrac_test_main PUBLIC GTest::gtest rockfrac_settings)
+target_link_libraries(rockfrac_test_main PUBLIC GTest::gtest rockfrac_settings OpenMP::OpenMP_CXX)
 target_compile_definitions(rockfrac_test_main PUBLIC
   ROCKFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROCKFRAC_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
