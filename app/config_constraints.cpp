@@ -177,6 +177,17 @@ void check_output(Checker& ck) {
     ck.fail({"output.frame_every", "loading.test"},
             "output.frame_every = strain needs a loading test (there is no nominal strain with "
             "loading.test = none); use frame_every = \"time\"");
+  // The overlay's panels take a column of at least 220 px and need about 300 px of height
+  // (render/view.cpp frame_layout, render/imgui_layer.cpp); the specimen keeps >= 64 px.
+  constexpr int overlay_min_width = 400, overlay_min_height = 320;
+  if (c.output.overlay &&
+      (c.output.image_width < overlay_min_width || c.output.image_height < overlay_min_height))
+    ck.fail({"output.overlay", "output.image_width", "output.image_height"},
+            "output.overlay = true needs frames of at least " + std::to_string(overlay_min_width) +
+                " x " + std::to_string(overlay_min_height) + " px, not " +
+                std::to_string(c.output.image_width) + " x " +
+                std::to_string(c.output.image_height) +
+                "; set output.overlay = false or enlarge output.image_width / image_height");
   for (int i = 0; i < render_field_count; ++i) {
     const auto field = static_cast<RenderField>(i);
     const ColourRange& r = c.output.colour[i];

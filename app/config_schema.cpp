@@ -225,7 +225,7 @@ void add_polycrystal_keys(std::vector<Param>& t) {
 }
 
 auto mineral_member(std::size_t k, double MineralProperties::*member) {
-  auto access = [k, member](auto& c) -> auto& { return c.simulation.minerals[k].*member; };
+  auto access = [ k, member ](auto& c) -> auto& { return c.simulation.minerals[k].*member; };
   return access;
 }
 
@@ -344,7 +344,7 @@ void add_stop_keys(std::vector<Param>& t) {
 
 void add_output_keys(std::vector<Param>& t) {
   Param fields = base("output.fields", ParamType::choice_list, Reload::live, "[DEFAULT]",
-                      "Fields drawn into frames/<field>/ (one image sequence each).");
+                      "Fields drawn into frames/<field>_NNNNN.png (one image sequence each).");
   for (const std::string_view n : render_field_names()) fields.choices.emplace_back(n);
   fields.get = [](const ScenarioConfig& c) -> ParamValue {
     std::vector<std::string> names;
@@ -377,7 +377,39 @@ void add_output_keys(std::vector<Param>& t) {
   t.push_back(integer("output.vtk_every", FIELD(output.vtk_every), closed(0, 1e6), Reload::live,
                       "[DEFAULT]", "Write a VTK file every N frames for ParaView; 0 = off."));
   t.push_back(flag("output.animation", FIELD(output.animation), Reload::live, "[DEFAULT]",
-                   "Encode each field's frames into a video at the end (needs ffmpeg)."));
+                   "Encode each field's frames into a video at the end (needs ffmpeg): "
+                   "animation.mp4 and .gif of the first field, animation_<field>.mp4 of the "
+                   "others."));
+  t.push_back(quantity("output.animation_fps", FIELD(output.animation_fps), "", closed(1, 120),
+                       Reload::live, "[DEFAULT]", "Frames per second of the animations."));
+  t.push_back(integer("output.curve_rows_per_frame", FIELD(output.curve_rows_per_frame),
+                      closed(1, 10000), Reload::live, "[DEFAULT]",
+                      "Rows of curves.csv per frame, evenly spaced in steps; the last is at the "
+                      "frame's end."));
+  t.push_back(integer("output.checkpoint_every", FIELD(output.checkpoint_every), closed(0, 1e6),
+                      Reload::live, "[DEFAULT]",
+                      "Write checkpoint.bin every N frames; 0 = only at the end, on Ctrl-C and "
+                      "on errors."));
+  t.push_back(quantity("output.checkpoint_minutes", FIELD(output.checkpoint_minutes), "",
+                       closed(0, 1e6), Reload::live, "[DEFAULT]",
+                       "Also write a checkpoint when this many minutes of wall time passed "
+                       "since the last one; 0 = off."));
+}
+
+void add_probe_keys(std::vector<Param>& t) {
+  t.push_back(integer("probes.crack_particles", FIELD(probes.crack_particles), closed(1, 1e9),
+                      Reload::live, "[DEFAULT]",
+                      "The first crack is visible when a connected set of this many particles "
+                      "with D >= crack_damage exists."));
+  t.push_back(integer("probes.crack_check_every", FIELD(probes.crack_check_every), closed(1, 1e9),
+                      Reload::live, "[DEFAULT]",
+                      "Steps between crack checks (at steps divisible by it)."));
+  t.push_back(quantity("probes.crack_damage", FIELD(probes.crack_damage), "", left_open(0, 1),
+                       Reload::live, "[P: physics.md 4.6]",
+                       "Damage from which a particle counts as cracked."));
+  t.push_back(integer("probes.fragment_min_particles", FIELD(probes.fragment_min_particles),
+                      closed(1, 1e9), Reload::live, "[DEFAULT]",
+                      "Fragments in summary.json count from this many particles up."));
 }
 
 // Unit in which a field's colour range is written.
@@ -435,6 +467,7 @@ std::vector<Param> build_schema() {
   add_stop_keys(t);
   add_output_keys(t);
   add_colour_keys(t);
+  add_probe_keys(t);
   add_run_keys(t);
   return t;
 }

@@ -77,6 +77,17 @@ class Loader {
     load_file(file, top_label_, {});
   }
 
+  // A scenario held in memory; `label` names it in messages and includes are relative to
+  // its folder.
+  void load_top_text(std::string_view text, const std::string& label) {
+    top_label_ = label;
+    try {
+      load_entries(parse_toml(text, label), fs::path(label), label, {});
+    } catch (const TomlSyntaxError& e) {
+      error({label, e.position, "", "TOML syntax error: " + e.message, {}});
+    }
+  }
+
   void apply(const Override& o) { apply_override(result_, o, errors_); }
 
   // The scenario name defaults to the file stem of the top-level file.
@@ -112,12 +123,17 @@ class Loader {
     if (!entries) return;
     if (std::find(result_.files.begin(), result_.files.end(), file) == result_.files.end())
       result_.files.push_back(file);
+    load_entries(*entries, file, label, notes);
+  }
+
+  void load_entries(const std::vector<TomlEntry>& entries, const fs::path& file,
+                    const std::string& label, const std::vector<std::string>& notes) {
     std::error_code ec;
     stack_.push_back(fs::weakly_canonical(file, ec));
-    check_schema_version(*entries, label, notes, errors_);
-    for (const TomlEntry& e : *entries)
+    check_schema_version(entries, label, notes, errors_);
+    for (const TomlEntry& e : entries)
       if (e.key == "include") load_includes(e, file, label, notes);
-    for (const TomlEntry& e : *entries) apply_entry(e, label, notes);
+    for (const TomlEntry& e : entries) apply_entry(e, label, notes);
     stack_.pop_back();
   }
 
@@ -352,6 +368,15 @@ LoadedScenario load_scenario(const fs::path& file, const std::vector<Override>& 
   loader.load_top(file);
   for (const Override& o : overrides) loader.apply(o);
   loader.default_name(file);
+  return loader.finish();
+}
+
+LoadedScenario load_scenario_text(std::string_view text, const std::string& label,
+                                  const std::vector<Override>& overrides) {
+  Loader loader;
+  loader.load_top_text(text, label);
+  for (const Override& o : overrides) loader.apply(o);
+  loader.default_name(fs::path(label));
   return loader.finish();
 }
 

@@ -76,6 +76,12 @@ struct LoadedScenario {
 LoadedScenario load_scenario(const std::filesystem::path& file,
                              const std::vector<Override>& overrides = {});
 
+// The same for a scenario held in memory (a checkpoint's configuration, a test's text).
+// `label` names it in messages, gives the default scenario.name (its stem) and the folder
+// includes are relative to. No file is recorded in LoadedScenario::files.
+LoadedScenario load_scenario_text(std::string_view text, const std::string& label,
+                                  const std::vector<Override>& overrides = {});
+
 // Apply one override to a resolved scenario (records its origin). A bad key or value
 // appends a diagnostic to `errors` and leaves the configuration as it was.
 void apply_override(LoadedScenario& scenario, const Override& override_,

@@ -64,9 +64,13 @@ struct OutputConfig {
   int image_height = 1024;                // [px], even
   std::vector<RenderField> fields = {RenderField::damage, RenderField::mineral};
   std::array<ColourRange, render_field_count> colour = default_colour_ranges();
-  bool overlay = true;    // the Dear ImGui overlay on every frame
-  int vtk_every = 0;      // write VTK every N frames; 0 = off
-  bool animation = true;  // encode the frames to a video at the end (ffmpeg)
+  bool overlay = true;              // the Dear ImGui overlay on every frame
+  int vtk_every = 0;                // write VTK every N frames; 0 = off
+  bool animation = true;            // encode the frames to a video at the end (ffmpeg)
+  double animation_fps = 15.0;      // frames per second of animation.mp4 / .gif
+  int curve_rows_per_frame = 10;    // rows of curves.csv per frame (the last at the frame's end)
+  int checkpoint_every = 10;        // frames between checkpoints; 0 = only at the end and on Ctrl-C
+  double checkpoint_minutes = 5.0;  // also checkpoint after this much wall time [min]; 0 = off
 
   static std::array<ColourRange, render_field_count> default_colour_ranges();
   const ColourRange& range(RenderField f) const { return colour[static_cast<int>(f)]; }
@@ -81,6 +85,18 @@ struct StopConfig {
   bool operator==(const StopConfig&) const = default;
 };
 
+// What the loop measures besides the every-step platen probes (docs/usage.md "Probes").
+struct ProbeConfig {
+  // The first visible crack: the largest connected set of particles with D >= crack_damage
+  // (engine/analysis.h largest_crack) reaches crack_particles, checked every
+  // crack_check_every steps (at steps divisible by it, so resumed runs check the same steps).
+  int crack_particles = 5;
+  int crack_check_every = 20;
+  double crack_damage = 0.99;       // [physics.md 4.6: D >= 0.99 means cracked]
+  int fragment_min_particles = 10;  // fragments of the summary count from this size up
+  bool operator==(const ProbeConfig&) const = default;
+};
+
 struct RunSettings {
   int threads = 0;  // OpenMP threads; 0 = the OpenMP default (all cores)
   bool operator==(const RunSettings&) const = default;
@@ -91,6 +107,7 @@ struct ScenarioConfig {
   SimulationConfig simulation;
   OutputConfig output;
   StopConfig stop;
+  ProbeConfig probes;
   RunSettings run;
   bool operator==(const ScenarioConfig&) const = default;
 };

@@ -64,8 +64,8 @@ TEST(Schema, KeysAreUniqueAndDocumented) {
     }
   }
   // 2 scenario + 3 lattice + 8 sample + 11 polycrystal + 3 x 13 minerals + 8 solver +
-  // 6 loading + 4 stop + 9 output + 7 x 3 colour + 1 run.
-  EXPECT_EQ(schema().size(), 112u);
+  // 6 loading + 4 stop + 13 output + 7 x 3 colour + 4 probes + 1 run.
+  EXPECT_EQ(schema().size(), 120u);
 }
 
 TEST(Schema, EveryMineralPropertyIsAddressedByName) {
