@@ -1,5 +1,6 @@
 # The rockfrac executable and rockfrac_app_lib (everything but main(), so tests link it).
 find_package(tomlplusplus 3.3 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)  # summary.json (app/run_summary.cpp)
 
 add_library(rockfrac_app_lib STATIC
   units.cpp
@@ -12,11 +13,27 @@ add_library(rockfrac_app_lib STATIC
   scenario_summary.cpp
   sweep.cpp
   cli.cpp
+  atomic_file.cpp
+  process.cpp
+  frame_schedule.cpp
+  curves.cpp
+  run_tracker.cpp
+  checkpoint.cpp
+  vtk_output.cpp
+  frame_views.cpp
+  progress.cpp
+  animation.cpp
+  run_summary.cpp
+  hot_reload.cpp
+  run_loop.cpp
+  sweep_runner.cpp
+  commands.cpp
+  material_point_command.cpp
 )
 target_link_libraries(rockfrac_app_lib
-  PUBLIC rockfrac_settings rockfrac_engine
-  PRIVATE tomlplusplus::tomlplusplus)
+  PUBLIC rockfrac_settings rockfrac_engine rockfrac_render
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_definitions(rockfrac_app_lib PRIVATE ROCKFRAC_VERSION="${PROJECT_VERSION}")
 
 add_executable(rockfrac main.cpp)
-target_link_libraries(rockfrac PRIVATE rockfrac_app_lib rockfrac_render)
+target_link_libraries(rockfrac PRIVATE rockfrac_app_lib)

@@ -24,6 +24,7 @@ inline constexpr int exit_ok = 0;
 inline constexpr int exit_run_failed = 1;     // a run, sweep or benchmark failed
 inline constexpr int exit_usage = 2;          // bad arguments or invalid configuration
 inline constexpr int exit_not_available = 3;  // the command is not wired into this build
+inline constexpr int exit_interrupted = 130;  // stopped by SIGINT/SIGTERM (128 + SIGINT)
 
 // `rockfrac run SCENARIO ...`
 struct RunRequest {

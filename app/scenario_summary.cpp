@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "app/frame_schedule.h"
 #include "engine/specimen/lattice.h"
 
 namespace rockfrac::app {
@@ -66,13 +67,6 @@ void describe_specimen(std::ostream& out, const SimulationConfig& s) {
   out << "material:  " << s.solver.material << "\n";
 }
 
-// Time at which the nominal strain reaches `strain` under the linear ramp of physics.md
-// 5.1: eps = rate t^2 / (2 t0) for t <= t0, else rate (t - t0/2) [s].
-double time_at_strain(double strain, double rate, double t0) {
-  if (strain <= 0.5 * rate * t0) return std::sqrt(2.0 * strain * t0 / rate);
-  return strain / rate + 0.5 * t0;
-}
-
 void describe_loading(std::ostream& out, const ScenarioConfig& c) {
   const LoadingConfig& l = c.simulation.loading;
   const StopConfig& stop = c.stop;
@@ -97,8 +91,8 @@ void describe_loading(std::ostream& out, const ScenarioConfig& c) {
     out << "stop:      ";
     if (l.stop_nominal_strain > 0)
       out << "nominal strain " << format_number(l.stop_nominal_strain) << " (t = eps / rate + "
-          << "t0 / 2 = " << approx(time_at_strain(l.stop_nominal_strain, l.strain_rate, t0), "s")
-          << "); ";
+          << "t0 / 2 = "
+          << approx(time_at_nominal_strain(l.stop_nominal_strain, l.strain_rate, t0), "s") << "); ";
     if (l.stop_post_peak_fraction > 0)
       out << "force below " << format_number(l.stop_post_peak_fraction)
           << " x peak after the peak; ";

@@ -14,6 +14,7 @@
 #   libpng-dev                  PNG frames and image diffs
 #   libgtest-dev libgmock-dev   GoogleTest
 #   libtomlplusplus-dev         the TOML parser for scenario files (toml++ 3.3, header-only)
+#   nlohmann-json3-dev          summary.json written and read back by sweeps (header-only)
 #   ffmpeg                      animation.mp4 / .gif from the PNG frames (optional at run time)
 #   gnuplot-nox                 the reproduction figures (force-displacement, DIF plots)
 #   ccache                      faster rebuilds on 2 cores (used automatically when present)
@@ -22,7 +23,7 @@ set -euo pipefail
 packages=(
   g++ cmake make pkg-config
   libeigen3-dev libcgal-dev libosmesa6-dev libimgui-dev libpng-dev
-  libgtest-dev libgmock-dev libtomlplusplus-dev
+  libgtest-dev libgmock-dev libtomlplusplus-dev nlohmann-json3-dev
   ffmpeg gnuplot-nox ccache
 )
 

@@ -17,26 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::ScratchDir;
 
-struct CliResult {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-// Runs `rockfrac <args...>` in-process.
-CliResult run_rockfrac(const std::vector<std::string>& args, const CommandHooks& hooks = {}) {
-  std::vector<std::string> storage = {"rockfrac"};
-  storage.insert(storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : storage) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  std::ostringstream out, err;
-  CliResult r;
-  r.code = run_cli(static_cast<int>(storage.size()), argv.data(), hooks, out, err);
-  r.out = out.str();
-  r.err = err.str();
-  return r;
-}
+using test::CliResult;
+using test::run_rockfrac;
 
 struct MalformedCase {
   const char* name;
@@ -194,6 +176,21 @@ const std::vector<MalformedCase>& malformed_cases() {
        {},
        {"/bad.toml:3:11: error: solver.courant = 0: out of range",
         "/bad.toml:4:11: error: solver.av_beta = -1: out of range; allowed 0 <= value <= 20"}},
+      {"crack check interval of zero steps",
+       {{"bad.toml", header + "[probes]\ncrack_check_every = 0\n"}},
+       {},
+       {"/bad.toml:3:21: error: probes.crack_check_every = 0: out of range; allowed 1 <= value "
+        "<= 1000000000"}},
+      {"negative checkpoint interval",
+       {{"bad.toml", header + "[output]\ncheckpoint_minutes = -1\n"}},
+       {},
+       {"/bad.toml:3:22: error: output.checkpoint_minutes = -1: out of range; allowed 0 <= "
+        "value <= 1e6"}},
+      {"overlay on a frame too small for it",
+       {{"bad.toml", header + "[output]\noverlay = true\nimage_width = 256\n"}},
+       {},
+       {"/bad.toml:3:1: error: output.overlay = true needs frames of at least 400 x 320 px, not "
+        "256 x 1024; set output.overlay = false or enlarge output.image_width / image_height"}},
       {"no such file", {}, {}, {"/none.toml: error: cannot read ", "it does not exist"}},
       {"bad --set syntax",
        {{"ok.toml", header}},
@@ -467,9 +464,11 @@ TEST(CliExecutable, ExitCodesReachTheShell) {
   std::getline(in, line);
   EXPECT_EQ(line, bad.string() +
                       ":3:11: error: solver.courant = 9: out of range; allowed 0 < value <= 1");
-  EXPECT_EQ(status(exe + " run " + (test::source_dir() / "scenarios/brazilian.toml").string() +
-                   " 2> /dev/null"),
-            3);
+  // an output folder that cannot be created: the run fails (1) before it starts
+  const fs::path blocker = dir.write("not_a_folder", "x");
+  EXPECT_EQ(status(exe + " run " + (test::source_dir() / "scenarios/fast/ucs_fast.toml").string() +
+                   " --out " + (blocker / "run").string() + " 2> /dev/null"),
+            1);
 }
 
 }  // namespace

@@ -7,7 +7,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include "app/cli.h"
 
 namespace rockfrac::app::test {
 
@@ -44,5 +49,35 @@ class ScratchDir {
  private:
   std::filesystem::path path_;
 };
+
+struct CliResult {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs `rockfrac <args...>` in-process; `wire` makes the hooks, printing to the same streams
+// as the command line (app/commands.h standard_hooks, or test doubles).
+inline CliResult run_rockfrac(
+    const std::vector<std::string>& args,
+    const std::function<CommandHooks(std::ostream&, std::ostream&)>& wire) {
+  std::vector<std::string> storage = {"rockfrac"};
+  storage.insert(storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& s : storage) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  std::ostringstream out, err;
+  const CommandHooks hooks = wire(out, err);
+  CliResult r;
+  r.code = run_cli(static_cast<int>(storage.size()), argv.data(), hooks, out, err);
+  r.out = out.str();
+  r.err = err.str();
+  return r;
+}
+
+inline CliResult run_rockfrac(const std::vector<std::string>& args,
+                              const CommandHooks& hooks = {}) {
+  return run_rockfrac(args, [&](std::ostream&, std::ostream&) { return hooks; });
+}
 
 }  // namespace rockfrac::app::test

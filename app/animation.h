@@ -1,0 +1,28 @@
+// animation.mp4 / animation.gif from the PNG frames, with ffmpeg when it is installed
+// (tooling.md section 6): H.264, yuv420p (frame sizes are even by the schema), CRF 18; the
+// GIF is scaled to at most 480 px wide with a palette of its own. The first field of
+// output.fields gives animation.mp4 and animation.gif, every other field animation_<field>.mp4.
+// Encoders write to a temporary name that is renamed when complete.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rockfrac::app {
+
+struct AnimationResult {
+  std::vector<std::string> written;  // file names in the run folder
+  std::string note;                  // why something was skipped or failed; "" if none
+};
+
+// `fields` in output order; frames are frames/<field>_NNNNN.png in `run_dir`. ffmpeg's
+// output goes to run_dir/ffmpeg.log. Never throws: problems are reported in the note.
+AnimationResult make_animations(const std::filesystem::path& run_dir,
+                                const std::vector<std::string>& fields, double fps,
+                                const std::string& ffmpeg);
+
+// Whether `ffmpeg -version` runs.
+bool ffmpeg_available(const std::string& ffmpeg);
+
+}  // namespace rockfrac::app

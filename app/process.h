@@ -1,0 +1,52 @@
+// Child processes (ffmpeg, the runs of a sweep) and the interrupt signals of long commands.
+//
+// Interrupts without a signal handler or global flag: a long command blocks SIGINT and
+// SIGTERM in its main thread before any other thread exists (every thread it starts
+// inherits the mask), and polls for them with sigtimedwait(). Child processes start with
+// an empty mask and default dispositions, so ffmpeg and sweep runs react to signals normally.
+#pragma once
+
+#include <signal.h>
+#include <sys/types.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rockfrac::app {
+
+class InterruptSignals {
+ public:
+  // Blocks SIGINT and SIGTERM in the calling thread. Call before any thread is started.
+  InterruptSignals();
+  // Restores the previous mask (a pending SIGINT is then delivered as usual).
+  ~InterruptSignals();
+  InterruptSignals(const InterruptSignals&) = delete;
+  InterruptSignals& operator=(const InterruptSignals&) = delete;
+
+  // How many of SIGINT/SIGTERM arrived since the last call (0, 1 or 2: each is counted
+  // once while pending). Never blocks.
+  int take();
+  // Waits up to `seconds` for one of them; true if one arrived (and was taken).
+  bool wait(double seconds);
+
+ private:
+  sigset_t blocked_{};
+  sigset_t previous_{};
+};
+
+// Starts argv[0] (searched in PATH) with stdout and stderr appended to `log` ("" keeps
+// them), stdin from /dev/null, an empty signal mask, and in its own process group when
+// `own_group` (so a terminal's Ctrl-C reaches only the parent, which forwards it).
+// Returns the pid, or -1 with `error` set (e.g. the program is not installed).
+pid_t start_process(const std::vector<std::string>& argv, const std::filesystem::path& log,
+                    bool own_group, std::string& error);
+
+// Waits for pid; returns its exit code, 128 + signal when it was killed by one.
+int wait_process(pid_t pid);
+
+// start_process + wait_process; -1 when it could not start (error set).
+int run_process(const std::vector<std::string>& argv, const std::filesystem::path& log,
+                std::string& error);
+
+}  // namespace rockfrac::app

@@ -1,0 +1,64 @@
+// summary.json of a run (docs/usage.md "summary.json" lists every key with its unit), and
+// reading it back for the strengths table of a sweep. The only translation unit with
+// nlohmann/json besides the sweep runner's reader.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/run_tracker.h"
+#include "app/scenario_config.h"
+#include "engine/analysis.h"
+#include "engine/model.h"
+#include "engine/state.h"
+
+namespace rockfrac::app {
+
+// Where a failed step broke (engine/step.h StepError), in user terms.
+struct StepFailure {
+  std::string stage;
+  int particle = -1;           // engine index
+  int specimen_particle = -1;  // index in particles.csv of `rockfrac specimen`
+  double x0 = 0.0, y0 = 0.0;   // its reference position [m]
+  std::int64_t step = 0;
+  double time = 0.0;  // [s]
+  std::string message;
+};
+
+struct RunSummaryInputs {
+  std::string scenario_file;
+  const ScenarioConfig* config = nullptr;
+  const Model* model = nullptr;
+  const State* state = nullptr;
+  const TrackerState* tracker = nullptr;
+  std::string status;             // "complete", "interrupted", "failed", "restarted"
+  std::int64_t frames = 0;        // frames written
+  double wall_seconds = 0.0;      // all sessions [s]
+  double stepping_seconds = 0.0;  // wall time inside step() and the probes, this session [s]
+  std::int64_t session_steps = 0;
+  int threads = 0;   // OpenMP threads used
+  int sessions = 1;  // 1 + the number of resumes
+  FragmentSummary fragments;
+  int fragment_min_particles = 0;
+  std::optional<StepFailure> failure;
+  std::string error;                 // any other error that ended the run
+  std::vector<std::string> outputs;  // files written, relative to the run folder
+};
+
+std::string run_summary_json(const RunSummaryInputs& in);
+
+// What a sweep's strengths table takes from a summary.json.
+struct RunResult {
+  std::string scenario, status, stop_reason, config_toml;
+  double strain_rate = 0.0, peak_force = 0.0, strength = 0.0, time_of_peak = 0.0;
+  double first_crack_time = 0.0, first_crack_fraction = 0.0, mean_pressure_at_peak = 0.0;
+  int fragments = 0;
+  bool has_first_crack = false;
+};
+// Throws std::runtime_error naming the file when it is missing or not a summary.
+RunResult read_run_summary(const std::filesystem::path& file);
+
+}  // namespace rockfrac::app

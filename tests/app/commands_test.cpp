@@ -1,0 +1,132 @@
+// The commands besides run: specimen (files, Table 2, Figure 4), bench, material-point and
+// sweep (child runs, strengths table, skipping complete runs).
+#include "app/commands.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "render/png_io.h"
+#include "run_test_support.h"
+
+namespace rockfrac::app {
+namespace {
+
+namespace fs = std::filesystem;
+using test::ScratchDir;
+
+using test::CliResult;
+
+// `rockfrac <args>` in-process with every hook wired as in main.cpp.
+CliResult rockfrac(const std::vector<std::string>& args) {
+  return test::run_rockfrac(args, [](std::ostream& out, std::ostream& err) {
+    return standard_hooks(out, err, ROCKFRAC_EXECUTABLE);
+  });
+}
+
+std::size_t line_count(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// The paper's specimen: N1 (31250 particles), the disc (12281) and the block (9375).
+TEST(SpecimenCommand, WritesGrainsParticlesTableTwoAndMineralMaps) {
+  ScratchDir dir;
+  const fs::path out = dir.path() / "specimen";
+  const CliResult r =
+      rockfrac({"specimen", (test::source_dir() / "scenarios" / "brazilian.toml").string(), "--out",
+                out.string()});
+  ASSERT_EQ(r.code, exit_ok) << r.err;
+  // particles.csv: a header and one row per disc particle (the paper's 12281)
+  EXPECT_EQ(line_count(test::read_text(out / "particles.csv")), 12282u);
+  EXPECT_GT(line_count(test::read_text(out / "grains.csv")), 300u);  // ~384 grains x vertices
+  const std::string table = test::read_text(out / "mineral_fractions.md");
+  for (const char* row : {"| target |", "| N1 (particle count) | 31250 |",
+                          "| disc (particle count) | 12281 |", "| block (particle count) | 9375 |"})
+    EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+  EXPECT_NE(table.find("- grains: "), std::string::npos);
+  // Figure 4: N1 is twice as high as wide, the disc square (plus the legend column)
+  const render::Image n1 = render::read_png((out / "minerals_n1.png").string());
+  const render::Image disc = render::read_png((out / "minerals_disc.png").string());
+  EXPECT_GT(n1.height, n1.width);
+  EXPECT_EQ(disc.height, 1024 + 16);
+  EXPECT_NE(r.out.find("N1 31250 particles, disc 12281 particles"), std::string::npos) << r.out;
+}
+
+TEST(BenchCommand, PrintsThroughputAndEveryStage) {
+  const CliResult r = rockfrac(
+      {"bench", (test::source_dir() / "scenarios" / "fast" / "rectangle_fast.toml").string(),
+       "--steps", "20", "--set", "run.threads=1"});
+  ASSERT_EQ(r.code, exit_ok) << r.err;
+  EXPECT_NE(r.out.find("rectangle_fast: 650 particles, 20 steps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("particle-steps/s"), std::string::npos);
+  for (const char* stage : {"predict", "neighbours", "pair sums", "material", "time step"})
+    EXPECT_NE(r.out.find("  " + std::string(stage) + " "), std::string::npos) << stage;
+}
+
+TEST(MaterialPointCommand, PrintsOneRowPerIncrementAndRejectsBadOptions) {
+  const CliResult r =
+      rockfrac({"material-point", "--mineral", "quartz", "--path", "uniaxial_tension",
+                "--final-strain", "0.001", "--increments", "10"});
+  ASSERT_EQ(r.code, exit_ok) << r.err;
+  // the header and increments 0..10
+  EXPECT_EQ(line_count(r.out), 12u);
+  EXPECT_EQ(r.out.rfind("increment,exx,eyy,exy,sxx_Pa", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("\n0,0,0,0,0,0,0,"), std::string::npos) << r.out;
+
+  ScratchDir dir;
+  const fs::path file = dir.path() / "mp.csv";
+  EXPECT_EQ(rockfrac({"material-point", "--path", "pure_shear", "--increments", "5", "--out",
+                      file.string(), "--set", "minerals.feldspar.tensile_strength=12 MPa"})
+                .code,
+            exit_ok);
+  EXPECT_EQ(line_count(test::read_text(file)), 7u);
+
+  const CliResult bad = rockfrac({"material-point", "--increments", "zero"});
+  EXPECT_EQ(bad.code, exit_usage);
+  EXPECT_NE(bad.err.find("--increments zero: expected a number"), std::string::npos) << bad.err;
+  const CliResult unknown = rockfrac({"material-point", "--mineral", "mica"});
+  EXPECT_EQ(unknown.code, exit_usage);
+  EXPECT_NE(unknown.err.find("--mineral mica: not a mineral of the table"), std::string::npos);
+  EXPECT_EQ(rockfrac({"material-point", "--help"}).code, exit_ok);
+}
+
+// Two short elastic runs at 50 and 100 /s, two at once; then the sweep again skips them.
+TEST(SweepCommand, RunsEveryRunAndWritesTheStrengthsTable) {
+  ScratchDir dir;
+  test::write_resolved_scenario(dir, "base.toml", "brazilian_fast",
+                                {"stop.nominal_strain=3e-4", "output.frame_strain_interval=1e-4"});
+  const fs::path sweep = dir.write("rates.toml",
+                                   "schema_version = 1\n[sweep]\nbase = \"base.toml\"\nrun_name = "
+                                   "\"disc_{loading.strain_rate}\"\n"
+                                   "[set]\noutput.animation = false\n"
+                                   "[vary]\nloading.strain_rate = [\"50 /s\", \"100 /s\"]\n");
+  const fs::path out = dir.path() / "sweep";
+  const CliResult r = rockfrac({"sweep", sweep.string(), "--out", out.string(), "--jobs", "2"});
+  ASSERT_EQ(r.code, exit_ok) << r.err << r.out;
+  const auto rows = test::read_csv(out / "strengths.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0][0], "run");
+  EXPECT_EQ(rows[0][1], "loading.strain_rate");
+  EXPECT_EQ(rows[0][2], "strain_rate_per_s");
+  EXPECT_EQ(rows[1][0], "disc_50");
+  EXPECT_EQ(rows[1][2], "50");
+  EXPECT_EQ(rows[2][2], "100");
+  for (std::size_t i = 1; i < 3; ++i) {
+    EXPECT_EQ(rows[i][10], "complete") << rows[i][0];
+    EXPECT_GT(std::stod(rows[i][4]), 0.0);  // strength
+  }
+  // with --jobs 2 each run is single-threaded
+  EXPECT_NE(test::read_text(out / "disc_50" / "scenario.toml").find("threads = 1"),
+            std::string::npos);
+  EXPECT_NE(test::read_text(out / "strengths.md").find("| disc_100 | 100 /s | 100 |"),
+            std::string::npos)
+      << test::read_text(out / "strengths.md");
+
+  const CliResult again = rockfrac({"sweep", sweep.string(), "--out", out.string(), "--jobs", "2"});
+  EXPECT_EQ(again.code, exit_ok);
+  EXPECT_NE(again.out.find("skipped disc_50: complete"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("skipped disc_100: complete"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rockfrac::app
