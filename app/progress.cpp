@@ -51,7 +51,8 @@ std::string ProgressLine::text(const ProgressSample& p) const {
     line += " (" + fixed(100.0 * std::min(1.0, p.time / p.expected_end), 0) + "%)";
   line += "  frame " + std::to_string(p.frame);
   if (p.steps_per_second > 0) line += "  " + fixed(p.steps_per_second, 0) + " steps/s";
-  if (p.eta_seconds >= 0) line += "  ETA " + format_duration(p.eta_seconds);
+  if (p.eta_seconds >= 0)
+    line += (p.may_end_earlier ? "  ETA <= " : "  ETA ") + format_duration(p.eta_seconds);
   if (p.peak_stress > 0) line += "  peak " + prefixed(p.peak_stress, "Pa");
   return line;
 }

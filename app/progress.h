@@ -1,6 +1,7 @@
 // The progress report of a run (docs/usage.md "Progress"). On a terminal one line is
 // redrawn in place with '\r' after every frame:
-//   brazilian  t = 123.4 us (41%)  frame 12  2345 steps/s  ETA 1m 23s  peak 9.81 MPa
+//   brazilian  t = 123.4 us (41%)  frame 12  2345 steps/s  ETA <= 1m 23s  peak 9.81 MPa
+// ("<=": the post-peak stop criterion may end the run before the expected end).
 // Elsewhere (a log file, a pipe) a plain line is printed each time another 10% of the
 // expected simulated time is reached, or every 10 frames when no end is known in advance.
 // Messages (reload results, warnings) go through note(), which keeps the two apart.
@@ -18,6 +19,8 @@ struct ProgressSample {
   std::int64_t frame = 0;
   double steps_per_second = 0.0;  // leap-frog steps per wall-clock second
   double eta_seconds = -1.0;      // wall time to the expected end; < 0 = unknown
+  bool may_end_earlier = false;   // a criterion that cannot be foreseen (the post-peak drop)
+                                  // may end the run first: the ETA is an upper bound
   double peak_stress = 0.0;       // [Pa]
 };
 

@@ -494,6 +494,8 @@ struct RunLoop::Impl {
         p.eta_seconds = (p.expected_end - state.time) / done * elapsed;
     }
     p.peak_stress = tracker.peak.stress;
+    p.may_end_earlier =
+        model->test != LoadingTest::none && config.simulation.loading.stop_post_peak_fraction > 0;
     progress.update(p);
   }
 

@@ -242,9 +242,9 @@ TEST(CliCheck, PrintsTheResolvedSummary) {
   EXPECT_EQ(r.code, exit_ok) << r.err;
   EXPECT_EQ(r.err, "");
   // 12281 particles in the disc (physics.md 2.2); v0 = 10 /s * 50 mm / 2 = 0.25 m/s;
-  // t0 = 0.1 * 2e-3 / 10 = 2e-5 s.
+  // t0 = 0.1 * 2e-3 / 10 = 2e-5 s; frames every 2e-5 strain up to 6e-3: 300.
   for (const char* part : {"scenario 'brazilian'", "12281 particles", "v0 = rate L / 2 = 0.25 m/s",
-                           "t0 = 0.1 eps_ref / rate = 2e-5 s", "(60 frames to the stop strain)",
+                           "t0 = 0.1 eps_ref / rate = 2e-5 s", "(300 frames to the stop strain)",
                            "material:  utss_damage", ": valid\n"})
     EXPECT_NE(r.out.find(part), std::string::npos) << part << "\n" << r.out;
 }

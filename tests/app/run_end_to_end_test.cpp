@@ -150,6 +150,17 @@ TEST(RunEndToEnd, SmallDiscWritesFramesCurvesSummaryAndAnimation) {
     EXPECT_NE(r.err.find("ffmpeg is not installed"), std::string::npos) << r.err;
   }
   EXPECT_TRUE(test::temporary_files(run).empty());
+
+  // drawing never touches the state: without frames the run ends in the same state, bit
+  // for bit
+  const fs::path headless = dir.path() / "headless";
+  ASSERT_EQ(test::run_executable(
+                {"run", scenario.string(), "--out", headless.string(), "--no-render"}, dir.path())
+                .code,
+            0);
+  const nlohmann::json plain = nlohmann::json::parse(test::read_text(headless / "summary.json"));
+  EXPECT_EQ(plain["state_hash"], summary["state_hash"]);
+  EXPECT_FALSE(fs::exists(headless / "frames"));
 }
 
 }  // namespace
