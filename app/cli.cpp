@@ -328,7 +328,9 @@ void print_usage(std::ostream& out) {
   }
   out << "\nexit codes: " << exit_ok << " ok, " << exit_run_failed << " run failed, " << exit_usage
       << " usage or configuration error, " << exit_not_available
-      << " command not available in this build\n";
+      << " command not available in this build, " << exit_interrupted
+      << " interrupted (continue with rockfrac run SCENARIO --resume DIR)\n"
+      << "docs/usage.md describes every command and output file.\n";
 }
 
 int dispatch(const Command& c, const std::vector<std::string>& rest, char** raw_argv,

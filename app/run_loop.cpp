@@ -511,8 +511,7 @@ struct RunLoop::Impl {
     std::optional<ScenarioEdit> edit = io.watcher->poll();
     if (!edit) return;
     if (!edit->scenario) {
-      const std::string first_line = edit->error.substr(0, edit->error.find('\n'));
-      set_message("reload failed, still running the previous settings: " + first_line, true);
+      set_message("reload failed, settings kept: " + edit->first_error, true);
       progress.note(
           "rockfrac run: the edited scenario is not valid; the run goes on with the "
           "previous settings:\n" +

@@ -39,7 +39,8 @@ namespace rockfrac::app {
 // The outcome of re-reading edited scenario files: the new scenario, or why it is invalid.
 struct ScenarioEdit {
   std::optional<LoadedScenario> scenario;
-  std::string error;  // the diagnostics, one per line, when scenario is empty
+  std::string error;        // the diagnostics, one per line, when scenario is empty
+  std::string first_error;  // the first one, short for the overlay: "message (file:line)"
 };
 
 // Tells the loop about edits of the scenario files (--watch). Polled once per frame.

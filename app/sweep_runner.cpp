@@ -32,14 +32,17 @@ std::string cell_in(double v, double unit) {
   return std::isfinite(v) ? format_significant(v / unit, 4) : "-";
 }
 
-// Whether dir holds the complete result of exactly this configuration.
+// Whether dir holds the complete result of this configuration (the thread count aside:
+// results do not depend on it, and --jobs sets it).
 bool already_done(const fs::path& dir, const ScenarioConfig& config) {
   std::error_code ec;
   if (!fs::exists(dir / "summary.json", ec)) return false;
   try {
     const RunResult r = read_run_summary(dir / "summary.json");
     if (r.status != "complete") return false;
-    return load_scenario_text(r.config_toml, (dir / "summary.json").string()).config == config;
+    ScenarioConfig done = load_scenario_text(r.config_toml, (dir / "summary.json").string()).config;
+    done.run.threads = config.run.threads;
+    return done == config;
   } catch (const std::exception&) {
     return false;
   }

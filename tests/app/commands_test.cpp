@@ -122,7 +122,8 @@ TEST(SweepCommand, RunsEveryRunAndWritesTheStrengthsTable) {
             std::string::npos)
       << test::read_text(out / "strengths.md");
 
-  const CliResult again = rockfrac({"sweep", sweep.string(), "--out", out.string(), "--jobs", "2"});
+  // again, one at a time (so with the scenario's thread count): both are complete already
+  const CliResult again = rockfrac({"sweep", sweep.string(), "--out", out.string()});
   EXPECT_EQ(again.code, exit_ok);
   EXPECT_NE(again.out.find("skipped disc_50: complete"), std::string::npos) << again.out;
   EXPECT_NE(again.out.find("skipped disc_100: complete"), std::string::npos);
