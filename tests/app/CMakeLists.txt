@@ -22,3 +22,13 @@ target_compile_definitions(app_loop_tests PRIVATE
   ROCKFRAC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROCKFRAC_EXECUTABLE="$<TARGET_FILE:rockfrac>")
 add_dependencies(app_loop_tests rockfrac)
+
+# The README's main job at paper resolution (~40 s): excluded from the default suite.
+rockfrac_add_test(app_paper_run_test
+  SOURCES paper_run_test.cpp
+  LIBS rockfrac_app_lib nlohmann_json::nlohmann_json
+  LABELS long)
+target_compile_definitions(app_paper_run_test PRIVATE
+  ROCKFRAC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ROCKFRAC_EXECUTABLE="$<TARGET_FILE:rockfrac>")
+add_dependencies(app_paper_run_test rockfrac)
