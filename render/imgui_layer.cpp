@@ -104,7 +104,7 @@ void draw_run_panel(const Overlay& o, const PixelRect& r) {
   ImGui::Text("Scenario: %s", o.scenario.c_str());
   ImGui::Text("Strain rate: %.4g /s", o.strain_rate);
   ImGui::Text("Time: %s", format_si(o.time, "s").c_str());
-  ImGui::Text("Nominal strain: %.4g (%.4g %%)", o.nominal_strain, 100.0 * o.nominal_strain);
+  ImGui::Text("Nominal strain: %.4g", o.nominal_strain);  // fits the narrowest panel (220 px)
   ImGui::Text("%s: %s", o.load_name.c_str(), format_si(o.load, o.load_unit).c_str());
   ImGui::End();
 }
