@@ -6,7 +6,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build}"
-bash scripts/install-deps.sh
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$build" -j"$(nproc)"
+bash scripts/build.sh "$build"
 ctest --test-dir "$build" -LE long --output-on-failure -j"$(nproc)"
