@@ -73,11 +73,6 @@ std::int64_t frame_number(const fs::path& file) {
   return std::stoll(digits);
 }
 
-bool is_complete(StopReason r) {
-  return r == StopReason::nominal_strain || r == StopReason::post_peak_fraction ||
-         r == StopReason::end_time || r == StopReason::max_steps;
-}
-
 }  // namespace
 
 fs::path frame_path(const fs::path& run_dir, std::string_view field, std::int64_t frame) {
@@ -237,7 +232,7 @@ struct RunLoop::Impl {
                            describe_changes(diff.restart_changes()) +
                            "); resume with the scenario the run was made with, or start a new "
                            "run"};
-    if (is_complete(ck.tracker.stop) && !stop_criteria_changed(diff))
+    if (is_stop_criterion(ck.tracker.stop) && !stop_criteria_changed(diff))
       throw RequestProblem{dir.string() +
                            " is complete (stop: " + stop_reason_name(ck.tracker.stop) +
                            "); to go on, raise the stop criterion (stop.* keys, live) in the "
@@ -494,8 +489,9 @@ struct RunLoop::Impl {
         p.eta_seconds = (p.expected_end - state.time) / done * elapsed;
     }
     p.peak_stress = tracker.peak.stress;
-    p.may_end_earlier =
-        model->test != LoadingTest::none && config.simulation.loading.stop_post_peak_fraction > 0;
+    const LoadingConfig& l = config.simulation.loading;
+    p.may_end_earlier = model->test != LoadingTest::none &&
+                        (l.stop_post_peak_fraction > 0 || l.stop_post_peak_strain_ratio > 0);
     progress.update(p);
   }
 
@@ -572,7 +568,7 @@ struct RunLoop::Impl {
 
   int finish() {
     progress.finish();
-    const bool complete = is_complete(tracker.stop);
+    const bool complete = is_stop_criterion(tracker.stop);
     try {
       checkpoint();
     } catch (const std::exception& e) {

@@ -53,6 +53,23 @@ StopReason stop_reason(const Model& m, const State& s, const PlatenReading& r,
 
 }  // namespace
 
+bool is_stop_criterion(StopReason r) {
+  switch (r) {
+    case StopReason::nominal_strain:
+    case StopReason::post_peak_fraction:
+    case StopReason::post_peak_strain:
+    case StopReason::end_time:
+    case StopReason::max_steps:
+      return true;
+    case StopReason::none:
+    case StopReason::interrupted:
+    case StopReason::step_error:
+    case StopReason::output_error:
+      return false;
+  }
+  return false;
+}
+
 const char* stop_reason_name(StopReason reason) {
   switch (reason) {
     case StopReason::none:

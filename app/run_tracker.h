@@ -58,6 +58,8 @@ enum class StopReason {
   output_error,  // an output could not be written
 };
 const char* stop_reason_name(StopReason reason);
+// Whether the run ended at one of its stop criteria (complete), not by a signal or a fault.
+bool is_stop_criterion(StopReason reason);
 StopReason stop_reason_from_name(const std::string& name);  // none for unknown names
 
 // Everything the tracker knows; a checkpoint holds it.
