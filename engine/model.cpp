@@ -191,7 +191,7 @@ Scratch make_scratch(const Model& m, double skin_fraction) {
   PairInputs& p = w.pair;
   auto resize = [items](auto&... v) { (v.assign(items, 0.0), ...); };
   resize(p.x, p.y, p.vx, p.vy, p.rho, p.sxx, p.syy, p.sxy, p.sxx_rho2, p.syy_rho2, p.sxy_rho2,
-         p.volume, p.mass, p.sound_speed, p.e);
+         p.volume, p.mass, p.sound_speed);
   std::copy(m.mass.begin(), m.mass.end(), p.mass.begin());
   std::copy(m.sound_speed.begin(), m.sound_speed.end(), p.sound_speed.begin());
   for (auto* v : {&w.lxx, &w.lxy, &w.lyx, &w.lyy, &w.wall_fx[0], &w.wall_fx[1], &w.wall_fy[0],

@@ -22,7 +22,6 @@ struct PairInputs {
   std::vector<double> volume;          // m / rho [m^2] (per unit thickness)
   std::vector<double> mass;            // [kg/m]
   std::vector<double> sound_speed;     // [m/s]
-  std::vector<double> e;               // predicted specific energy (real only) [J/kg]
 };
 
 // Mirror ghosts of real particles near the platens (physics.md 5.4) live in fixed item slots:

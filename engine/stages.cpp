@@ -53,7 +53,6 @@ void predict_to_full_step(const Model& m, const State& s, Scratch& w) {
     p.sxx[i] = s.sxx[i] + half_dt * s.rate_sxx[i];
     p.syy[i] = s.syy[i] + half_dt * s.rate_syy[i];
     p.sxy[i] = s.sxy[i] + half_dt * s.rate_sxy[i];
-    p.e[i] = s.e[i] + half_dt * s.rate_e[i];
   }
   for_each_chunk(n, [&](Range r) {
     m.material->project(s.damage.data(), StressSpan{p.sxx.data(), p.syy.data(), p.sxy.data()}, r);
