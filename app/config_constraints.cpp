@@ -203,11 +203,12 @@ void check_stop(Checker& ck) {
   const ScenarioConfig& c = ck.config();
   const LoadingConfig& l = c.simulation.loading;
   const bool loading_stops =
-      l.test != LoadingTest::none && (l.stop_nominal_strain > 0 || l.stop_post_peak_fraction > 0);
+      l.test != LoadingTest::none && (l.stop_nominal_strain > 0 || l.stop_post_peak_fraction > 0 ||
+                                      l.stop_post_peak_strain_ratio > 0);
   if (!loading_stops && c.stop.end_time <= 0 && c.stop.max_steps <= 0)
     ck.fail({"stop.end_time", "stop.max_steps", "stop.nominal_strain"},
-            "the run would never stop: set stop.end_time or stop.max_steps (stop.nominal_strain "
-            "and stop.post_peak_fraction need a loading test)");
+            "the run would never stop: set stop.end_time or stop.max_steps (stop.nominal_strain, "
+            "stop.post_peak_fraction and stop.post_peak_strain_ratio need a loading test)");
 }
 
 }  // namespace

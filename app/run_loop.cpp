@@ -490,7 +490,8 @@ struct RunLoop::Impl {
     }
     p.peak_stress = tracker.peak.stress;
     const LoadingConfig& l = config.simulation.loading;
-    p.may_end_earlier = model->test != LoadingTest::none && l.stop_post_peak_fraction > 0;
+    p.may_end_earlier = model->test != LoadingTest::none &&
+                        (l.stop_post_peak_fraction > 0 || l.stop_post_peak_strain_ratio > 0);
     progress.update(p);
   }
 

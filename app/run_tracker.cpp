@@ -38,11 +38,12 @@ StopReason stop_reason(const Model& m, const State& s, const PlatenReading& r,
   if (m.test != LoadingTest::none) {
     if (l.stop_nominal_strain > 0 && r.nominal_strain >= l.stop_nominal_strain)
       return StopReason::nominal_strain;
-    const bool window_passed =
-        r.nominal_strain >= l.stop_post_peak_strain_ratio * peak.nominal_strain;
-    if (l.stop_post_peak_fraction > 0 && peak.step >= 0 && s.step > peak.step && window_passed &&
+    if (l.stop_post_peak_fraction > 0 && peak.step >= 0 && s.step > peak.step &&
         r.force_average < l.stop_post_peak_fraction * peak.force)
       return StopReason::post_peak_fraction;
+    if (l.stop_post_peak_strain_ratio > 0 && peak.step >= 0 && s.step > peak.step &&
+        r.nominal_strain >= l.stop_post_peak_strain_ratio * peak.nominal_strain)
+      return StopReason::post_peak_strain;
   }
   // half a step of slack: s.time is a sum of dt and carries its rounding
   if (c.stop.end_time > 0 && s.time >= c.stop.end_time - 0.5 * m.dt) return StopReason::end_time;
@@ -56,6 +57,7 @@ bool is_stop_criterion(StopReason r) {
   switch (r) {
     case StopReason::nominal_strain:
     case StopReason::post_peak_fraction:
+    case StopReason::post_peak_strain:
     case StopReason::end_time:
     case StopReason::max_steps:
       return true;
@@ -76,6 +78,8 @@ const char* stop_reason_name(StopReason reason) {
       return "nominal_strain";
     case StopReason::post_peak_fraction:
       return "post_peak_fraction";
+    case StopReason::post_peak_strain:
+      return "post_peak_strain";
     case StopReason::end_time:
       return "end_time";
     case StopReason::max_steps:
@@ -92,6 +96,7 @@ const char* stop_reason_name(StopReason reason) {
 
 StopReason stop_reason_from_name(const std::string& name) {
   for (const StopReason r : {StopReason::nominal_strain, StopReason::post_peak_fraction,
+                             StopReason::post_peak_strain,
                              StopReason::end_time, StopReason::max_steps, StopReason::interrupted,
                              StopReason::step_error, StopReason::output_error})
     if (name == stop_reason_name(r)) return r;

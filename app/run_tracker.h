@@ -6,8 +6,8 @@
 //     particles with D >= probes.crack_damage, checked at steps divisible by
 //     probes.crack_check_every (absolute step numbers, so a resumed run checks the same steps);
 //   - the stop criteria: loading.stop_nominal_strain (stop.nominal_strain),
-//     stop_post_peak_fraction (P_avg below that fraction of the peak after the peak, once the
-//     nominal strain has reached stop_post_peak_strain_ratio x the strain at the peak),
+//     stop_post_peak_fraction (P_avg below that fraction of the peak after the peak),
+//     stop_post_peak_strain_ratio (nominal strain at that multiple of the strain at the peak),
 //     stop.end_time, stop.max_steps.
 // Per step it costs O(1) plus O(n) at a new peak (the mean pressure) and an O(n) damage scan
 // every crack_check_every steps until the crack is found.
@@ -50,6 +50,7 @@ enum class StopReason {
   none,
   nominal_strain,
   post_peak_fraction,
+  post_peak_strain,
   end_time,
   max_steps,
   interrupted,   // SIGINT / SIGTERM

@@ -100,12 +100,11 @@ void describe_loading(std::ostream& out, const ScenarioConfig& c) {
           << "t0 / 2 = "
           << approx(time_at_nominal_strain(l.stop_nominal_strain, l.strain_rate, t0), "s") << "); ";
     if (l.stop_post_peak_fraction > 0)
-      out << "force below " << format_number(l.stop_post_peak_fraction) << " x peak after the peak"
-          << (l.stop_post_peak_strain_ratio > 0
-                  ? ", from a nominal strain of " + format_number(l.stop_post_peak_strain_ratio) +
-                        " x that of the peak"
-                  : std::string())
-          << "; ";
+      out << "force below " << format_number(l.stop_post_peak_fraction)
+          << " x peak after the peak; ";
+    if (l.stop_post_peak_strain_ratio > 0)
+      out << "nominal strain " << format_number(l.stop_post_peak_strain_ratio)
+          << " x that of the peak; ";
   }
   if (l.test == LoadingTest::none) out << "stop:      ";
   out << "end time " << (stop.end_time > 0 ? format_quantity(stop.end_time, "s") : "off")

@@ -129,11 +129,10 @@ struct LoadingConfig {
   bool one_platen_moving = false;      // false: both move, eps_dot = 2 v0 / L [DEFAULT]
   bool sticking_platens = false;       // false: free slip [DEFAULT]
   double stop_post_peak_fraction = 0.2;  // stop when P_avg < this * peak after the peak [DEFAULT]
-  // ... but not before the nominal strain has reached this multiple of the strain at the peak
-  // (0 = no such window). A disc at 1 /s drops below 0.2 of its peak at 1.4 x the peak strain
-  // while the grains under the platens still bridge the crack; it is in two pieces by 3 x.
-  // [DEFAULT]
-  double stop_post_peak_strain_ratio = 3.0;
+  // Stop when the nominal strain reaches this multiple of the strain at the peak (0 = off).
+  // Brazilian discs keep ~25 % of the peak load on the wedges under the platens after they
+  // split, so the force-drop criterion alone would run them to stop_nominal_strain. [DEFAULT]
+  double stop_post_peak_strain_ratio = 2.0;
   double stop_nominal_strain = 6.0e-3;   // stop at this nominal strain [DEFAULT: 3 eps_ref]
   bool operator==(const LoadingConfig&) const = default;
 };

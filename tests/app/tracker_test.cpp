@@ -19,11 +19,9 @@ ScenarioConfig coarse_damage_disc() {
   return c;
 }
 
-// The force-drop stop (below 0.9 of the peak: at once after the peak) waits for the post-peak
-// window of 1.5 x the strain at the peak.
-TEST(RunTracker, ForceDropStopWaitsForThePostPeakStrainWindow) {
+TEST(RunTracker, StopsAtTheConfiguredMultipleOfThePeakStrain) {
   ScenarioConfig c = coarse_damage_disc();
-  c.simulation.loading.stop_post_peak_fraction = 0.9;
+  c.simulation.loading.stop_post_peak_fraction = 0.0;  // only the strain ratio can stop it
   c.simulation.loading.stop_post_peak_strain_ratio = 1.5;
   const Model m = build_model(c.simulation, build_specimen(c.simulation));
   State s = initial_state(m);
@@ -37,26 +35,24 @@ TEST(RunTracker, ForceDropStopWaitsForThePostPeakStrainWindow) {
     strain = read_platens(m, w).nominal_strain;
     stop = track_step(m, s, w, c, t);
   }
-  ASSERT_EQ(stop, StopReason::post_peak_fraction);
+  ASSERT_EQ(stop, StopReason::post_peak_strain);
   EXPECT_TRUE(is_stop_criterion(stop));
   EXPECT_GT(t.peak.step, 0);
-  // the first step at which the strain reached 1.5 x the strain of the peak (the force was
-  // already below 0.9 of the peak: the run would have stopped earlier without the window)
+  // the first step at which the strain reached 1.5 x the strain of the peak
   EXPECT_GE(strain, 1.5 * t.peak.nominal_strain);
   EXPECT_LT(previous, 1.5 * t.peak.nominal_strain);
-  EXPECT_LT(read_platens(m, w).force_average, 0.9 * t.peak.force);
   // the peak fell after the ramp: its strain rate is the nominal one
   EXPECT_NEAR(t.peak.strain_rate, 50.0, 1e-9);
 }
 
 TEST(RunTracker, OnlyStopCriteriaCountAsComplete) {
   for (StopReason r : {StopReason::nominal_strain, StopReason::post_peak_fraction,
-                       StopReason::end_time, StopReason::max_steps})
+                       StopReason::post_peak_strain, StopReason::end_time, StopReason::max_steps})
     EXPECT_TRUE(is_stop_criterion(r)) << stop_reason_name(r);
   for (StopReason r : {StopReason::none, StopReason::interrupted, StopReason::step_error,
                        StopReason::output_error})
     EXPECT_FALSE(is_stop_criterion(r)) << stop_reason_name(r);
-  EXPECT_EQ(stop_reason_from_name("post_peak_fraction"), StopReason::post_peak_fraction);
+  EXPECT_EQ(stop_reason_from_name("post_peak_strain"), StopReason::post_peak_strain);
 }
 
 }  // namespace
