@@ -346,7 +346,7 @@ void add_stop_keys(std::vector<Param>& t) {
                        FIELD(simulation.loading.stop_post_peak_strain_ratio), "", closed(0, 1000),
                        Reload::live, "[DEFAULT]",
                        "Stop when the nominal strain reaches this multiple of the strain at the "
-                       "peak force (a disc keeps ~25 % of its peak load after it splits); 0 = off."));
+                       "peak force (the 1 /s disc splits fully between 2 and 3 x); 0 = off."));
   t.push_back(quantity("stop.end_time", FIELD(stop.end_time), "s", closed(0, 100), Reload::live,
                        "[DEFAULT]", "Stop at this simulated time; 0 = off."));
   t.push_back(integer("stop.max_steps", FIELD(stop.max_steps), closed(0, 1e12), Reload::live,

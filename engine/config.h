@@ -128,11 +128,16 @@ struct LoadingConfig {
   double ramp_transit_times = 2.0;
   bool one_platen_moving = false;      // false: both move, eps_dot = 2 v0 / L [DEFAULT]
   bool sticking_platens = false;       // false: free slip [DEFAULT]
-  double stop_post_peak_fraction = 0.2;  // stop when P_avg < this * peak after the peak [DEFAULT]
-  // Stop when the nominal strain reaches this multiple of the strain at the peak (0 = off).
-  // Brazilian discs keep ~25 % of the peak load on the wedges under the platens after they
-  // split, so the force-drop criterion alone would run them to stop_nominal_strain. [DEFAULT]
-  double stop_post_peak_strain_ratio = 2.0;
+  // Stop when P_avg < this * peak after the peak [DEFAULT; physics.md 5.3 says 0.2]. 0.2 ends
+  // the disc at 1 /s at 1.4 x its peak strain, while the grains under the platens still bridge
+  // the crack (one fragment); below 0.1 it never falls (the split halves keep ~15 % on the
+  // wedges), so the strain ratio below ends it, in two pieces.
+  double stop_post_peak_fraction = 0.1;
+  // Stop when the nominal strain reaches this multiple of the strain at the peak (0 = off):
+  // the disc at 1 /s is in two pieces between 2 and 3 x, and a damaged compression block
+  // keeps 20-40 % of its peak load, so without it runs would go on to stop_nominal_strain
+  // (40 min for the block at 1 /s, hours at 0.1 /s). [DEFAULT]
+  double stop_post_peak_strain_ratio = 3.0;
   double stop_nominal_strain = 6.0e-3;   // stop at this nominal strain [DEFAULT: 3 eps_ref]
   bool operator==(const LoadingConfig&) const = default;
 };

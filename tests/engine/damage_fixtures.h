@@ -25,8 +25,9 @@ struct FailureRecord {
   double peak_strain = 0.0; // nominal strain at the peak [-]
 };
 
-// Step until the average platen force has fallen below 20 % of its peak (after the peak) or
-// the nominal strain reaches loading.stop_nominal_strain.
+// Step until the peak is clearly past: the average platen force has fallen below half its
+// peak, or the nominal strain is twice that of the peak (or reaches
+// loading.stop_nominal_strain). Only the peak is measured, so nothing later matters.
 inline FailureRecord run_to_failure(const SimulationConfig& c, Simulation* out = nullptr) {
   Simulation sim(c);
   FailureRecord r;
@@ -37,9 +38,9 @@ inline FailureRecord run_to_failure(const SimulationConfig& c, Simulation* out =
       r.peak_force = p.force_average;
       r.peak_strain = p.nominal_strain;
     }
-    const bool dropped = p.force_average < c.loading.stop_post_peak_fraction * r.peak_force &&
-                         p.nominal_strain > r.peak_strain;
-    if (dropped || p.nominal_strain >= c.loading.stop_nominal_strain) break;
+    const bool past = p.nominal_strain > r.peak_strain &&
+                      (p.force_average < 0.5 * r.peak_force || p.nominal_strain > 2 * r.peak_strain);
+    if (past || p.nominal_strain >= c.loading.stop_nominal_strain) break;
   }
   r.strength = stress_from_force(sim.model, r.peak_force);
   if (out) *out = std::move(sim);
