@@ -27,6 +27,9 @@ add_library(rockfrac_app_lib STATIC
   hot_reload.cpp
   run_loop.cpp
   sweep_runner.cpp
+  report_runs.cpp
+  report_figures.cpp
+  report.cpp
   commands.cpp
   material_point_command.cpp
 )

@@ -224,6 +224,24 @@ int bench_command(const Command& c, const Args& args, Context& ctx) {
                        "' is valid, but the benchmark driver is missing");
 }
 
+int report_command(const Command& c, const Args& args, Context& ctx) {
+  ReportRequest request;
+  request.runs_dir = single_operand(c, args);
+  if (!fs::is_directory(request.runs_dir))
+    throw UsageError{request.runs_dir.string() + ": no such folder (give the folder of the runs, "
+                     "e.g. runs/reproduction)"};
+  request.out_dir = args.value("--out") ? fs::path(*args.value("--out")) : request.runs_dir / "report";
+  request.experiments_csv = args.value("--experiments")
+                                ? fs::path(*args.value("--experiments"))
+                                : fs::path("data/experiments/granite_dynamic_tensile.csv");
+  if (args.value("--experiments") && !fs::is_regular_file(request.experiments_csv))
+    throw UsageError{"--experiments " + request.experiments_csv.string() + ": no such file"};
+  if (!fs::is_regular_file(request.experiments_csv)) request.experiments_csv.clear();
+  return hand_over(ctx.hooks.report, request, ctx, c.name,
+                   "the runs in " + request.runs_dir.string() + " are there, but the report "
+                   "writer is missing");
+}
+
 int check_command(const Command& c, const Args& args, Context& ctx) {
   const std::string& file = single_operand(c, args);
   if (is_sweep_file(file)) {
@@ -303,6 +321,15 @@ const std::vector<Command>& commands() {
        "Time the solver on a scenario.",
        {{"--steps", "N", "leap-frog steps to time (default 200)"}, set_option, help_option},
        bench_command},
+      {"report",
+       "DIR",
+       "Figures and tables of the paper (force and stress curves, fracture sequences, failure "
+       "patterns, DIF, Table 4) from the runs below DIR.",
+       {{"--out", "DIR", "output folder (default DIR/report)"},
+        {"--experiments", "CSV",
+         "experimental DIF points (default data/experiments/granite_dynamic_tensile.csv)"},
+        help_option},
+       report_command},
       {"check",
        "SCENARIO",
        "Validate a scenario or sweep file and print what it resolves to; runs nothing.",

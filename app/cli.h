@@ -56,12 +56,21 @@ struct BenchRequest {
   std::int64_t steps = 200;  // --steps: leap-frog steps to time
 };
 
+// `rockfrac report DIR ...`
+struct ReportRequest {
+  std::filesystem::path runs_dir;         // the runs (two levels below it at most)
+  std::filesystem::path out_dir;          // --out, default DIR/report
+  std::filesystem::path experiments_csv;  // --experiments, default
+                                          // data/experiments/granite_dynamic_tensile.csv
+};
+
 // What the commands do once their inputs are valid. Each returns an exit code.
 struct CommandHooks {
   std::function<int(const RunRequest&)> run;            // the game loop (lead)
   std::function<int(const SpecimenRequest&)> specimen;  // specimen generation and images
   std::function<int(const SweepRequest&)> sweep;
   std::function<int(const BenchRequest&)> bench;
+  std::function<int(const ReportRequest&)> report;  // app/report.h
   // Commands that parse their own arguments: argv[0] is the command name ("diff").
   std::function<int(int, char**)> diff;            // rockfrac::render::diff_command
   std::function<int(int, char**)> material_point;  // the damage model's material-point driver

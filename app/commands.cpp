@@ -12,6 +12,7 @@
 
 #include "app/atomic_file.h"
 #include "app/process.h"
+#include "app/report.h"
 #include "app/run_loop.h"
 #include "app/sweep_runner.h"
 #include "engine/format.h"
@@ -183,6 +184,9 @@ CommandHooks standard_hooks(std::ostream& out, std::ostream& err, const fs::path
   hooks.bench = [&out, &err](const BenchRequest& r) { return bench_command(r, out, err); };
   hooks.sweep = [&out, &err, executable](const SweepRequest& r) {
     return run_sweep(r, {executable, &out, &err});
+  };
+  hooks.report = [&out, &err](const ReportRequest& r) {
+    return write_report({r.runs_dir, r.out_dir, r.experiments_csv}, out, err);
   };
   hooks.material_point = [&out, &err](int argc, char** argv) {
     return material_point_command(argc, argv, out, err);

@@ -10,9 +10,13 @@ double frame_time_interval(const ScenarioConfig& c) {
   return c.output.frame_strain_interval / c.simulation.loading.strain_rate;
 }
 
-std::int64_t steps_per_frame(const ScenarioConfig& c, const Model& m) {
-  const double steps = std::round(frame_time_interval(c) / m.dt);
+std::int64_t steps_per_frame(const ScenarioConfig& c, double dt) {
+  const double steps = std::round(frame_time_interval(c) / dt);
   return std::max<std::int64_t>(1, static_cast<std::int64_t>(steps));
+}
+
+std::int64_t steps_per_frame(const ScenarioConfig& c, const Model& m) {
+  return steps_per_frame(c, m.dt);
 }
 
 double time_at_nominal_strain(double strain, double rate, double t0) {

@@ -18,7 +18,8 @@ namespace rockfrac::app {
 // Simulated time between frames as configured [s] (before rounding to whole steps).
 double frame_time_interval(const ScenarioConfig& config);
 
-// Leap-frog steps of one frame, >= 1.
+// Leap-frog steps of one frame, >= 1, at the fixed step dt [s] (model.dt).
+std::int64_t steps_per_frame(const ScenarioConfig& config, double dt);
 std::int64_t steps_per_frame(const ScenarioConfig& config, const Model& model);
 
 // Time at which the nominal strain reaches `strain` under the linear ramp of physics.md

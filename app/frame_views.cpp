@@ -105,6 +105,25 @@ std::string field_label(RenderField field) {
   return "";
 }
 
+namespace {
+
+// The world box the camera shows before its margin [m].
+struct WorldBox {
+  double x_min, x_max, y_min, y_max;
+};
+WorldBox framed_box(const Model& m, double platen_thickness) {
+  const Extent& e = m.sample_extent;
+  const double half = 0.5 * m.spacing;
+  WorldBox b{e.x_min - half, e.x_max + half, e.y_min - half, e.y_max + half};
+  if (m.platens.enabled) {  // show the platens' start planes and part of the bars
+    b.y_max = std::max(b.y_max, m.platens.start_y[0] + 0.5 * platen_thickness);
+    b.y_min = std::min(b.y_min, m.platens.start_y[1] - 0.5 * platen_thickness);
+  }
+  return b;
+}
+
+}  // namespace
+
 FrameGeometry frame_geometry(const Model& m, const OutputConfig& output) {
   FrameGeometry g;
   g.width = output.image_width;
@@ -112,15 +131,26 @@ FrameGeometry frame_geometry(const Model& m, const OutputConfig& output) {
   g.layout = render::frame_layout(g.width, g.height, output.overlay);
   const Extent& e = m.sample_extent;
   g.platen_thickness = 0.04 * std::max(e.width(), e.height());
-  const double half = 0.5 * m.spacing;
-  double y_min = e.y_min - half, y_max = e.y_max + half;
-  if (m.platens.enabled) {  // show the platens' start planes and part of the bars
-    y_max = std::max(y_max, m.platens.start_y[0] + 0.5 * g.platen_thickness);
-    y_min = std::min(y_min, m.platens.start_y[1] - 0.5 * g.platen_thickness);
-  }
-  g.camera = render::fit_camera(e.x_min - half, e.x_max + half, y_min, y_max, frame_margin_fraction,
+  const WorldBox b = framed_box(m, g.platen_thickness);
+  g.camera = render::fit_camera(b.x_min, b.x_max, b.y_min, b.y_max, frame_margin_fraction,
                                 g.layout.plot_area);
   return g;
+}
+
+render::PixelRect specimen_pixels(const Model& m, const OutputConfig& output) {
+  const FrameGeometry g = frame_geometry(m, output);
+  const WorldBox b = framed_box(m, g.platen_thickness);
+  const double margin = frame_margin_fraction * std::max(b.x_max - b.x_min, b.y_max - b.y_min);
+  const render::PixelPoint top_left =
+      render::world_to_pixel(g.camera, g.layout.plot_area, b.x_min - margin, b.y_max + margin);
+  const render::PixelPoint bottom_right =
+      render::world_to_pixel(g.camera, g.layout.plot_area, b.x_max + margin, b.y_min - margin);
+  render::PixelRect r;
+  r.x = std::max(0, static_cast<int>(std::floor(top_left.column)));
+  r.y = std::max(0, static_cast<int>(std::floor(top_left.row)));
+  r.width = std::min(g.width, static_cast<int>(std::ceil(bottom_right.column))) - r.x;
+  r.height = std::min(g.height, static_cast<int>(std::ceil(bottom_right.row))) - r.y;
+  return r;
 }
 
 render::View field_view(RenderField field, const Model& m, const State& s,

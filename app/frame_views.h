@@ -28,6 +28,10 @@ inline constexpr double frame_margin_fraction = 0.08;
 
 FrameGeometry frame_geometry(const Model& model, const OutputConfig& output);
 
+// The pixels of a frame that show the specimen and the platens' start planes with the camera
+// margin: the box frame_geometry fits the camera to (what `rockfrac report` cuts its tiles from).
+render::PixelRect specimen_pixels(const Model& model, const OutputConfig& output);
+
 // The view of one field of the state. Particles whose position is not finite (a diverged
 // step) are left out; non-finite values are drawn in the view's invalid colour.
 render::View field_view(RenderField field, const Model& model, const State& state,

@@ -125,6 +125,7 @@ RunResult read_run_summary(const std::filesystem::path& file) {
     };
     RunResult r;
     r.scenario = j.at("scenario").get<std::string>();
+    r.test = j.at("test").get<std::string>();
     r.status = j.at("status").get<std::string>();
     r.stop_reason = j.at("stop_reason").get<std::string>();
     r.config_toml = j.at("config_toml").get<std::string>();
@@ -132,11 +133,28 @@ RunResult read_run_summary(const std::filesystem::path& file) {
     r.peak_force = real("peak_force_N_per_m");
     r.strength = real("strength_Pa");
     r.time_of_peak = real("time_of_peak_s");
+    r.nominal_strain_at_peak = real("nominal_strain_at_peak");
+    r.strain_rate_at_peak = real("strain_rate_at_peak_per_s");
     r.first_crack_time = real("first_crack_time_s");
     r.first_crack_fraction = real("first_crack_fraction_of_peak");
     r.has_first_crack = !j.at("first_crack_time_s").is_null();
+    r.first_crack_before_peak =
+        r.has_first_crack && j.at("first_crack_before_peak").get<bool>();
     r.mean_pressure_at_peak = real("mean_pressure_at_peak_Pa");
-    r.fragments = j.at("fragments").at("count").get<int>();
+    const Json& fragments = j.at("fragments");
+    r.fragments = fragments.at("count").get<int>();
+    r.fragment_sizes = fragments.at("sizes").get<std::vector<int>>();
+    r.fragment_min_particles = fragments.at("min_particles").get<int>();
+    r.damaged_fraction = real("damaged_fraction");
+    r.particles = j.at("particles").get<std::int64_t>();
+    r.steps = j.at("steps").get<std::int64_t>();
+    r.frames = j.at("frames").get<std::int64_t>();
+    r.spacing = real("spacing_m");
+    r.dt = real("dt_s");
+    r.time = real("time_s");
+    r.loaded_width = real("loaded_width_m");
+    r.nominal_length = real("nominal_length_m");
+    r.wall_seconds = real("wall_seconds");
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(file.string() + " is not a rockfrac summary: " + e.what());

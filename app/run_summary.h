@@ -50,13 +50,23 @@ struct RunSummaryInputs {
 
 std::string run_summary_json(const RunSummaryInputs& in);
 
-// What a sweep's strengths table takes from a summary.json.
+// What the strengths table of a sweep and `rockfrac report` take from a summary.json. SI
+// units; NAN where the summary has null (no peak, no crack).
 struct RunResult {
-  std::string scenario, status, stop_reason, config_toml;
+  std::string scenario, test, status, stop_reason, config_toml;
   double strain_rate = 0.0, peak_force = 0.0, strength = 0.0, time_of_peak = 0.0;
+  double nominal_strain_at_peak = 0.0, strain_rate_at_peak = 0.0;
   double first_crack_time = 0.0, first_crack_fraction = 0.0, mean_pressure_at_peak = 0.0;
-  int fragments = 0;
   bool has_first_crack = false;
+  bool first_crack_before_peak = false;
+  int fragments = 0;
+  std::vector<int> fragment_sizes;  // descending, from fragment_min_particles up
+  int fragment_min_particles = 0;
+  double damaged_fraction = 0.0;  // at the end
+  std::int64_t particles = 0, steps = 0, frames = 0;
+  double spacing = 0.0, dt = 0.0, time = 0.0;   // dx [m], the fixed step and the end [s]
+  double loaded_width = 0.0, nominal_length = 0.0;  // D or W, and L [m]
+  double wall_seconds = 0.0;
 };
 // Throws std::runtime_error naming the file when it is missing or not a summary.
 RunResult read_run_summary(const std::filesystem::path& file);

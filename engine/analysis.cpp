@@ -30,7 +30,7 @@ class DisjointSets {
 
 // Bond length of fragments (orthogonal lattice neighbours at dx; diagonals at 1.41 dx are
 // out) and reach of cracks (the 8 neighbours; the next shell at 2 dx is out).
-double bond_length(const Model& m) { return 1.2 * m.spacing; }
+double bond_length(double spacing) { return 1.2 * spacing; }
 double crack_reach(const Model& m) { return 1.5 * m.spacing; }
 
 }  // namespace
@@ -87,11 +87,15 @@ Components connected_components(const std::vector<double>& x, const std::vector<
   return result;
 }
 
-FragmentSummary find_fragments(const Model& m, const State& s, double full_damage,
-                               int min_size) {
+Components fragment_components(const State& s, double spacing, double full_damage) {
   std::vector<char> intact(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) intact[i] = s.damage[i] < full_damage;
-  const Components c = connected_components(s.x, s.y, intact, bond_length(m));
+  return connected_components(s.x, s.y, intact, bond_length(spacing));
+}
+
+FragmentSummary find_fragments(const Model& m, const State& s, double full_damage,
+                               int min_size) {
+  const Components c = fragment_components(s, m.spacing, full_damage);
   FragmentSummary f;
   for (int size : c.size)
     if (size >= min_size) f.sizes.push_back(size);

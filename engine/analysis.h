@@ -38,6 +38,10 @@ struct FragmentSummary {
   int particles_in_fragments = 0; // sum of sizes
 };
 
+// The components behind find_fragments, every size, for a lattice of spacing dx [m] (labels
+// per particle, e.g. for fragment centroids).
+Components fragment_components(const State& s, double spacing, double full_damage = 0.99);
+
 // Fragments of the state: components of particles with D < full_damage (default: cracked,
 // D < 0.99) joined by nearest-neighbour bonds, counted from min_size particles up.
 FragmentSummary find_fragments(const Model& m, const State& s, double full_damage = 0.99,

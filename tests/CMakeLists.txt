@@ -13,12 +13,12 @@ target_compile_definitions(rockfrac_test_main PUBLIC
   ROCKFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROCKFRAC_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # rockfrac_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <label>]
-#                   [TIMEOUT <seconds>])
+#                   [TIMEOUT <seconds>] [FIXTURE <name>])
 # One label per executable (CMake 3.25's gtest_discover_tests cannot pass lists in
 # PROPERTIES): unit (also run under the sanitizers in CI), verification, render, app,
 # or long (paper-resolution runs, excluded from the default run). Default: unit.
 function(rockfrac_add_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;FIXTURE" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_LABELS)
     set(T_LABELS unit)
   endif()
@@ -31,9 +31,13 @@ function(rockfrac_add_test name)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE rockfrac_settings rockfrac_test_main ${T_LIBS})
+  set(fixture)
+  if(T_FIXTURE)  # the tests need what the ctest test with FIXTURES_SETUP <name> makes
+    set(fixture FIXTURES_REQUIRED ${T_FIXTURE})
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS ${T_LABELS} TIMEOUT ${T_TIMEOUT})
+    PROPERTIES LABELS ${T_LABELS} TIMEOUT ${T_TIMEOUT} ${fixture})
 endfunction()
 
 add_subdirectory(engine)
@@ -41,4 +45,5 @@ add_subdirectory(specimen)
 add_subdirectory(materials)
 add_subdirectory(render)
 add_subdirectory(app)
+add_subdirectory(reproduction)
 add_subdirectory(bench)

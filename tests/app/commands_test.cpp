@@ -1,5 +1,5 @@
 // The commands besides run: specimen (files, Table 2, Figure 4), bench, material-point and
-// sweep (child runs, strengths table, skipping complete runs).
+// sweep (child runs, strengths table, skipping complete runs) and report (tables, figures).
 #include "app/commands.h"
 
 #include <gtest/gtest.h>
@@ -127,6 +127,65 @@ TEST(SweepCommand, RunsEveryRunAndWritesTheStrengthsTable) {
   EXPECT_EQ(again.code, exit_ok);
   EXPECT_NE(again.out.find("skipped disc_50: complete"), std::string::npos) << again.out;
   EXPECT_NE(again.out.find("skipped disc_100: complete"), std::string::npos);
+}
+
+// The report of a small study (tests/app/data/report_*_sweep.toml: a reference at 4 /s and two
+// dynamic rates per test, dx = 2 mm): every table and figure, both DIF normalisations.
+TEST(ReportCommand, MakesEveryTableAndFigureOfASmallStudy) {
+  ScratchDir dir;
+  for (const std::string kind : {"brazilian", "ucs"}) {
+    const fs::path sweep = test::source_dir() / "tests/app/data" / ("report_" + kind + "_sweep.toml");
+    const CliResult r = rockfrac({"sweep", sweep.string(), "--out", (dir.path() / kind).string(),
+                                  "--jobs", "2"});
+    ASSERT_EQ(r.code, exit_ok) << r.err << r.out;
+  }
+  const fs::path experiments =
+      test::source_dir() / "data/experiments/granite_dynamic_tensile.csv";
+  const CliResult r = rockfrac({"report", dir.path().string(), "--experiments", experiments.string()});
+  ASSERT_EQ(r.code, exit_ok) << r.err << r.out;
+  EXPECT_NE(r.out.find("2 tests, 9 figures"), std::string::npos) << r.out;
+  const fs::path report = dir.path() / "report";
+  for (const char* png : {"fig06_brazilian_force_displacement", "fig07_brazilian_fracture_process",
+                          "fig09_brazilian_failure_patterns", "fig10_ucs_stress_strain",
+                          "fig11_ucs_fracture_process", "fig12_ucs_all_curves",
+                          "fig13_ucs_failure_patterns", "fig14_dif", "fragments"}) {
+    const render::Image image = render::read_png((report / (std::string(png) + ".png")).string());
+    EXPECT_GT(image.width, 600) << png;
+    EXPECT_NE(test::read_text(report / "README.md").find(std::string(png) + ".png"),
+              std::string::npos) << png;
+  }
+  // strengths.csv: the reference first in each test, DIF 1 at each normalising run
+  const auto rows = test::read_csv(report / "strengths.csv");
+  ASSERT_EQ(rows.size(), 7u);
+  EXPECT_EQ(rows[0][8], "dif_by_lowest");
+  EXPECT_EQ(rows[0][9], "dif_by_reference");
+  for (std::size_t i : {1u, 4u}) {
+    EXPECT_EQ(rows[i][3], "true") << rows[i][1];   // 4 /s is a tenth of 40 /s: the reference
+    EXPECT_EQ(rows[i][9], "1.0000") << rows[i][1];
+    EXPECT_EQ(rows[i + 1][3], "false");
+    EXPECT_EQ(rows[i + 1][8], "1.0000") << rows[i + 1][1];  // the lowest dynamic rate
+    EXPECT_GT(std::stod(rows[i + 2][8]), 1.0);  // 400 /s is stronger than 40 /s
+  }
+  // the sequence tiles: 5 frames of each dynamic run, cut to the specimen
+  int tiles = 0;
+  for (const auto& entry : fs::directory_iterator(report / "tiles")) tiles += entry.is_regular_file();
+  EXPECT_GE(tiles, 4 * 5);
+  const std::string checks = test::read_text(report / "checks.md");
+  for (const char* id : {"| 2-brazilian |", "| 3a |", "| 3b |", "| 4-ucs |", "| 5-brazilian |",
+                         "| 6-ucs |"})
+    EXPECT_NE(checks.find(id), std::string::npos) << id << "\n" << checks;
+  EXPECT_TRUE(fs::exists(report / "figures" / "fig14_dif.gp"));
+  EXPECT_TRUE(fs::exists(report / "fragments.csv"));
+}
+
+TEST(ReportCommand, RefusesAFolderWithoutRunsNamingIt) {
+  ScratchDir dir;
+  const CliResult none = rockfrac({"report", (dir.path() / "nothing").string()});
+  EXPECT_EQ(none.code, exit_usage);
+  EXPECT_NE(none.err.find("nothing: no such folder"), std::string::npos) << none.err;
+  const CliResult empty = rockfrac({"report", dir.path().string()});
+  EXPECT_EQ(empty.code, exit_usage);
+  EXPECT_NE(empty.err.find("no run folders (summary.json)"), std::string::npos) << empty.err;
 }
 
 }  // namespace

@@ -28,13 +28,15 @@ std::vector<fs::path> scenario_files() {
 // Every file in scenarios/ loads and validates; sweeps load all their runs.
 TEST(Scenarios, EveryFileLoadsAndValidates) {
   const std::vector<fs::path> files = scenario_files();
-  // 3 bases, the main job, 2 x 5 rates, 2 quasi-static, n1, 3 fast, 4 sweeps.
-  EXPECT_EQ(files.size(), 24u);
+  // 3 bases, the main job, 2 x 5 rates, 2 quasi-static, n1, 3 fast, 6 sweeps.
+  EXPECT_EQ(files.size(), 26u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     try {
       if (is_sweep_file(file)) {
-        EXPECT_EQ(load_sweep(file).runs.size(), 5u);
+        // the five default rates; the reproduction sweeps add the quasi-static reference
+        const bool reproduction = file.stem().string().ends_with("_reproduction");
+        EXPECT_EQ(load_sweep(file).runs.size(), reproduction ? 6u : 5u);
       } else {
         const LoadedScenario s = load_scenario(file);
         EXPECT_EQ(s.config.scenario.name, file.stem().string());
@@ -73,6 +75,26 @@ TEST(Scenarios, RateVariantsFollowPhysicsSection53) {
   EXPECT_EQ(load_scenario(dir / "brazilian_quasistatic.toml").config.simulation.loading.strain_rate,
             0.1);
   EXPECT_EQ(load_scenario(dir / "ucs_quasistatic.toml").config.simulation.loading.strain_rate, 0.1);
+}
+
+// The reproduction sweeps (issue 7) run the quasi-static files' configuration first and then
+// the default rate files' ones, so the study and the single files cannot drift apart.
+TEST(Scenarios, ReproductionSweepsRunTheQuasiStaticAndRateFiles) {
+  const fs::path dir = test::source_dir() / "scenarios";
+  auto without_name = [](ScenarioConfig c) {
+    c.scenario.name.clear();
+    return dump_config(c);
+  };
+  for (const std::string test : {"brazilian", "ucs"}) {
+    const SweepPlan plan = load_sweep(dir / "sweeps" / (test + "_reproduction.toml"));
+    ASSERT_EQ(plan.runs.size(), 6u);
+    const std::vector<std::string> files = {"quasistatic", "1", "10", "50", "100", "200"};
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      const LoadedScenario single = load_scenario(dir / (test + "_" + files[k] + ".toml"));
+      EXPECT_EQ(without_name(plan.runs[k].scenario.config), without_name(single.config))
+          << test << " run " << k;
+    }
+  }
 }
 
 TEST(Scenarios, MainJobIsTheDiscAtTenPerSecond) {

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Regenerate the paper's strain-rate study from nothing (issue 7, docs/reproduction.md):
+# install what is missing, build, run the Brazilian disc and the compression block at every
+# default strain rate (physics.md 5.3) and at the quasi-static reference (0.1 /s) at the
+# paper's resolution, then `rockfrac report` the figures and tables.
+#
+#   bash scripts/reproduce.sh [--out DIR] [--jobs N] [--build DIR]
+#
+#   --out DIR    where the runs and the report go (default runs/reproduction)
+#   --jobs N     runs at the same time, one OpenMP thread each (default: nproc)
+#   --build DIR  build folder (default build)
+#
+# Re-running continues: a run whose summary.json says "complete" is kept, an interrupted one
+# (Ctrl-C, a crash) is resumed from its checkpoint, so nothing done is lost. The runs are
+# DIR/brazilian/<run>/ and DIR/ucs/<run>/ (logs DIR/brazilian.log, DIR/ucs.log); DIR/timings.md
+# records the wall time of the whole job.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+out=runs/reproduction
+jobs=$(nproc)
+build=build
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) out="$2"; shift 2 ;;
+    --jobs) jobs="$2"; shift 2 ;;
+    --build) build="$2"; shift 2 ;;
+    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "reproduce.sh: unknown option '$1' (--help lists them)" >&2; exit 2 ;;
+  esac
+done
+case "$jobs" in ''|*[!0-9]*|0) echo "reproduce.sh: --jobs must be a positive integer, got '$jobs'" >&2; exit 2 ;; esac
+
+start=$(date +%s)
+bash scripts/install-deps.sh
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake --build "$build" -j"$(nproc)" --target rockfrac   # the tests are not needed here
+mkdir -p "$out"
+# The runs use a copy, so that rebuilding during the hours they take cannot change them.
+cp "$build/app/rockfrac" "$out/.rockfrac"
+rockfrac="$(cd "$out" && pwd)/.rockfrac"
+
+# The two sweeps (scenarios/sweeps/*_reproduction.toml: the quasi-static reference, then
+# the default rates) run side by side, each with half of --jobs and one thread per run. The
+# sweep runner keeps complete runs, resumes interrupted ones and forwards Ctrl-C.
+per_sweep=$(( jobs / 2 > 0 ? jobs / 2 : 1 ))
+status=0
+pids=()
+for test in brazilian ucs; do
+  "$rockfrac" sweep "scenarios/sweeps/${test}_reproduction.toml" --out "$out/$test" \
+    --jobs "$per_sweep" --set run.threads=1 > "$out/$test.log" 2>&1 &
+  pids+=($!)
+  echo "reproduce.sh: $test sweep started, log $out/$test.log"
+done
+trap 'kill -INT "${pids[@]}" 2>/dev/null; wait; exit 130' INT TERM
+for pid in "${pids[@]}"; do wait "$pid" || status=$?; done
+trap - INT TERM
+
+"$rockfrac" report "$out" --out "$out/report" || status=$?
+
+total=$(( $(date +%s) - start ))
+{
+  echo "# Reproduction wall times"
+  echo
+  echo "$(date -u +%Y-%m-%dT%H:%MZ), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')), --jobs $jobs."
+  echo "Whole job (build, runs, report): $total s. Each run's own wall time is"
+  echo "\`wall_seconds\` of its summary.json (report/strengths.md lists them)."
+} > "$out/timings.md"
+echo "reproduce.sh: done in $total s; report in $out/report (index: $out/report/README.md)"
+exit "$status"
