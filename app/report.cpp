@@ -113,6 +113,36 @@ ReportCheck forces_agree(const TestSeries& s) {
   return c;
 }
 
+// Beyond issue 7: the damage onset (report_runs.h) instead of the D >= 0.99 crack.
+ReportCheck damage_onset_earlier(const TestSeries& s) {
+  ReportCheck c{"4b-" + s.test, s.test + " (extra): damage starts (50 particles with D > 0) at a "
+                "lower fraction of the peak load at the highest rate than at the lowest", "", false};
+  if (s.dynamic.size() < 2) return c;
+  const ReportRun& low = s.dynamic.front();
+  const ReportRun& high = s.dynamic.back();
+  c.holds = low.damage_onset_before_peak && high.damage_onset_before_peak &&
+            high.damage_onset_fraction < low.damage_onset_fraction;
+  std::vector<std::string> all;
+  for (const ReportRun& r : s.dynamic)
+    all.push_back(rate_text(r.summary.strain_rate) + ": " + fixed(r.damage_onset_fraction, 2));
+  c.measured = join(all, "; ");
+  return c;
+}
+
+// Beyond issue 7: check 5 on the rising branch only (up to 0.8 P_max).
+ReportCheck rising_forces_agree(const TestSeries& s) {
+  ReportCheck c{"5b-" + s.test, s.test + " (extra): on the rising branch (up to 0.8 P_max) the "
+                "platen forces agree within 5 % of P_max at every rate", "", true};
+  std::vector<std::string> values;
+  for (const ReportRun* r : s.all_runs()) {
+    values.push_back(fixed(100 * r->rising_branch_mismatch, 1) + " % at " +
+                     rate_text(r->summary.strain_rate));
+    if (!(r->rising_branch_mismatch <= 0.05)) c.holds = false;
+  }
+  c.measured = join(values, "; ");
+  return c;
+}
+
 ReportCheck reference_done(const TestSeries& s) {
   ReportCheck c{"6-" + s.test, s.test + ": the quasi-static reference run completes and both DIF "
                 "normalisations are given", "", false};
@@ -147,7 +177,9 @@ std::vector<ReportCheck> report_checks(const std::vector<TestSeries>& all) {
   if (const TestSeries* disc = find_series(all, "brazilian"))
     for (ReportCheck& c : disc_fragments(*disc)) checks.push_back(std::move(c));
   for (const TestSeries& s : all) checks.push_back(first_crack_earlier(s));
+  for (const TestSeries& s : all) checks.push_back(damage_onset_earlier(s));
   for (const TestSeries& s : all) checks.push_back(forces_agree(s));
+  for (const TestSeries& s : all) checks.push_back(rising_forces_agree(s));
   for (const TestSeries& s : all) checks.push_back(reference_done(s));
   return checks;
 }
@@ -171,8 +203,10 @@ std::vector<std::vector<std::string>> strength_rows(const std::vector<TestSeries
                         fixed(d.strength_by_reference, 3), fixed(r.mean_pressure_at_peak * 1e-6, 2),
                         fixed(d.pressure_by_lowest, 3), fixed(d.pressure_by_reference, 3),
                         fixed(r.nominal_strain_at_peak * 1e3, 3), crack,
+                        fixed(run->damage_onset_fraction, 2),
                         std::to_string(r.fragments) + " (" + std::to_string(run->main_fragments) + ")",
-                        fixed(100 * run->platen_force_mismatch, 1),
+                        fixed(100 * run->platen_force_mismatch, 1) + " (" +
+                            fixed(100 * run->rising_branch_mismatch, 1) + ")",
                         fixed(100 * run->platen_zone_cracked, 1), r.status + " / " + r.stop_reason,
                         fixed(r.wall_seconds, 0)});
         continue;
@@ -186,9 +220,11 @@ std::vector<std::vector<std::string>> strength_rows(const std::vector<TestSeries
                       r.has_first_crack ? fixed(r.first_crack_time * 1e6, 3) : "",
                       r.has_first_crack ? fixed(r.first_crack_fraction, 4) : "",
                       r.has_first_crack ? (r.first_crack_before_peak ? "true" : "false") : "",
+                      fixed(run->damage_onset_fraction, 4),
                       std::to_string(r.fragments), std::to_string(run->main_fragments),
                       r.fragment_sizes.empty() ? "0" : std::to_string(r.fragment_sizes.front()),
-                      fixed(run->platen_force_mismatch, 4), fixed(run->platen_zone_cracked, 4),
+                      fixed(run->platen_force_mismatch, 4), fixed(run->rising_branch_mismatch, 4),
+                      fixed(run->platen_zone_cracked, 4),
                       fixed(run->interior_cracked, 4), std::to_string(r.particles),
                       std::to_string(r.steps), fixed(r.wall_seconds, 1)});
     }
@@ -213,8 +249,9 @@ std::string strengths_table_csv(const std::vector<TestSeries>& all) {
       "peak_force_N_per_m", "strength_MPa", "dif_by_lowest", "dif_by_reference",
       "mean_pressure_at_peak_MPa", "pressure_dif_by_lowest", "pressure_dif_by_reference",
       "nominal_strain_at_peak", "strain_rate_at_peak_per_s", "first_crack_time_us",
-      "first_crack_fraction_of_peak", "first_crack_before_peak", "fragments", "main_fragments",
-      "largest_fragment", "platen_force_mismatch", "platen_zone_cracked", "interior_cracked",
+      "first_crack_fraction_of_peak", "first_crack_before_peak", "damage_onset_fraction_of_peak",
+      "fragments", "main_fragments", "largest_fragment", "platen_force_mismatch",
+      "rising_branch_mismatch", "platen_zone_cracked", "interior_cracked",
       "particles", "steps", "wall_s"};
   std::string out = join(header, ",") + "\n";
   for (const auto& row : strength_rows(all, false)) out += join(row, ",") + "\n";
@@ -224,7 +261,8 @@ std::string strengths_table_csv(const std::vector<TestSeries>& all) {
 std::string strengths_table_markdown(const std::vector<TestSeries>& all) {
   return markdown_table({"test", "strain rate", "strength [MPa]", "DIF (lowest)", "DIF (ref.)",
                          "p at peak [MPa]", "p DIF (lowest)", "p DIF (ref.)", "strain at peak [1e-3]",
-                         "first crack [P/P_max]", "fragments (main)", "P_top-P_bot [% P_max]",
+                         "first crack [P/P_max]", "damage onset [P/P_max]", "fragments (main)",
+                         "P_top-P_bot [% P_max] (rising)",
                          "cracked at platens [%]", "status / stop", "wall [s]"},
                         strength_rows(all, true));
 }

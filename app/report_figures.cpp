@@ -190,11 +190,12 @@ std::string curves_script(const TestSeries& series, const fs::path& png, const f
   const int cols = std::min<int>(3, static_cast<int>(runs.size()));
   const int rows = (static_cast<int>(runs.size()) + cols - 1) / cols;
   std::ostringstream s;
-  s << terminal(png, 520 * cols, 400 * rows);
-  s << "set multiplot layout " << rows << "," << cols << " title '"
+  s << terminal(png, 520 * cols, 360 * rows + 40);
+  s << "set multiplot layout " << rows << "," << cols << " title \""
     << (disc ? "Brazilian disc: platen force against platen displacement (paper Fig. 6)"
              : "Compression block: platen stress against nominal strain (paper Fig. 10)")
-    << "' font ',14'\n";
+    << "\\n{/=11 red: upper platen, blue: lower platen, black: average; green dots: the frames of Fig. "
+    << (disc ? "7" : "11") << "}\" font ',14'\nunset key\n";
   s << (disc ? "set xlabel 'platen displacement [mm]'\nset ylabel 'force per unit thickness [kN/m]'\n"
              : "set xlabel 'nominal strain [10^{-3}]'\nset ylabel 'stress [MPa]'\n");
   const int x = disc ? 2 : 3;
@@ -205,10 +206,10 @@ std::string curves_script(const TestSeries& series, const fs::path& png, const f
     const fs::path markers = write_marker_data(*run, data);
     s << "set title '" << run_title(*run) << "'\n"
       << "plot " << quoted(curve) << " u " << x << ":" << top
-      << " w l lw 1.5 lc rgb '#d62728' t 'upper', '' u " << x << ":" << top + 1
-      << " w l lw 1.5 lc rgb '#1f77b4' t 'lower', '' u " << x << ":" << top + 2
-      << " w l lw 2 lc rgb 'black' t 'average', " << quoted(markers) << " u " << (disc ? 1 : 2)
-      << ":" << marker_y << " w p pt 7 ps 1.3 lc rgb '#2ca02c' t 'frames of the sequence'\n";
+      << " w l lw 1.5 lc rgb '#d62728', '' u " << x << ":" << top + 1
+      << " w l lw 1.5 lc rgb '#1f77b4', '' u " << x << ":" << top + 2
+      << " w l lw 2 lc rgb 'black', " << quoted(markers) << " u " << (disc ? 1 : 2) << ":"
+      << marker_y << " w p pt 7 ps 1.3 lc rgb '#2ca02c'\n";
   }
   s << "unset multiplot\n";
   return s.str();
@@ -219,7 +220,8 @@ std::string all_curves_script(const TestSeries& series, const fs::path& png, con
   std::ostringstream s;
   s << terminal(png, 900, 600)
     << "set title 'Compression block: average stress against nominal strain, all rates (paper "
-       "Fig. 12)'\nset xlabel 'nominal strain [10^{-3}]'\nset ylabel 'stress [MPa]'\nplot ";
+       "Fig. 12)'\nset xlabel 'nominal strain [10^{-3}]'\nset ylabel 'stress [MPa]'\n"
+       "set key inside top right\nplot ";
   bool first = true;
   for (const ReportRun* run : series.all_runs()) {
     s << (first ? "" : ", ") << quoted(data / (run->summary.scenario + "_curve.dat"))
@@ -326,7 +328,8 @@ std::string dif_script(const FigureInputs& in, const fs::path& png, const fs::pa
     if (base) fcs = base->summary.strength * 1e-6;
   }
   std::ostringstream s;
-  s << terminal(png, 1400, 720) << "set key outside bottom center horizontal maxrows 4\nset multiplot layout 1,2 title 'Dynamic increase factors "
+  s << terminal(png, 1400, 620) << "set key inside top left font ',10' box opaque\n"
+       "set yrange [0:*]\nset multiplot layout 1,2 title 'Dynamic increase factors "
        "(paper Fig. 14)' font ',14'\nset logscale x\nset xrange [0.05:400]\n"
        "set xlabel 'strain rate [1/s]'\nset ylabel 'DIF'\n";
   if (fcs > 0)

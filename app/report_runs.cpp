@@ -54,12 +54,23 @@ std::vector<RunFrame> damage_frames(const fs::path& dir, const RunResult& r,
   return frames;
 }
 
-double platen_force_mismatch(const std::vector<CurveRow>& curves, const RunResult& r) {
-  double worst = 0.0;
+// max |P_top - P_bot| / P_max over the rows up to the peak, and over those up to the first
+// that reaches rising_branch_fraction of P_max.
+void measure_curves(const std::vector<CurveRow>& curves, const RunResult& r, ReportRun& run) {
+  bool rising = true;
+  for (const CurveRow& row : curves) {
+    if (row.time > r.time_of_peak) break;
+    const double mismatch = std::abs(row.force_top - row.force_bottom) / r.peak_force;
+    run.platen_force_mismatch = std::max(run.platen_force_mismatch, mismatch);
+    if (rising) run.rising_branch_mismatch = std::max(run.rising_branch_mismatch, mismatch);
+    rising = rising && row.force_average < rising_branch_fraction * r.peak_force;
+  }
   for (const CurveRow& row : curves)
-    if (row.time <= r.time_of_peak)
-      worst = std::max(worst, std::abs(row.force_top - row.force_bottom) / r.peak_force);
-  return worst;
+    if (row.any_damage_fraction * static_cast<double>(r.particles) >= damage_onset_particles - 0.5) {
+      run.damage_onset_fraction = row.force_average / r.peak_force;
+      run.damage_onset_before_peak = row.time <= r.time_of_peak;
+      break;
+    }
 }
 
 void measure_final_state(const State& s, const RunResult& r, ReportRun& run) {
@@ -113,7 +124,7 @@ ReportRun load_run(const fs::path& dir) {
   run.tile_area = specimen_pixels(model, config.output);
   run.damage_frames = damage_frames(dir, run.summary, config);
   if (std::isfinite(run.summary.peak_force) && run.summary.peak_force > 0)
-    run.platen_force_mismatch = platen_force_mismatch(run.curves, run.summary);
+    measure_curves(run.curves, run.summary, run);
   measure_final_state(cp.state, run.summary, run);
   return run;
 }

@@ -8,6 +8,11 @@
 //   of the next one (the paper normalised by its lowest dynamic rate instead);
 // - platen force agreement before the peak: max over the curve rows up to the peak of
 //   |P_top - P_bot| / P_max;
+// - the same up to the first row at rising_branch_fraction (0.8) of P_max: the rising branch,
+//   before the damage of the last stretch to the peak;
+// - damage onset: the first curve row with at least damage_onset_particles (50) particles
+//   with D > 0 (any_damage_fraction), and P_avg / P_max there (the first colour change in the
+//   damage frames, where a visible crack in the paper's sense may start);
 // - platen zone damage: the fraction of cracked particles (D >= 0.99) within
 //   platen_zone_depth (5 mm) of the top-most or bottom-most particle at the end, and the
 //   same fraction in the rest of the specimen;
@@ -29,6 +34,8 @@
 namespace rockfrac::app {
 
 inline constexpr double platen_zone_depth = 5e-3;   // [m] [DEFAULT]
+inline constexpr double rising_branch_fraction = 0.8;  // of P_max [DEFAULT]
+inline constexpr int damage_onset_particles = 50;      // [DEFAULT]
 inline constexpr double main_fragment_share = 0.1;  // of the particles [DEFAULT]
 inline constexpr double cracked_damage = 0.99;      // physics.md 4.6
 
@@ -47,6 +54,9 @@ struct ReportRun {
   render::PixelRect tile_area;          // the specimen's pixels in its frames (frame_views.h)
   // Derived from the curves and the final state.
   double platen_force_mismatch = 0.0;  // max_{t <= t_peak} |P_top - P_bot| / P_max
+  double rising_branch_mismatch = 0.0; // the same up to P_avg = 0.8 P_max
+  double damage_onset_fraction = NAN;  // P_avg / P_max at the damage onset
+  bool damage_onset_before_peak = false;
   double platen_zone_cracked = 0.0;    // fraction cracked within platen_zone_depth
   double interior_cracked = 0.0;       // fraction cracked elsewhere
   int main_fragments = 0;
