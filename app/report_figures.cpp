@@ -271,8 +271,10 @@ std::string tiles_script(const std::vector<TileRow>& rows, const std::string& ti
 std::string frame_title(const ReportRun& run, const RunFrame& f) {
   std::ostringstream s;
   const double p = force_at(run.curves, f.time) / run.summary.peak_force;
-  s << "t = " << std::setprecision(3) << f.time * 1e6 << " {/Symbol m}s, P = " << std::fixed
-    << std::setprecision(2) << p << " P_{max}";
+  s << "t = " << std::setprecision(3);
+  if (f.time >= 1e-3) s << f.time * 1e3 << " ms";
+  else s << f.time * 1e6 << " {/Symbol m}s";
+  s << ", P = " << std::fixed << std::setprecision(2) << p << " P_{max}";
   return s.str();
 }
 

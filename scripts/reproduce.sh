@@ -13,7 +13,7 @@
 # Re-running continues: a run whose summary.json says "complete" is kept, an interrupted one
 # (Ctrl-C, a crash) is resumed from its checkpoint, so nothing done is lost. The runs are
 # DIR/brazilian/<run>/ and DIR/ucs/<run>/ (logs DIR/brazilian.log, DIR/ucs.log); DIR/timings.md
-# records the wall time of the whole job.
+# gets a row with the wall time of every call.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -59,12 +59,19 @@ trap - INT TERM
 "$rockfrac" report "$out" --out "$out/report" || status=$?
 
 total=$(( $(date +%s) - start ))
-{
-  echo "# Reproduction wall times"
-  echo
-  echo "$(date -u +%Y-%m-%dT%H:%MZ), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')), --jobs $jobs."
-  echo "Whole job (build, runs, report): $total s. Each run's own wall time is"
-  echo "\`wall_seconds\` of its summary.json (report/strengths.md lists them)."
-} > "$out/timings.md"
+# One row per call, so a call that only kept complete runs does not hide the one that made them.
+kept=$(cat "$out"/brazilian.log "$out"/ucs.log 2>/dev/null | grep -c '^skipped' || true)
+if [ ! -f "$out/timings.md" ]; then
+  {
+    echo "# Reproduction wall times"
+    echo
+    echo "One row per call of scripts/reproduce.sh. Each run's own wall time is \`wall_seconds\` of its"
+    echo "summary.json (report/strengths.md lists them)."
+    echo
+    echo "| finished (UTC) | machine | --jobs | whole call [s] (build, runs, report) | runs kept from earlier calls | exit |"
+    echo "|---|---|---|---|---|---|"
+  } > "$out/timings.md"
+fi
+echo "| $(date -u +%Y-%m-%dT%H:%MZ) | $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') | $jobs | $total | $kept of 12 | $status |" >> "$out/timings.md"
 echo "reproduce.sh: done in $total s; report in $out/report (index: $out/report/README.md)"
 exit "$status"

@@ -24,9 +24,11 @@ TEST(PaperRun, DefaultBrazilianDiscSplitsAndIsAnimated) {
   const nlohmann::json s = nlohmann::json::parse(test::read_text(run / "summary.json"));
   EXPECT_EQ(s["particles"], 12281);  // physics.md 2.2
   EXPECT_EQ(s["status"], "complete");
-  // the disc splits: the force falls to 0.2 of its peak long before the 6e-3 strain stop
-  EXPECT_EQ(s["stop_reason"], "post_peak_fraction");
-  EXPECT_LT(s["nominal_strain_at_peak"].get<double>(), 6e-3);
+  // the disc fails: a post-peak criterion (force below 0.1 of the peak, or 3 x the strain of
+  // the peak: docs/usage.md "Stop criteria") ends it long before the 6e-3 strain stop
+  const std::string stop = s["stop_reason"];
+  EXPECT_TRUE(stop == "post_peak_fraction" || stop == "post_peak_strain") << stop;
+  EXPECT_LT(s["nominal_strain_at_peak"].get<double>(), 2e-3);
   EXPECT_TRUE(s["first_crack_time_s"].is_number());
   // split in two (at least): fragments of 10 particles or more
   EXPECT_GE(s["fragments"]["count"].get<int>(), 2);

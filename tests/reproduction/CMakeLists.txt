@@ -1,5 +1,5 @@
 # The paper's strain-rate study (issue 7) at the paper's resolution, under the `long` label:
-# the test reproduction.run makes it with scripts/reproduce.sh (about 1.5 h on 2 cores the
+# the test reproduction.run makes it with scripts/reproduce.sh (40 min on 2 cores the
 # first time; a second call keeps the complete runs and only remakes the report), and the
 # checks read its outputs.
 #   ctest --test-dir build -L long -R reproduction
