@@ -20,14 +20,6 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
-std::string rate_text(double rate) {
-  std::ostringstream s;
-  s << std::setprecision(3) << rate << " /s";
-  return s.str();
-}
-
-
-
 std::string join(const std::vector<std::string>& parts, const std::string& sep) {
   std::string out;
   for (std::size_t k = 0; k < parts.size(); ++k) out += (k ? sep : "") + parts[k];
@@ -100,14 +92,14 @@ ReportCheck first_crack_earlier(const TestSeries& s) {
   return c;
 }
 
-ReportCheck forces_agree(const TestSeries& s) {
-  ReportCheck c{"5-" + s.test, s.test + ": before the peak the upper and lower platen forces "
-                "agree within 5 % (max abs(P_top - P_bot) / P_max) at every rate", "", true};
+// Every run's platen force mismatch (a member of ReportRun, a fraction of P_max) within 5 %.
+ReportCheck forces_agree(const TestSeries& s, const std::string& id, const std::string& statement,
+                         double ReportRun::*mismatch) {
+  ReportCheck c{id + "-" + s.test, s.test + statement, "", true};
   std::vector<std::string> values;
   for (const ReportRun* r : s.all_runs()) {
-    values.push_back(fixed(100 * r->platen_force_mismatch, 1) + " % at " +
-                     rate_text(r->summary.strain_rate));
-    if (!(r->platen_force_mismatch <= 0.05)) c.holds = false;
+    values.push_back(fixed(100 * r->*mismatch, 1) + " % at " + rate_text(r->summary.strain_rate));
+    if (!(r->*mismatch <= 0.05)) c.holds = false;
   }
   c.measured = join(values, "; ");
   return c;
@@ -126,20 +118,6 @@ ReportCheck damage_onset_earlier(const TestSeries& s) {
   for (const ReportRun& r : s.dynamic)
     all.push_back(rate_text(r.summary.strain_rate) + ": " + fixed(r.damage_onset_fraction, 2));
   c.measured = join(all, "; ");
-  return c;
-}
-
-// Beyond issue 7: check 5 on the rising branch only (up to 0.8 P_max).
-ReportCheck rising_forces_agree(const TestSeries& s) {
-  ReportCheck c{"5b-" + s.test, s.test + " (extra): on the rising branch (up to 0.8 P_max) the "
-                "platen forces agree within 5 % of P_max at every rate", "", true};
-  std::vector<std::string> values;
-  for (const ReportRun* r : s.all_runs()) {
-    values.push_back(fixed(100 * r->rising_branch_mismatch, 1) + " % at " +
-                     rate_text(r->summary.strain_rate));
-    if (!(r->rising_branch_mismatch <= 0.05)) c.holds = false;
-  }
-  c.measured = join(values, "; ");
   return c;
 }
 
@@ -178,8 +156,15 @@ std::vector<ReportCheck> report_checks(const std::vector<TestSeries>& all) {
     for (ReportCheck& c : disc_fragments(*disc)) checks.push_back(std::move(c));
   for (const TestSeries& s : all) checks.push_back(first_crack_earlier(s));
   for (const TestSeries& s : all) checks.push_back(damage_onset_earlier(s));
-  for (const TestSeries& s : all) checks.push_back(forces_agree(s));
-  for (const TestSeries& s : all) checks.push_back(rising_forces_agree(s));
+  for (const TestSeries& s : all)
+    checks.push_back(forces_agree(s, "5", ": before the peak the upper and lower platen forces "
+                                  "agree within 5 % (max abs(P_top - P_bot) / P_max) at every rate",
+                                  &ReportRun::platen_force_mismatch));
+  // Beyond issue 7: the same on the rising branch only (up to 0.8 P_max).
+  for (const TestSeries& s : all)
+    checks.push_back(forces_agree(s, "5b", " (extra): on the rising branch (up to 0.8 P_max) the "
+                                  "platen forces agree within 5 % of P_max at every rate",
+                                  &ReportRun::rising_branch_mismatch));
   for (const TestSeries& s : all) checks.push_back(reference_done(s));
   return checks;
 }
@@ -297,7 +282,7 @@ int write_report(const ReportOptions& options, std::ostream& out, std::ostream& 
   }
   fs::create_directories(out_dir);
   std::vector<std::string> problems;
-  FigureInputs figures{&series, {}, options.experiments_csv.filename().string()};
+  FigureInputs figures{&series, {}};
   try {
     if (!options.experiments_csv.empty())
       figures.tensile_experiments = read_experiment_points(options.experiments_csv);

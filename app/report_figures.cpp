@@ -27,12 +27,6 @@ std::string number(double v) {
   return s.str();
 }
 
-std::string rate_label(double rate) {
-  std::ostringstream s;
-  s << std::setprecision(3) << rate << " /s";
-  return s.str();
-}
-
 std::string quoted(const fs::path& p) {
   std::string q(1, '\'');  // built by appending: GCC 12 warns falsely on "'" + string
   q += p.string();
@@ -49,7 +43,11 @@ double stress_per_force(const RunResult& r) {
 
 // Columns: time [us], displacement [mm], nominal strain [1e-3], P_top, P_bot, P_avg [kN/m],
 // stress of P_top, P_bot, P_avg [MPa].
-fs::path write_curve_data(const ReportRun& run, const fs::path& data) {
+fs::path curve_file(const ReportRun& run, const fs::path& data) {
+  return data / (run.summary.scenario + "_curve.dat");
+}
+
+void write_curve_data(const ReportRun& run, const fs::path& data) {
   const double k = stress_per_force(run.summary);
   std::ostringstream s;
   s << "# " << run.summary.scenario
@@ -61,9 +59,7 @@ fs::path write_curve_data(const ReportRun& run, const fs::path& data) {
       << number(c.force_bottom * 1e-3) << ' ' << number(c.force_average * 1e-3) << ' '
       << number(c.force_top * k * 1e-6) << ' ' << number(c.force_bottom * k * 1e-6) << ' '
       << number(c.force_average * k * 1e-6) << '\n';
-  const fs::path file = data / (run.summary.scenario + "_curve.dat");
-  write_file_atomically(file, s.str());
-  return file;
+  write_file_atomically(curve_file(run, data), s.str());
 }
 
 // The frames of the fracture sequence on the curve: displacement [mm], strain [1e-3],
@@ -180,7 +176,7 @@ std::string literal(const std::string& text) {
 }
 
 std::string run_title(const ReportRun& run) {
-  return literal(run.summary.scenario) + " (" + rate_label(run.summary.strain_rate) + ")";
+  return literal(run.summary.scenario) + " (" + rate_text(run.summary.strain_rate) + ")";
 }
 
 // fig06 / fig10: one panel per run with the top, bottom and average curves and the markers.
@@ -202,7 +198,7 @@ std::string curves_script(const TestSeries& series, const fs::path& png, const f
   const int top = disc ? 4 : 7;
   const int marker_y = disc ? 3 : 4;
   for (const ReportRun* run : runs) {
-    const fs::path curve = write_curve_data(*run, data);
+    const fs::path curve = curve_file(*run, data);
     const fs::path markers = write_marker_data(*run, data);
     s << "set title '" << run_title(*run) << "'\n"
       << "plot " << quoted(curve) << " u " << x << ":" << top
@@ -224,8 +220,8 @@ std::string all_curves_script(const TestSeries& series, const fs::path& png, con
        "set key inside top right\nplot ";
   bool first = true;
   for (const ReportRun* run : series.all_runs()) {
-    s << (first ? "" : ", ") << quoted(data / (run->summary.scenario + "_curve.dat"))
-      << " u 3:9 w l lw 2 t '" << rate_label(run->summary.strain_rate) << "'";
+    s << (first ? "" : ", ") << quoted(curve_file(*run, data))
+      << " u 3:9 w l lw 2 t '" << rate_text(run->summary.strain_rate) << "'";
     first = false;
   }
   s << "\n";
@@ -283,7 +279,7 @@ double tile_aspect(const TestSeries& series) { return series.test == "brazilian"
 std::string sequence_script(const TestSeries& series, const fs::path& png, const fs::path& tiles) {
   std::vector<TileRow> rows;
   for (const ReportRun& run : series.dynamic) {
-    TileRow row{rate_label(run.summary.strain_rate), {}};
+    TileRow row{rate_text(run.summary.strain_rate), {}};
     for (const RunFrame& f : sequence_frames(run, sequence_length))
       row.tiles.emplace_back(write_tile(run, f, tiles), frame_title(run, f));
     if (!row.tiles.empty()) rows.push_back(std::move(row));
@@ -307,7 +303,7 @@ std::string patterns_script(const TestSeries& series, const fs::path& png, const
     if (run->damage_frames.empty()) continue;
     const RunFrame& last = run->damage_frames.back();
     row.tiles.emplace_back(write_tile(*run, last, tiles),
-                           rate_label(run->summary.strain_rate) + ", " + frame_title(*run, last));
+                           rate_text(run->summary.strain_rate) + ", " + frame_title(*run, last));
   }
   const std::string what = series.test == "brazilian" ? "Brazilian disc" : "Compression block";
   const std::string paper = series.test == "brazilian" ? "9" : "13";
@@ -346,7 +342,7 @@ std::string dif_script(const FigureInputs& in, const fs::path& png, const fs::pa
     const ReportRun* base = any ? (panel == 0 ? any->lowest()
                                               : (any->reference ? &*any->reference : nullptr))
                                 : nullptr;
-    const std::string rate = base ? " (" + rate_label(base->summary.strain_rate) + ")" : "";
+    const std::string rate = base ? " (" + rate_text(base->summary.strain_rate) + ")" : "";
     s << "set title '" << (panel == 0 ? "normalised by the lowest dynamic rate" + rate + ", as the paper"
                                       : "normalised by the quasi-static reference" + rate)
       << "'\nplot ";
@@ -390,7 +386,7 @@ std::string fragments_script(const std::vector<TestSeries>& all, const fs::path&
     bool first = true;
     for (const ReportRun* run : series.all_runs()) {
       s << (first ? "" : ", ") << quoted(write_fragment_data(*run, data)) << " u 1:2 w lp pt 7 t '"
-        << rate_label(run->summary.strain_rate) << "'";
+        << rate_text(run->summary.strain_rate) << "'";
       first = false;
     }
     s << "\n";
@@ -462,6 +458,8 @@ std::vector<std::string> write_figures(const FigureInputs& in, const fs::path& o
     figures.emplace_back(name, make(png(name)));
   };
   const std::vector<TestSeries>& all = *in.series;
+  for (const TestSeries& series : all)  // fig06, fig10 and fig12 plot these
+    for (const ReportRun* run : series.all_runs()) write_curve_data(*run, data);
   if (const TestSeries* disc = find_series(all, "brazilian")) {
     add("fig06_brazilian_force_displacement", [&](const fs::path& p) { return curves_script(*disc, p, data); });
     add("fig07_brazilian_fracture_process", [&](const fs::path& p) { return sequence_script(*disc, p, tiles); });

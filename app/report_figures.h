@@ -39,7 +39,6 @@ std::vector<ExperimentPoint> read_experiment_points(const std::filesystem::path&
 struct FigureInputs {
   const std::vector<TestSeries>* series = nullptr;
   std::vector<ExperimentPoint> tensile_experiments;
-  std::string experiments_source;  // file name for the legend note
 };
 
 // Writes data/, tiles/ and figures/*.gp under out_dir and runs gnuplot on every script.

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include "app/checkpoint.h"
@@ -184,6 +186,12 @@ DifValues dif_of(const TestSeries& series, const ReportRun& run) {
     d.pressure_by_reference = r.mean_pressure_at_peak / series.reference->summary.mean_pressure_at_peak;
   }
   return d;
+}
+
+std::string rate_text(double rate) {
+  std::ostringstream s;
+  s << std::setprecision(3) << rate << " /s";
+  return s.str();
 }
 
 double force_at(const std::vector<CurveRow>& curves, double t) {

@@ -90,6 +90,9 @@ DifValues dif_of(const TestSeries& series, const ReportRun& run);
 // Throws std::runtime_error naming the folder when nothing is found or a file is unreadable.
 std::vector<TestSeries> load_report_runs(const std::filesystem::path& dir);
 
+// "10 /s": a strain rate [1/s] as the report's tables and figures print it.
+std::string rate_text(double rate);
+
 // P_avg at time t by linear interpolation of the curve rows [N/m].
 double force_at(const std::vector<CurveRow>& curves, double t);
 

@@ -145,15 +145,11 @@ RunResult read_run_summary(const std::filesystem::path& file) {
     r.fragments = fragments.at("count").get<int>();
     r.fragment_sizes = fragments.at("sizes").get<std::vector<int>>();
     r.fragment_min_particles = fragments.at("min_particles").get<int>();
-    r.damaged_fraction = real("damaged_fraction");
     r.particles = j.at("particles").get<std::int64_t>();
     r.steps = j.at("steps").get<std::int64_t>();
-    r.frames = j.at("frames").get<std::int64_t>();
     r.spacing = real("spacing_m");
     r.dt = real("dt_s");
-    r.time = real("time_s");
     r.loaded_width = real("loaded_width_m");
-    r.nominal_length = real("nominal_length_m");
     r.wall_seconds = real("wall_seconds");
     return r;
   } catch (const nlohmann::json::exception& e) {

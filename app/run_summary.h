@@ -62,10 +62,9 @@ struct RunResult {
   int fragments = 0;
   std::vector<int> fragment_sizes;  // descending, from fragment_min_particles up
   int fragment_min_particles = 0;
-  double damaged_fraction = 0.0;  // at the end
-  std::int64_t particles = 0, steps = 0, frames = 0;
-  double spacing = 0.0, dt = 0.0, time = 0.0;   // dx [m], the fixed step and the end [s]
-  double loaded_width = 0.0, nominal_length = 0.0;  // D or W, and L [m]
+  std::int64_t particles = 0, steps = 0;
+  double spacing = 0.0, dt = 0.0;  // dx [m], the fixed step [s]
+  double loaded_width = 0.0;       // D or W [m]
   double wall_seconds = 0.0;
 };
 // Throws std::runtime_error naming the file when it is missing or not a summary.
