@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/file_target.h"
+
 namespace rockfrac::app {
 
 namespace fs = std::filesystem;
@@ -15,23 +17,6 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string reason(int error) { return std::strerror(error); }
-
-// Writes all of `bytes` to fd; false (errno set) when the kernel refuses part of it.
-bool write_all(int fd, std::string_view bytes) {
-  const char* p = bytes.data();
-  std::size_t left = bytes.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      if (n == 0) errno = ENOSPC;
-      return false;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -44,22 +29,10 @@ bool is_temporary_file(const fs::path& path) {
 }
 
 void write_file_atomically(const fs::path& path, std::string_view bytes) {
-  const fs::path temporary = temporary_path(path);
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw OutputError("cannot create " + temporary.string() + ": " + reason(errno));
-  const bool written = write_all(fd, bytes) && ::fsync(fd) == 0;
-  const int write_error = errno;
-  const bool closed = ::close(fd) == 0;
-  if (!written || !closed) {
-    ::unlink(temporary.c_str());
-    throw OutputError("cannot write " + path.string() + ": " +
-                      reason(written ? errno : write_error));
-  }
-  if (::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int rename_error = errno;
-    ::unlink(temporary.c_str());
-    throw OutputError("cannot rename " + temporary.string() + " to " + path.string() + ": " +
-                      reason(rename_error));
+  try {
+    write_file_safely(path, bytes, Durability::synced);
+  } catch (const FileWriteError& e) {
+    throw OutputError(e.what());
   }
 }
 

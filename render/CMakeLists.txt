@@ -6,6 +6,7 @@
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # PkgConfig::OSMESA (-lOSMesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)    # PkgConfig::IMGUI (-limgui -lstb)
 find_package(PNG REQUIRED)                                 # PNG::PNG
+find_package(ZLIB REQUIRED)                                # chunk CRCs of PNGs read (png_io.cpp)
 find_package(Threads REQUIRED)
 
 add_subdirectory(${PROJECT_SOURCE_DIR}/third_party/imgui_backend
@@ -43,5 +44,5 @@ add_library(rockfrac_render STATIC
 )
 target_include_directories(rockfrac_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(rockfrac_render
-  PUBLIC rockfrac_settings PNG::PNG Threads::Threads
-  PRIVATE rockfrac_imgui_backend PkgConfig::IMGUI PkgConfig::OSMESA)
+  PUBLIC rockfrac_settings rockfrac_common PNG::PNG Threads::Threads
+  PRIVATE ZLIB::ZLIB rockfrac_imgui_backend PkgConfig::IMGUI PkgConfig::OSMESA)

@@ -12,6 +12,7 @@
 #   libosmesa6-dev              offscreen OpenGL (llvmpipe) for the frame renderer
 #   libimgui-dev                Dear ImGui for the headless overlay (backend compiled from third_party/)
 #   libpng-dev                  PNG frames and image diffs
+#   zlib1g-dev                  crc32 checksums of checkpoint.bin and of PNG chunks read
 #   libgtest-dev libgmock-dev   GoogleTest
 #   libtomlplusplus-dev         the TOML parser for scenario files (toml++ 3.3, header-only)
 #   nlohmann-json3-dev          summary.json written and read back by sweeps (header-only)
@@ -23,7 +24,7 @@ set -euo pipefail
 
 packages=(
   g++ cmake make pkg-config
-  libeigen3-dev libcgal-dev libosmesa6-dev libimgui-dev libpng-dev
+  libeigen3-dev libcgal-dev libosmesa6-dev libimgui-dev libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev libtomlplusplus-dev nlohmann-json3-dev
   ffmpeg gnuplot-nox fonts-dejavu-core ccache
 )

@@ -5,6 +5,8 @@
 #   cmake --build build --target update_goldens
 # and look at the new PNGs before committing them (docs/rendering.md, "Golden images").
 
+find_package(ZLIB REQUIRED)  # png_io_test forges IHDR chunks with correct CRCs
+
 add_library(rockfrac_render_test_scenes STATIC render_scenes.cpp specimen_scenes.cpp)
 target_link_libraries(rockfrac_render_test_scenes
   PUBLIC rockfrac_settings rockfrac_render rockfrac_engine)
@@ -16,7 +18,7 @@ target_link_libraries(rockfrac_render_snapshot PRIVATE rockfrac_settings rockfra
 rockfrac_add_test(render_cpu_test
   SOURCES colormap_test.cpp format_test.cpp splat_test.cpp image_diff_test.cpp png_io_test.cpp
           frame_writer_test.cpp diff_command_test.cpp
-  LIBS rockfrac_render)
+  LIBS rockfrac_render ZLIB::ZLIB)
 
 rockfrac_add_test(render_image_test
   SOURCES analytic_image_test.cpp overlay_test.cpp

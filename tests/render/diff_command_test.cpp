@@ -1,6 +1,8 @@
 #include "render/diff_command.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 
 #include <fstream>
 #include <string>
@@ -85,6 +87,52 @@ TEST_F(DiffCommand, BadInputExitsTwoNamingTheFile) {
   EXPECT_EQ(run({path("a.png"), path("a.png"), "--tolerance", "x"}).status, 2);
   EXPECT_EQ(run({path("a.png"), path("a.png"), "--max-fraction", "2"}).status, 2);
   EXPECT_EQ(run({path("a.png"), path("a.png"), "--frobnicate"}).status, 2);
+}
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A copy of a.png cut before its IEND chunk used to compare as a match (exit 0).
+TEST_F(DiffCommand, APngWithoutIendIsBadInputNotAMatch) {
+  const std::string bytes = bytes_of(path("a.png"));
+  std::ofstream(path("cut.png"), std::ios::binary) << bytes.substr(0, bytes.size() - 12);
+  const CommandResult r = run({path("a.png"), path("cut.png")});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("cut.png: truncated PNG"), std::string::npos) << r.err;
+}
+
+// As root, `--diff-image /dev/full` replaced the device node with a regular file. A private
+// node with /dev/full's numbers (1, 7) stands in for it, so a regression cannot clobber the
+// real one; mknod needs root (CAP_MKNOD), so the test is skipped otherwise.
+TEST_F(DiffCommand, AFullDeviceAsDiffImageIsAWriteErrorAndStaysADevice) {
+  const std::string full = path("full");
+  if (::mknod(full.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0) GTEST_SKIP() << "mknod needs root";
+  const CommandResult r = run({path("a.png"), path("one_pixel.png"), "--diff-image", full});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("cannot write " + full + ": No space left on device"), std::string::npos)
+      << r.err;
+  struct stat st {};
+  ASSERT_EQ(::lstat(full.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode)) << "the device node was replaced";
+  // /dev/null (1, 3) accepts the image: written into, not renamed over
+  const std::string null = path("null");
+  ASSERT_EQ(::mknod(null.c_str(), S_IFCHR | 0666, makedev(1, 3)), 0);
+  EXPECT_EQ(run({path("a.png"), path("one_pixel.png"), "--diff-image", null}).status, 1);
+  ASSERT_EQ(::lstat(null.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+}
+
+TEST_F(DiffCommand, AFolderOrAnUnreadFifoAsDiffImageIsRefused) {
+  CommandResult r = run({path("a.png"), path("one_pixel.png"), "--diff-image", folder_.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("it is a folder"), std::string::npos) << r.err;
+  const std::string fifo = path("fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  r = run({path("a.png"), path("one_pixel.png"), "--diff-image", fifo});  // returns at once
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no process is reading this FIFO"), std::string::npos) << r.err;
 }
 
 TEST_F(DiffCommand, HelpExitsZero) {
