@@ -1,6 +1,7 @@
 # The rockfrac executable and rockfrac_app_lib (everything but main(), so tests link it).
 find_package(tomlplusplus 3.3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)  # summary.json (app/run_summary.cpp)
+find_package(ZLIB REQUIRED)                # crc32 of checkpoint.bin (app/checkpoint.cpp)
 
 add_library(rockfrac_app_lib STATIC
   units.cpp
@@ -35,7 +36,7 @@ add_library(rockfrac_app_lib STATIC
 )
 target_link_libraries(rockfrac_app_lib
   PUBLIC rockfrac_settings rockfrac_common rockfrac_engine rockfrac_render
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(rockfrac_app_lib PRIVATE ROCKFRAC_VERSION="${PROJECT_VERSION}")
 
 add_executable(rockfrac main.cpp)

@@ -147,6 +147,9 @@ struct RunLoop::Impl {
     } catch (const ConfigError& e) {
       for (const Diagnostic& d : e.diagnostics()) *io.err << d.format() << "\n";
       return exit_usage;
+    } catch (const CheckpointError& e) {  // corrupt, truncated, another format: bad input
+      *io.err << "rockfrac run: " << e.what() << "\n";
+      return exit_usage;
     } catch (const OutputError& e) {
       *io.err << "rockfrac run: " << e.what() << "\n";
       return exit_run_failed;
@@ -240,12 +243,15 @@ struct RunLoop::Impl {
     config = request.scenario.config;
     model = std::make_unique<Model>(build_run_model(config));
     if (specimen_hash(*model->specimen) != ck.specimen_hash)
-      throw std::runtime_error("the rebuilt specimen differs from the checkpoint's (hash " +
-                               hash_hex(specimen_hash(*model->specimen)) + " vs " +
-                               hash_hex(ck.specimen_hash) + ")");
-    if (static_cast<int>(ck.state.size()) != model->particle_count)
-      throw std::runtime_error("the checkpoint holds " + std::to_string(ck.state.size()) +
-                               " particles, the model " + std::to_string(model->particle_count));
+      throw CheckpointError("checkpoint " + file.string() +
+                            ": the rebuilt specimen differs from the checkpoint's (hash " +
+                            hash_hex(specimen_hash(*model->specimen)) + " vs " +
+                            hash_hex(ck.specimen_hash) + ")");
+    if (ck.state.size() != static_cast<std::size_t>(model->particle_count))
+      throw CheckpointError("checkpoint " + file.string() + ": the state holds " +
+                            std::to_string(ck.state.size()) + " particles, the model of " +
+                            request.scenario_file.string() + " " +
+                            std::to_string(model->particle_count));
     apply_live_parameters(*model, config);
     apply_threads();
     state = std::move(ck.state);

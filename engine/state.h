@@ -47,7 +47,14 @@ std::string hash_hex(std::uint64_t hash);
 
 // Binary checkpoint of a State (little-endian doubles, field names checked on read).
 void write_state(std::ostream& out, const State& state);
-// Throws std::runtime_error naming what is wrong if the stream is not a valid checkpoint.
+// Throws std::runtime_error naming what is wrong if the stream is not a valid checkpoint:
+// a bad magic or field table, a truncated field (the particle count of the header allocates
+// only as far as the stream holds data), or a value check_state_values rejects.
 State read_state(std::istream& in);
+
+// Throws std::runtime_error naming the field, the particle and the value when a state could
+// not have come from a run: time negative or not finite, step < 0, a field not of size(), a
+// non-finite value in any field, rho <= 0, damage outside [0, 1], plastic_strain < 0.
+void check_state_values(const State& state);
 
 }  // namespace rockfrac

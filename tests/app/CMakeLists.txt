@@ -1,11 +1,13 @@
 # Tests of app/ (registered with rockfrac_add_test).
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(ZLIB REQUIRED)  # checkpoint_file_test reseals edited payloads
 
 # Configuration, CLI and output building blocks: no GL context, one short solver run (unit).
 rockfrac_add_test(app_tests
   SOURCES units_test.cpp schema_test.cpp scenario_test.cpp sweep_test.cpp cli_test.cpp
-          outputs_test.cpp tracker_test.cpp report_test.cpp output_targets_test.cpp
-  LIBS rockfrac_app_lib)
+          outputs_test.cpp tracker_test.cpp report_test.cpp checkpoint_file_test.cpp
+          output_targets_test.cpp
+  LIBS rockfrac_app_lib ZLIB::ZLIB)
 target_compile_definitions(app_tests PRIVATE
   ROCKFRAC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROCKFRAC_EXECUTABLE="$<TARGET_FILE:rockfrac>")

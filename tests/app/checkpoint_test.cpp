@@ -8,10 +8,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
+#include "app/atomic_file.h"
 #include "app/run_loop.h"
 #include "render/png_io.h"
 #include "run_test_support.h"
@@ -116,6 +118,40 @@ TEST_F(Checkpoint, ResumeRefusesRestartKeysThatDiffer) {
                        "1.25 mm)"),
             std::string::npos)
       << r.err;
+}
+
+// A corrupt checkpoint.bin is bad input (exit 2) naming the file and the field, and is left as
+// it was; before format 3 a NaN coordinate crashed --resume (SIGSEGV) and 12 of 14 flipped
+// bytes resumed to "complete" with wrong results (issue 13).
+TEST_F(Checkpoint, ACorruptCheckpointIsRefusedWithExitTwoAndKept) {
+  const fs::path run = dir_.path() / "run";
+  ASSERT_EQ(run_loop(scenario_, run, false, 2).code, exit_interrupted);
+  const fs::path file = run / "checkpoint.bin";
+  const std::string good = test::read_text(file);
+  RunCheckpoint nan = read_checkpoint(file);
+  nan.state.x[7] = std::numeric_limits<double>::quiet_NaN();
+  std::string flipped = good;
+  flipped[flipped.size() / 2] = static_cast<char>(flipped[flipped.size() / 2] ^ 0x04);
+  std::string old_format = good;
+  old_format[24] = '2';
+  const std::pair<std::string, std::string> cases[] = {
+      {encode_checkpoint(nan), "the state: field x, particle 7: nan"},
+      {flipped, "the checksum: crc32"},
+      {good.substr(0, good.size() - 100), "the header: announces"},
+      {old_format, "the header: checkpoint format '2', this rockfrac reads format 3"},
+  };
+  for (const auto& [bytes, expected] : cases) {
+    write_file_atomically(file, bytes);
+    const CliResult r = run_loop(scenario_, run, true);
+    EXPECT_EQ(r.code, exit_usage) << r.err;
+    EXPECT_NE(r.err.find("rockfrac run: checkpoint " + file.string() + ": " + expected),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(test::read_text(file), bytes);
+    EXPECT_EQ(summary_of(run)["status"], "interrupted");
+  }
+  write_file_atomically(file, good);
+  EXPECT_EQ(run_loop(scenario_, run, true).code, exit_ok);
 }
 
 // The real executable under SIGINT: it finishes the frame, flushes, checkpoints, exits 130,

@@ -104,8 +104,12 @@ TEST(CheckpointFile, RoundTripsEveryRecordExactly) {
   row.any_damage_fraction = 0.25;
   c.curves = {row, row};
   c.vtk_files = {{0.0, "vtk/state_00000.vtu"}};
-  c.state.resize(3);
-  c.state.x = {1, 2, 3};
+  // a state the checks of read_checkpoint accept: positive densities, a step count and a
+  // particle count that cover the crack record (step 1500, 17 particles)
+  c.state.resize(17);
+  for (int i = 0; i < 17; ++i) c.state.x[i] = i + 1;
+  c.state.rho.assign(17, 2600.0);
+  c.state.step = 1500;
   c.state.time = 7e-6;
   write_checkpoint(dir.path() / "c.bin", c);
   const RunCheckpoint r = read_checkpoint(dir.path() / "c.bin");
