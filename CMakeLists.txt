@@ -2,8 +2,8 @@
 #
 #   cmake -S . -B build && cmake --build build -j2 && ctest --test-dir build
 #
-# Targets: rockfrac_common (whole-file writes), rockfrac_engine (solver library, no GL),
-# rockfrac_render (OSMesa/GL, no engine headers), rockfrac_app_lib + rockfrac (the executable),
+# Targets: rockfrac_engine (solver library, no GL), rockfrac_render (OSMesa/GL, PNG files and
+# the whole-file write rule, no engine headers), rockfrac_app_lib + rockfrac (the executable),
 # rockfrac_tests.
 cmake_minimum_required(VERSION 3.25)
 project(rockfrac VERSION 0.1.0 LANGUAGES CXX)
@@ -27,7 +27,6 @@ find_package(PkgConfig REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-add_subdirectory(common)
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(app)

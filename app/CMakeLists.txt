@@ -35,7 +35,7 @@ add_library(rockfrac_app_lib STATIC
   material_point_command.cpp
 )
 target_link_libraries(rockfrac_app_lib
-  PUBLIC rockfrac_settings rockfrac_common rockfrac_engine rockfrac_render
+  PUBLIC rockfrac_settings rockfrac_engine rockfrac_render
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(rockfrac_app_lib PRIVATE ROCKFRAC_VERSION="${PROJECT_VERSION}")
 

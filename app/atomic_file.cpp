@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/file_target.h"
+#include "render/file_target.h"
 
 namespace rockfrac::app {
 

@@ -1,7 +1,7 @@
 // Output files that are never seen half-written (docs/usage.md "Faults").
 //
 // Whole files go to a temporary name in the same folder, are flushed to disk and renamed
-// over the target (a regular file only: common/file_target.h), so a reader (or a run killed at any moment) sees the old file or the new
+// over the target (a regular file only: render/file_target.h), so a reader (or a run killed at any moment) sees the old file or the new
 // one. curves.csv grows by appends of whole frames; an append that cannot be completed (a
 // full disk) is cut back to the last complete row. Every error names the path.
 #pragma once
@@ -28,7 +28,7 @@ std::filesystem::path temporary_path(const std::filesystem::path& path);
 bool is_temporary_file(const std::filesystem::path& path);
 
 // Writes `bytes` to path atomically (temporary file, fsync, rename, fsync of the folder) by
-// the rule of common/file_target.h: a regular file (or nothing) is replaced whole, a
+// the rule of render/file_target.h: a regular file (or nothing) is replaced whole, a
 // character device or FIFO is written into, a folder or block device is refused; rename
 // never replaces anything but a regular file. Throws OutputError naming the path (write
 // errors such as a full disk included); the previous file is then unchanged.

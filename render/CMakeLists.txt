@@ -38,11 +38,12 @@ add_library(rockfrac_render STATIC
   image_diff.cpp
   imgui_layer.cpp
   png_io.cpp
+  file_target.cpp
   renderer.cpp
   splat.cpp
   view.cpp
 )
 target_include_directories(rockfrac_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(rockfrac_render
-  PUBLIC rockfrac_settings rockfrac_common PNG::PNG Threads::Threads
+  PUBLIC rockfrac_settings PNG::PNG Threads::Threads
   PRIVATE ZLIB::ZLIB rockfrac_imgui_backend PkgConfig::IMGUI PkgConfig::OSMESA)

@@ -1,6 +1,6 @@
 #include "render/png_io.h"
 
-#include "common/file_target.h"
+#include "render/file_target.h"
 
 #include <png.h>
 #include <zlib.h>

@@ -10,7 +10,7 @@
 
 namespace rockfrac::render {
 
-// Encodes in memory, then writes by the rule of common/file_target.h: a regular file (or
+// Encodes in memory, then writes by the rule of render/file_target.h: a regular file (or
 // nothing) is replaced atomically (temporary file in the same folder, renamed onto path once
 // complete, so a reader never sees a half-written frame), a character device or FIFO is
 // written into, anything else is refused. Throws std::runtime_error naming the file on failure

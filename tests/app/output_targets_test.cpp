@@ -1,4 +1,4 @@
-// Where write_file_atomically puts its bytes (common/file_target.h): a regular file is
+// Where write_file_atomically puts its bytes (render/file_target.h): a regular file is
 // replaced whole or not at all, a device or FIFO is written into and stays what it was, a
 // folder is refused, and every write error names the path (issue 13).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "common/file_target.h"
+#include "render/file_target.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
