@@ -25,6 +25,7 @@ add_library(rockfrac_app_lib STATIC
   animation.cpp
   run_summary.cpp
   hot_reload.cpp
+  run_folder.cpp
   run_loop.cpp
   sweep_runner.cpp
   report_runs.cpp

@@ -24,10 +24,14 @@ int frame_count(const fs::path& frames, const std::string& field) {
   return n;
 }
 
-// Runs ffmpeg into a temporary file and renames it onto `target`; "" or the failure.
+// Runs ffmpeg into a temporary file and renames it onto `target`; "" or the failure
+// (kInterrupted when `interrupted` stopped it).
+const std::string kInterrupted = "interrupted";
+
 std::string encode(const std::string& ffmpeg, const fs::path& dir, const std::string& field,
                    double fps, const std::vector<std::string>& output_args,
-                   const std::string& format, const std::string& target) {
+                   const std::string& format, const std::string& target,
+                   const std::function<bool()>& interrupted) {
   const fs::path final_path = dir / target;
   const fs::path temporary = temporary_path(final_path);
   std::vector<std::string> argv = {ffmpeg,
@@ -43,10 +47,11 @@ std::string encode(const std::string& ffmpeg, const fs::path& dir, const std::st
   argv.insert(argv.end(), output_args.begin(), output_args.end());
   argv.insert(argv.end(), {"-f", format, temporary.string()});
   std::string error;
-  const int code = run_process(argv, dir / "ffmpeg.log", error);
+  const int code = run_process(argv, dir / "ffmpeg.log", error, interrupted);
   std::error_code ec;
   if (code != 0) {
     fs::remove(temporary, ec);
+    if (code == process_stopped) return kInterrupted;
     return code < 0 ? error
                     : "ffmpeg exited with " + std::to_string(code) + " for " + target + " (see " +
                           (dir / "ffmpeg.log").string() + ")";
@@ -61,15 +66,21 @@ std::string encode(const std::string& ffmpeg, const fs::path& dir, const std::st
 
 }  // namespace
 
-bool ffmpeg_available(const std::string& ffmpeg) {
+bool ffmpeg_available(const std::string& ffmpeg, const std::function<bool()>& interrupted) {
   std::string error;
-  return !ffmpeg.empty() && run_process({ffmpeg, "-version"}, "/dev/null", error) == 0;
+  return !ffmpeg.empty() && run_process({ffmpeg, "-version"}, "/dev/null", error, interrupted) == 0;
 }
 
 AnimationResult make_animations(const fs::path& dir, const std::vector<std::string>& fields,
-                                double fps, const std::string& ffmpeg) {
+                                double fps, const std::string& ffmpeg,
+                                const std::function<bool()>& interrupted) {
   AnimationResult result;
-  if (!ffmpeg_available(ffmpeg)) {
+  const bool available = ffmpeg_available(ffmpeg, interrupted);
+  if (interrupted && interrupted()) {
+    result.interrupted = true;
+    return result;
+  }
+  if (!available) {
     result.note = "ffmpeg is not installed (`" + (ffmpeg.empty() ? "ffmpeg" : ffmpeg) +
                   " -version` failed): no animation; the PNG frames are in " +
                   (dir / "frames").string();
@@ -95,9 +106,14 @@ AnimationResult make_animations(const fs::path& dir, const std::vector<std::stri
       jobs = {{"animation_" + field + ".mp4", "mp4"}};
     }
     first = false;
+    if (result.interrupted) break;
     for (const auto& [target, format] : jobs) {
       const std::string problem =
-          encode(ffmpeg, dir, field, fps, format == "gif" ? gif : mp4, format, target);
+          encode(ffmpeg, dir, field, fps, format == "gif" ? gif : mp4, format, target, interrupted);
+      if (problem == kInterrupted) {
+        result.interrupted = true;
+        break;
+      }
       if (problem.empty())
         result.written.push_back(target);
       else

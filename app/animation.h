@@ -2,10 +2,12 @@
 // (tooling.md section 6): H.264, yuv420p (frame sizes are even by the schema), CRF 18; the
 // GIF is scaled to at most 480 px wide with a palette of its own. The first field of
 // output.fields gives animation.mp4 and animation.gif, every other field animation_<field>.mp4.
-// Encoders write to a temporary name that is renamed when complete.
+// Encoders write to a temporary name that is renamed when complete; an interrupt kills the
+// encoder and removes its temporary, so an animation under its final name is always whole.
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,15 +16,20 @@ namespace rockfrac::app {
 struct AnimationResult {
   std::vector<std::string> written;  // file names in the run folder
   std::string note;                  // why something was skipped or failed; "" if none
+  bool interrupted = false;          // `interrupted` said true: the rest was not made
 };
 
 // `fields` in output order; frames are frames/<field>_NNNNN.png in `run_dir`. ffmpeg's
-// output goes to run_dir/ffmpeg.log. Never throws: problems are reported in the note.
+// output goes to run_dir/ffmpeg.log. `interrupted` is asked every 20 ms while ffmpeg runs
+// (app/process.h run_process); once it says true, ffmpeg is killed, its temporary removed
+// and no further animation started (those already renamed stay: they are complete).
+// Never throws: problems are reported in the note.
 AnimationResult make_animations(const std::filesystem::path& run_dir,
                                 const std::vector<std::string>& fields, double fps,
-                                const std::string& ffmpeg);
+                                const std::string& ffmpeg,
+                                const std::function<bool()>& interrupted);
 
-// Whether `ffmpeg -version` runs.
-bool ffmpeg_available(const std::string& ffmpeg);
+// Whether `ffmpeg -version` runs (false also when `interrupted` stopped it).
+bool ffmpeg_available(const std::string& ffmpeg, const std::function<bool()>& interrupted = {});
 
 }  // namespace rockfrac::app

@@ -35,8 +35,20 @@ int run_command(const RunRequest& request, std::ostream& out, std::ostream& err)
   io.terminal = ::isatty(STDERR_FILENO) == 1 && &err == &std::cerr;
   io.take_interrupts = [&signals] { return signals.take(); };
   io.watcher = watcher ? &*watcher : nullptr;
-  RunLoop loop(request, io);
-  return loop.run();
+  int code = exit_ok;
+  {
+    RunLoop loop(request, io);
+    code = loop.run();
+  }  // the loop's threads (PNG writer) and renderer are gone: nothing is written after this
+  // A signal after the loop's last poll (its summary written, its threads being stopped)
+  // still ends the command as interrupted; the run's files are complete. Later than this
+  // line, the restored mask lets the signal's default action end the process.
+  if (signals.take() > 0 && code == exit_ok) {
+    err << "rockfrac run: interrupt after the run had ended complete: its files are complete, "
+           "there is nothing to resume\n";
+    code = exit_interrupted;
+  }
+  return code;
 }
 
 namespace {

@@ -1,10 +1,12 @@
 // rockfrac: the command-line entry point. Everything but the wiring lives in
 // rockfrac_app_lib (app/cli.h, app/commands.h) so that tests run the same code in-process.
+#include <signal.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <string_view>
 
 #include "app/cli.h"
 #include "app/commands.h"
@@ -22,9 +24,25 @@ void exec_with_passive_openmp_wait(char** argv) {
   execv("/proc/self/exe", argv);  // returns only on failure: then go on as we are
 }
 
+// `run` and `sweep` poll SIGINT and SIGTERM (app/process.h InterruptSignals). They are
+// blocked from the first instruction, before the re-exec above (the mask survives execv)
+// and the reading of the scenario, so that a Ctrl-C in the first milliseconds is handled
+// like any later one (exit 130 after the first frame) instead of killing the process by the
+// default action. Every other command keeps the default: Ctrl-C ends it at once.
+void block_interrupts_for_polling_commands(int argc, char** argv) {
+  const std::string_view command = argc > 1 ? argv[1] : "";
+  sigset_t interrupts;
+  sigemptyset(&interrupts);
+  sigaddset(&interrupts, SIGINT);
+  sigaddset(&interrupts, SIGTERM);
+  const bool polls = command == "run" || command == "sweep";
+  pthread_sigmask(polls ? SIG_BLOCK : SIG_UNBLOCK, &interrupts, nullptr);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  block_interrupts_for_polling_commands(argc, argv);
   exec_with_passive_openmp_wait(argv);
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);

@@ -6,9 +6,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <thread>
 
 extern char** environ;
 
@@ -77,19 +79,45 @@ pid_t start_process(const std::vector<std::string>& argv, const std::filesystem:
   return pid;
 }
 
-int wait_process(pid_t pid) {
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return -1;
+namespace {
+
+int exit_code_of(int status) {
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
   return -1;
 }
 
+// wait_process, asking `stop` every 20 ms (short against an encoder's seconds, long
+// against the cost of a waitpid).
+int wait_process_unless(pid_t pid, const std::function<bool()>& stop) {
+  for (;;) {
+    int status = 0;
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) return exit_code_of(status);
+    if (done < 0 && errno != EINTR) return -1;
+    if (stop()) {
+      kill(-pid, SIGKILL);  // its process group (run_process starts one): helpers die too
+      wait_process(pid);
+      return process_stopped;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+}  // namespace
+
+int wait_process(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return exit_code_of(status);
+}
+
 int run_process(const std::vector<std::string>& argv, const std::filesystem::path& log,
-                std::string& error) {
-  const pid_t pid = start_process(argv, log, false, error);
-  return pid < 0 ? -1 : wait_process(pid);
+                std::string& error, const std::function<bool()>& stop) {
+  const pid_t pid = start_process(argv, log, static_cast<bool>(stop), error);
+  if (pid < 0) return -1;
+  return stop ? wait_process_unless(pid, stop) : wait_process(pid);
 }
 
 }  // namespace rockfrac::app

@@ -10,6 +10,7 @@
 #include <sys/types.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,8 +46,15 @@ pid_t start_process(const std::vector<std::string>& argv, const std::filesystem:
 // Waits for pid; returns its exit code, 128 + signal when it was killed by one.
 int wait_process(pid_t pid);
 
-// start_process + wait_process; -1 when it could not start (error set).
+// What run_process returns when `stop` ended the child.
+inline constexpr int process_stopped = -2;
+
+// start_process (in its own process group when `stop` is given, so that a terminal's
+// Ctrl-C reaches only rockfrac) + wait_process; -1 when it could not start (error set).
+// While the child runs, `stop` (if any) is asked every 20 ms; once it says true the child
+// and its process group are killed (SIGKILL: what it was writing is discarded anyway), it
+// is reaped, and the result is process_stopped.
 int run_process(const std::vector<std::string>& argv, const std::filesystem::path& log,
-                std::string& error);
+                std::string& error, const std::function<bool()>& stop = nullptr);
 
 }  // namespace rockfrac::app

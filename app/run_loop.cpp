@@ -21,6 +21,7 @@
 #include "app/frame_schedule.h"
 #include "app/frame_views.h"
 #include "app/progress.h"
+#include "app/run_folder.h"
 #include "app/run_summary.h"
 #include "app/vtk_output.h"
 #include "engine/analysis.h"
@@ -130,6 +131,9 @@ struct RunLoop::Impl {
   double session_first_time = 0.0;
   std::optional<StepFailure> failure;
   std::string error;
+  std::int64_t checkpoint_frame = -1;  // next_frame of checkpoint.bin on disk; -1: none
+  bool steps_done = false;             // resumed after the last step: only the end's outputs remain
+  bool finishing = false;              // in finish(): interrupts skip the animation
 
   // ---------------------------------------------------------------- [start]
 
@@ -143,6 +147,9 @@ struct RunLoop::Impl {
         start_fresh();
     } catch (const RequestProblem& p) {
       *io.err << "rockfrac run: " << p.message << "\n";
+      return exit_usage;
+    } catch (const RunFolderProblem& p) {
+      *io.err << "rockfrac run: " << p.what() << "\n";
       return exit_usage;
     } catch (const ConfigError& e) {
       for (const Diagnostic& d : e.diagnostics()) *io.err << d.format() << "\n";
@@ -158,9 +165,14 @@ struct RunLoop::Impl {
     return -1;
   }
 
+  // The folder checks come in this order so that each message is the most useful one: a
+  // folder or a link named checkpoint.bin is not an unfinished run, and an unfinished run
+  // of an older version (a checkpoint without summary.json) is one to resume.
   void start_fresh() {
+    check_run_folder(dir, false);
     refuse_unfinished_run();
-    remove_old_outputs();
+    check_run_folder(dir, true);
+    remove_run_outputs(dir);
     config = request.scenario.config;
     model = std::make_unique<Model>(build_run_model(config));
     begin_run();
@@ -183,21 +195,6 @@ struct RunLoop::Impl {
                          "`, or remove the folder or choose another --out"};
   }
 
-  // Outputs of an earlier complete run in the same folder (a new run replaces them).
-  void remove_old_outputs() const {
-    std::error_code ec;
-    for (const char* name : {"curves.csv", "summary.json", "checkpoint.bin", "states.pvd",
-                             "animation.mp4", "animation.gif", "ffmpeg.log"})
-      fs::remove(dir / name, ec);
-    for (const char* folder : {"frames", "vtk"}) fs::remove_all(dir / folder, ec);
-    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
-      const std::string name = e.path().filename().string();
-      if (name.rfind("animation_", 0) == 0 && e.path().extension() == ".mp4")
-        fs::remove(e.path(), ec);
-    }
-    remove_temporary_files(dir);
-  }
-
   // State at t = 0, frame 0 written.
   void begin_run() {
     apply_live_parameters(*model, config);
@@ -208,8 +205,10 @@ struct RunLoop::Impl {
     curves.clear();
     vtk_files.clear();
     next_frame = 0;
+    checkpoint_frame = -1;
     session_first_step = 0;
     session_first_time = 0.0;
+    write_summary("running");
     open_outputs();
     curves.push_back(sample_curve_row(*model, state, scratch, config.probes.crack_damage));
     write_frame();
@@ -222,6 +221,7 @@ struct RunLoop::Impl {
       throw RequestProblem{"nothing to resume: " + dir.string() +
                            " has no checkpoint.bin (a run writes one every "
                            "output.checkpoint_every frames, on Ctrl-C and at its end)"};
+    check_run_folder(dir, false);
     RunCheckpoint ck = read_checkpoint(file);
     const LoadedScenario saved = load_scenario_text(ck.config_toml, file.string());
     const ConfigDiff diff = diff_configs(saved.config, request.scenario.config);
@@ -232,7 +232,8 @@ struct RunLoop::Impl {
                            describe_changes(diff.restart_changes()) +
                            "); resume with the scenario the run was made with, or start a new "
                            "run"};
-    if (is_stop_criterion(ck.tracker.stop) && !stop_criteria_changed(diff))
+    steps_done = is_stop_criterion(ck.tracker.stop) && !stop_criteria_changed(diff);
+    if (steps_done && summary_status() == "complete")
       throw RequestProblem{dir.string() +
                            " is complete (stop: " + stop_reason_name(ck.tracker.stop) +
                            "); to go on, raise the stop criterion (stop.* keys, live) in the "
@@ -251,20 +252,34 @@ struct RunLoop::Impl {
     state = std::move(ck.state);
     scratch = make_scratch(*model);
     tracker = ck.tracker;
-    tracker.stop = StopReason::none;
+    if (!steps_done) tracker.stop = StopReason::none;
     curves = std::move(ck.curves);
     vtk_files = std::move(ck.vtk_files);
     next_frame = ck.next_frame;
+    checkpoint_frame = ck.next_frame;
     wall_before = ck.wall_seconds;
     sessions = ck.sessions + 1;
     session_first_step = state.step;
     session_first_time = state.time;
+    write_summary("running");
     open_outputs();
     remove_frames_from(next_frame);
-    progress.note("resuming " + dir.string() + " at frame " + std::to_string(next_frame) +
-                  ", t = " + short_number(state.time * 1e6) + " us, step " +
-                  std::to_string(state.step) +
-                  (diff.empty() ? "" : "; live changes: " + describe_changes(diff.changes)));
+    progress.note(
+        "resuming " + dir.string() + " at frame " + std::to_string(next_frame) +
+        ", t = " + short_number(state.time * 1e6) + " us, step " + std::to_string(state.step) +
+        (diff.empty() ? "" : "; live changes: " + describe_changes(diff.changes)) +
+        (steps_done ? "; its steps are done (stop: " + std::string(stop_reason_name(tracker.stop)) +
+                          "): only the animations and the summary remain"
+                    : ""));
+  }
+
+  // The status in the folder's summary.json; "" when there is none that reads.
+  std::string summary_status() const {
+    try {
+      return read_run_summary(dir / "summary.json").status;
+    } catch (const std::exception&) {
+      return "";
+    }
   }
 
   static bool stop_criteria_changed(const ConfigDiff& diff) {
@@ -361,8 +376,11 @@ struct RunLoop::Impl {
   int poll_interrupts() {
     const int n = io.take_interrupts ? io.take_interrupts() : 0;
     if (n > 0 && interrupts == 0)
-      progress.note("interrupt: finishing frame " + std::to_string(next_frame) +
-                    ", then writing a checkpoint (interrupt again to stop at once)");
+      progress.note(finishing ? "interrupt: writing the checkpoint and the summary, no animation "
+                                "(--resume makes it)"
+                              : "interrupt: finishing frame " + std::to_string(next_frame) +
+                                    ", then writing a checkpoint (interrupt again to stop at "
+                                    "once)");
     interrupts += n;
     return interrupts;
   }
@@ -463,6 +481,7 @@ struct RunLoop::Impl {
     ck.vtk_files = vtk_files;
     ck.state = state;
     write_checkpoint(dir / "checkpoint.bin", ck);
+    checkpoint_frame = next_frame;
     last_checkpoint = io.wall_clock();
   }
 
@@ -562,36 +581,50 @@ struct RunLoop::Impl {
       if (fs::exists(dir / name, ec)) fs::rename(dir / name, previous / name, ec);
     if (ec)
       throw OutputError("cannot move the outputs to " + previous.string() + ": " + ec.message());
+    checkpoint_frame = -1;
   }
 
   // ---------------------------------------------------------------- [finish]
 
+  // Interrupts are polled at every stage of the end, so that a signal during the last
+  // frame, the checkpoint or the animation still ends the run "interrupted" (exit 130): the
+  // checkpoint then holds the stop criterion, and --resume only makes what is missing.
   int finish() {
     progress.finish();
-    const bool complete = is_stop_criterion(tracker.stop);
-    try {
-      checkpoint();
-    } catch (const std::exception& e) {
-      note_error(e.what());
-    }
+    finishing = true;
+    poll_interrupts();
+    const bool reached_stop = is_stop_criterion(tracker.stop);
+    write_final_checkpoint();
     AnimationResult animation;
-    if (complete && error.empty() && renderer && config.output.animation) {
+    if (reached_stop && interrupts == 0 && error.empty() && renderer && config.output.animation) {
       std::vector<std::string> fields;
       for (const RenderField f : config.output.fields) fields.emplace_back(render_field_name(f));
-      animation = make_animations(dir, fields, config.output.animation_fps, io.ffmpeg);
+      animation = make_animations(dir, fields, config.output.animation_fps, io.ffmpeg,
+                                  [this] { return poll_interrupts() > 0; });
       if (!animation.note.empty()) *io.err << "rockfrac run: " << animation.note << "\n";
     }
-    const std::string status = !error.empty() || failure ? "failed"
-                               : complete                ? "complete"
-                                                         : "interrupted";
+    poll_interrupts();
+    const std::string status = !error.empty() || failure         ? "failed"
+                               : reached_stop && interrupts == 0 ? "complete"
+                                                                 : "interrupted";
+    const SummaryWrite written = write_summary(status);
+    print_result(status, written);
+    if (!error.empty() || failure) return exit_run_failed;
+    return status == "complete" ? exit_ok : exit_interrupted;
+  }
+
+  // After an output error the state may be past outputs that failed (rows of curves.csv, a
+  // frame), so a new checkpoint could claim what is not on disk: checkpoint.bin stays the
+  // last good one. Every other end is a frame boundary with its outputs written.
+  void write_final_checkpoint() {
     try {
-      write_file_atomically(dir / "summary.json", summary(status));
+      if (tracker.stop == StopReason::output_error)
+        flush_frames();
+      else
+        checkpoint();
     } catch (const std::exception& e) {
       note_error(e.what());
     }
-    print_result(status, animation);
-    if (!error.empty() || failure) return exit_run_failed;
-    return complete ? exit_ok : exit_interrupted;
   }
 
   void note_error(const std::string& what) {
@@ -599,7 +632,8 @@ struct RunLoop::Impl {
     *io.err << "rockfrac run: " << what << "\n";
   }
 
-  std::string summary(const std::string& status) const {
+  // summary.json with the outputs as they are on disk now.
+  SummaryWrite write_summary(const std::string& status) {
     RunSummaryInputs in;
     in.scenario_file = request.scenario_file.string();
     in.config = &config;
@@ -617,31 +651,18 @@ struct RunLoop::Impl {
     in.fragment_min_particles = config.probes.fragment_min_particles;
     in.failure = failure;
     in.error = error;
-    in.outputs = list_outputs();
-    return run_summary_json(in);
+    in.outputs = list_run_outputs(dir);
+    if (std::find(in.outputs.begin(), in.outputs.end(), "summary.json") == in.outputs.end())
+      in.outputs.push_back("summary.json");  // the file being written
+    std::sort(in.outputs.begin(), in.outputs.end());
+    in.checkpoint_frame = checkpoint_frame;
+    const SummaryWrite written = write_run_summary(dir / "summary.json", in);
+    if (status == "running" && !written.written) throw OutputError(written.error);
+    return written;
   }
 
-  std::vector<std::string> list_outputs() const {
-    std::vector<std::string> names;
-    std::error_code ec;
-    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
-      const std::string name = e.path().filename().string();
-      if (e.is_directory(ec)) {
-        int files = 0;
-        for (const auto& inner : fs::directory_iterator(e.path(), ec))
-          files += inner.is_regular_file(ec);
-        names.push_back(name + "/ (" + std::to_string(files) + " files)");
-      } else if (!is_temporary_file(e.path())) {
-        names.push_back(name);
-      }
-    }
-    names.push_back("summary.json");
-    std::sort(names.begin(), names.end());
-    names.erase(std::unique(names.begin(), names.end()), names.end());
-    return names;
-  }
-
-  void print_result(const std::string& status, const AnimationResult& animation) const {
+  // The result lines; the outputs named are those on disk now.
+  void print_result(const std::string& status, const SummaryWrite& summary) const {
     std::ostream& out = *io.out;
     out << config.scenario.name << ": " << status << " (stop: " << stop_reason_name(tracker.stop)
         << ") after " << state.step << " steps, t = " << short_number(state.time * 1e6) << " us, "
@@ -655,13 +676,19 @@ struct RunLoop::Impl {
       out << "  first crack (" << tracker.first_crack.particles
           << " particles) at t = " << short_number(tracker.first_crack.time * 1e6) << " us, "
           << short_number(first_crack_fraction_of_peak(tracker)) << " of the peak force\n";
-    out << "  outputs in " << dir.string() << ": curves.csv, summary.json, checkpoint.bin";
-    if (renderer) out << ", frames/";
-    for (const std::string& a : animation.written) out << ", " << a;
-    out << "\n";
-    if (status == "interrupted")
+    std::string names;
+    for (const std::string& name : list_run_outputs(dir)) {
+      const bool stale = name == "summary.json" && !summary.written;
+      names += (names.empty() ? "" : ", ") + name + (stale ? " (not updated: status running)" : "");
+    }
+    out << "  outputs in " << dir.string() << ": " << (names.empty() ? "none" : names) << "\n";
+    if (!summary.written)
+      out << "  summary.json could not be written: " << summary.error << "\n";
+    else if (summary.in_place)
+      out << "  summary.json was written over the old one in place (" << summary.error << ")\n";
+    if (status != "complete" && checkpoint_frame >= 0 && !failure)
       out << "  continue with: rockfrac run " << request.scenario_file.string() << " --resume "
-          << dir.string() << "\n";
+          << dir.string() << " (from frame " << checkpoint_frame << ")\n";
   }
 
   // ---------------------------------------------------------------- the loop

@@ -1,10 +1,17 @@
 #include "app/run_summary.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "app/atomic_file.h"
 #include "app/cli.h"
 #include "app/config_schema.h"
 #include "app/scenario.h"
@@ -42,7 +49,7 @@ Json config_object(const ScenarioConfig& c) {
 
 }  // namespace
 
-std::string run_summary_json(const RunSummaryInputs& in) {
+std::string run_summary_json(const RunSummaryInputs& in, bool compact) {
   const ScenarioConfig& c = *in.config;
   const Model& m = *in.model;
   const TrackerState& t = *in.tracker;
@@ -109,9 +116,71 @@ std::string run_summary_json(const RunSummaryInputs& in) {
     j["error"] = {{"message", in.error}};
   }
   j["outputs"] = in.outputs;
+  j["checkpoint_frame"] = in.checkpoint_frame >= 0 ? Json(in.checkpoint_frame) : Json(nullptr);
   j["config"] = config_object(c);
   j["config_toml"] = dump_config(c);
-  return j.dump(2) + "\n";
+  return (compact ? j.dump() : j.dump(2)) + "\n";
+}
+
+namespace {
+
+// Overwrites the first bytes of `fd` with `text` and spaces up to `length`, the file's
+// length: no block is added, so a full disk cannot refuse it. errno is set on failure.
+bool overwrite_keeping_length(int fd, std::string text, std::size_t length) {
+  text.resize(length, ' ');
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n =
+        ::pwrite(fd, text.data() + done, text.size() - done, static_cast<off_t>(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return ::fsync(fd) == 0;
+}
+
+// The in-place fallback of write_run_summary; "" or why it failed.
+std::string write_summary_in_place(const std::filesystem::path& file, const RunSummaryInputs& in) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CLOEXEC | O_NOFOLLOW);
+  if (fd < 0) return "no summary.json to write over (" + std::string(std::strerror(errno)) + ")";
+  struct stat info {};
+  std::string problem;
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    problem = "summary.json is not a regular file";
+  } else {
+    const auto length = static_cast<std::size_t>(info.st_size);
+    std::string text = run_summary_json(in);
+    if (text.size() > length) text = run_summary_json(in, true);
+    if (text.size() > length)
+      problem = "the summary (" + std::to_string(text.size()) + " B) does not fit in the " +
+                std::to_string(length) + " B of the old one";
+    else if (!overwrite_keeping_length(fd, text, length))
+      problem = std::strerror(errno);
+  }
+  ::close(fd);
+  return problem;
+}
+
+}  // namespace
+
+SummaryWrite write_run_summary(const std::filesystem::path& file, const RunSummaryInputs& in) {
+  SummaryWrite result;
+  std::string text = run_summary_json(in);
+  if (in.status == "running") text += std::string(summary_reserve_bytes, ' ') + "\n";
+  try {
+    write_file_atomically(file, text);
+    result.written = true;
+    return result;
+  } catch (const OutputError& e) {
+    result.error = e.what();
+  }
+  const std::string in_place = write_summary_in_place(file, in);
+  if (in_place.empty()) {
+    result.written = result.in_place = true;
+  } else {
+    result.error += "; in place: " + in_place;
+  }
+  return result;
 }
 
 RunResult read_run_summary(const std::filesystem::path& file) {
@@ -138,8 +207,7 @@ RunResult read_run_summary(const std::filesystem::path& file) {
     r.first_crack_time = real("first_crack_time_s");
     r.first_crack_fraction = real("first_crack_fraction_of_peak");
     r.has_first_crack = !j.at("first_crack_time_s").is_null();
-    r.first_crack_before_peak =
-        r.has_first_crack && j.at("first_crack_before_peak").get<bool>();
+    r.first_crack_before_peak = r.has_first_crack && j.at("first_crack_before_peak").get<bool>();
     r.mean_pressure_at_peak = real("mean_pressure_at_peak_Pa");
     const Json& fragments = j.at("fragments");
     r.fragments = fragments.at("count").get<int>();

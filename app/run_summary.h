@@ -34,7 +34,7 @@ struct RunSummaryInputs {
   const Model* model = nullptr;
   const State* state = nullptr;
   const TrackerState* tracker = nullptr;
-  std::string status;             // "complete", "interrupted", "failed", "restarted"
+  std::string status;             // "running", "complete", "interrupted", "failed"
   std::int64_t frames = 0;        // frames written
   double wall_seconds = 0.0;      // all sessions [s]
   double stepping_seconds = 0.0;  // wall time inside step() and the probes, this session [s]
@@ -44,11 +44,32 @@ struct RunSummaryInputs {
   FragmentSummary fragments;
   int fragment_min_particles = 0;
   std::optional<StepFailure> failure;
-  std::string error;                 // any other error that ended the run
-  std::vector<std::string> outputs;  // files written, relative to the run folder
+  std::string error;                   // any other error that ended the run
+  std::vector<std::string> outputs;    // files written, relative to the run folder
+  std::int64_t checkpoint_frame = -1;  // the frame checkpoint.bin resumes at; -1: none
 };
 
-std::string run_summary_json(const RunSummaryInputs& in);
+// Indented with 2 spaces, or on one line when `compact`.
+std::string run_summary_json(const RunSummaryInputs& in, bool compact = false);
+
+// Bytes of spaces after the JSON of a "running" summary (JSON allows trailing white space):
+// room that a later summary can be written into in place when the disk is full. The final
+// summary adds to the running one at most: status and stop names (~20 B), ~10 peak and
+// crack numbers instead of null (~200 B), the error (~300 B), fragment sizes and outputs
+// (~300 B); the compact form saves the indentation besides (~2 KB of a 12 KB summary).
+inline constexpr std::size_t summary_reserve_bytes = 2048;
+
+struct SummaryWrite {
+  bool written = false;
+  bool in_place = false;  // over the old summary.json, the atomic write having failed
+  std::string error;      // why the atomic write (and the in-place one) failed
+};
+
+// Writes summary.json atomically (app/atomic_file.h). When that fails (a full disk, a file
+// size limit) and a summary.json is there, writes over it in place without changing its
+// length, padded with spaces: indented if that fits, else compact, else not at all (the
+// old one stays whole). A "running" summary gets summary_reserve_bytes of spaces.
+SummaryWrite write_run_summary(const std::filesystem::path& file, const RunSummaryInputs& in);
 
 // What the strengths table of a sweep and `rockfrac report` take from a summary.json. SI
 // units; NAN where the summary has null (no peak, no crack).

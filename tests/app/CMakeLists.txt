@@ -11,24 +11,34 @@ target_compile_definitions(app_tests PRIVATE
   ROCKFRAC_EXECUTABLE="$<TARGET_FILE:rockfrac>")
 add_dependencies(app_tests rockfrac)
 
+# A test of the game loop that may start the rockfrac binary (ROCKFRAC_EXECUTABLE) as a child.
+function(rockfrac_add_loop_test name)
+  cmake_parse_arguments(L "" "LABEL" "SOURCES;DEFINES" ${ARGN})
+  rockfrac_add_test(${name}
+    SOURCES ${L_SOURCES}
+    LIBS rockfrac_app_lib nlohmann_json::nlohmann_json
+    LABELS ${L_LABEL})
+  target_compile_definitions(${name} PRIVATE
+    ROCKFRAC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ROCKFRAC_EXECUTABLE="$<TARGET_FILE:rockfrac>"
+    ${L_DEFINES})
+  add_dependencies(${name} rockfrac)
+endfunction()
+
 # The game loop and the commands: small solver runs, frames through OSMesa, the executable
 # as a child process (seconds each).
-rockfrac_add_test(app_loop_tests
+rockfrac_add_loop_test(app_loop_tests
   SOURCES run_end_to_end_test.cpp hot_reload_test.cpp checkpoint_test.cpp faults_test.cpp
-          commands_test.cpp
-  LIBS rockfrac_app_lib nlohmann_json::nlohmann_json
-  LABELS app)
-target_compile_definitions(app_loop_tests PRIVATE
-  ROCKFRAC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  ROCKFRAC_EXECUTABLE="$<TARGET_FILE:rockfrac>")
-add_dependencies(app_loop_tests rockfrac)
+          commands_test.cpp signals_test.cpp signal_moments_test.cpp run_folder_test.cpp
+  DEFINES ROCKFRAC_SIGNAL_MOMENTS=4 ROCKFRAC_SIGNAL_MOMENTS_SUITE=SignalMoments
+  LABEL app)
+
+# SIGINT and SIGTERM at 20 random moments of a small run (issue 13, acceptance 4; ~2 min):
+# excluded from the default suite, which runs 4 of the moments (app_loop_tests).
+rockfrac_add_loop_test(app_signal_moments_test
+  SOURCES signal_moments_test.cpp
+  DEFINES ROCKFRAC_SIGNAL_MOMENTS=20 ROCKFRAC_SIGNAL_MOMENTS_SUITE=SignalMomentsLong
+  LABEL long)
 
 # The README's main job at paper resolution (~40 s): excluded from the default suite.
-rockfrac_add_test(app_paper_run_test
-  SOURCES paper_run_test.cpp
-  LIBS rockfrac_app_lib nlohmann_json::nlohmann_json
-  LABELS long)
-target_compile_definitions(app_paper_run_test PRIVATE
-  ROCKFRAC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  ROCKFRAC_EXECUTABLE="$<TARGET_FILE:rockfrac>")
-add_dependencies(app_paper_run_test rockfrac)
+rockfrac_add_loop_test(app_paper_run_test SOURCES paper_run_test.cpp LABEL long)

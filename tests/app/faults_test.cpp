@@ -1,8 +1,13 @@
 // Faults and bad input: a solver failure (StepError) names its stage, particle, step and time
 // and leaves a last frame and a checkpoint; an output folder that cannot be created and a
-// full disk give a clear message naming the path, a non-zero exit and no half-written files.
+// full disk give a clear message naming the path, a non-zero exit and no half-written files;
+// on a full disk the summary says what failed, the last good checkpoint is kept and the
+// final message names only files that exist.
 #include <gtest/gtest.h>
+#include <sys/mount.h>
 
+#include <cerrno>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -19,7 +24,29 @@ namespace fs = std::filesystem;
 using test::ScratchDir;
 
 test::CliResult run_in_process(const fs::path& scenario, const fs::path& out_dir, bool render) {
-  return test::run_loop_in_process(scenario, out_dir, {false, render});
+  return test::run_loop_in_process(scenario, out_dir, {.resume = false, .render = render});
+}
+
+// The paths of the result line "  outputs in DIR: a, frames/ (3 files), ..." of `out`.
+std::vector<fs::path> listed_outputs(const std::string& out, const fs::path& run) {
+  const std::string marker = "  outputs in " + run.string() + ": ";
+  const auto at = out.find(marker);
+  if (at == std::string::npos) return {};
+  std::stringstream line(out.substr(at + marker.size(), out.find('\n', at) - at - marker.size()));
+  std::vector<fs::path> paths;
+  for (std::string name; std::getline(line, name, ',');) {
+    name.erase(0, name.find_first_not_of(' '));
+    name = name.substr(0, name.find_first_of(" /"));  // "frames/ (3 files)" -> "frames"
+    if (name != "none") paths.push_back(run / name);
+  }
+  return paths;
+}
+
+void expect_only_existing_files_named(const std::string& out, const fs::path& run) {
+  const std::vector<fs::path> listed = listed_outputs(out, run);
+  EXPECT_FALSE(listed.empty()) << out;
+  for (const fs::path& p : listed)
+    EXPECT_TRUE(fs::exists(p)) << p << " is named but missing\n" << out;
 }
 
 // No speed budgeted into dt (solver.speed_allowance = 0): the first particle that moves
@@ -94,6 +121,7 @@ TEST(Faults, FullDiskStopsTheRunAndLeavesOnlyCompleteFiles) {
             std::string::npos)
       << r.err;
   EXPECT_TRUE(test::temporary_files(run).empty());
+  expect_only_existing_files_named(r.out, run);
   // curves.csv ends with a complete row, all rows of equal width
   const std::string curves = test::read_text(run / "curves.csv");
   ASSERT_FALSE(curves.empty());
@@ -110,6 +138,108 @@ TEST(Faults, FullDiskStopsTheRunAndLeavesOnlyCompleteFiles) {
     EXPECT_EQ(summary["status"], "failed");
     EXPECT_EQ(summary["stop_reason"], "output_error");
   }
+}
+
+// A small tmpfs mounted for the test (root only; the test is skipped where mounting is not
+// permitted) and unmounted at its end.
+class SmallFileSystem {
+ public:
+  SmallFileSystem(const fs::path& at, const std::string& size) : at_(at) {
+    fs::create_directories(at);
+    mounted_ = ::mount("tmpfs", at.c_str(), "tmpfs", 0, ("size=" + size).c_str()) == 0;
+    if (!mounted_) why_not_ = std::strerror(errno);
+  }
+  ~SmallFileSystem() {
+    if (mounted_) ::umount2(at_.c_str(), MNT_DETACH);
+  }
+  bool mounted() const { return mounted_; }
+  const std::string& why_not() const { return why_not_; }
+
+ private:
+  fs::path at_;
+  bool mounted_ = false;
+  std::string why_not_;
+};
+
+#define SKIP_UNLESS_MOUNTED(fs_)                                          \
+  if (!(fs_).mounted())                                                   \
+  GTEST_SKIP() << "cannot mount a 200 KB tmpfs here (" << (fs_).why_not() \
+               << "): the full-disk tests need root or CAP_SYS_ADMIN"
+
+// The 2 mm disc (494 particles, an 88 KB checkpoint) with 480 x 400 frames (~14 KB each):
+// 24 frames need ~340 KB, more than the 200 KB file system holds.
+fs::path disc_that_outgrows_200_kb(const ScratchDir& dir) {
+  return test::write_resolved_scenario(
+      dir, "big_frames.toml", "brazilian_fast",
+      {"lattice.spacing=2 mm", "stop.nominal_strain=2e-3", "output.image_width=480",
+       "output.image_height=400", "output.checkpoint_every=0", "output.animation=false",
+       "run.threads=1"});
+}
+
+// A run on a 200 KB file system used to end with no summary.json and no checkpoint, while
+// its last line named curves.csv, summary.json and checkpoint.bin. Now the summary says
+// what failed (written in place over the running summary, whose trailing spaces reserve
+// room), and the last line names only what is there.
+TEST(FullDisk, ASmallFileSystemGetsASummarySayingWhatFailed) {
+  ScratchDir dir;
+  SmallFileSystem small(dir.path() / "small", "200k");
+  SKIP_UNLESS_MOUNTED(small);
+  const fs::path scenario = disc_that_outgrows_200_kb(dir);
+  const fs::path run = dir.path() / "small" / "run";
+  const test::ExeResult r =
+      test::run_executable({"run", scenario.string(), "--out", run.string()}, dir.path());
+  EXPECT_EQ(r.code, exit_run_failed) << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(test::read_text(run / "summary.json"));
+  EXPECT_EQ(summary["status"], "failed");
+  const std::string message = summary["error"]["message"].get<std::string>();
+  EXPECT_NE(message.find(run.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("No space left on device"), std::string::npos) << message;
+  expect_only_existing_files_named(r.out, run);
+  EXPECT_TRUE(test::temporary_files(run).empty());
+  for (const auto& e : fs::directory_iterator(run / "frames"))
+    EXPECT_EQ(render::read_png(e.path().string()).height, 400) << e.path();
+}
+
+// The previous checkpoint of a resumed run that fills the disk stays as it was, byte for
+// byte, and a later resume (after space is made) still ends in the uninterrupted state.
+TEST(FullDisk, AResumedRunKeepsItsLastGoodCheckpoint) {
+  ScratchDir dir;
+  SmallFileSystem small(dir.path() / "small", "200k");
+  SKIP_UNLESS_MOUNTED(small);
+  const fs::path scenario = disc_that_outgrows_200_kb(dir);
+  const fs::path straight = dir.path() / "straight", run = dir.path() / "small" / "run";
+  ASSERT_EQ(run_in_process(scenario, straight, false).code, exit_ok);
+
+  // without frames the run fits: interrupted after two frames, checkpoint at frame 3
+  test::LoopOptions first{.interrupt_after = 2};
+  ASSERT_EQ(test::run_loop_in_process(scenario, run, first).code, exit_interrupted);
+  const std::string checkpoint = test::read_text(run / "checkpoint.bin");
+  const std::int64_t frame = read_checkpoint(run / "checkpoint.bin").next_frame;
+
+  // resumed with frames, it fills the disk
+  const test::CliResult full =
+      test::run_loop_in_process(scenario, run, {.resume = true, .render = true});
+  EXPECT_EQ(full.code, exit_run_failed) << full.err;
+  EXPECT_EQ(test::read_text(run / "checkpoint.bin"), checkpoint);
+  const nlohmann::json summary = nlohmann::json::parse(test::read_text(run / "summary.json"));
+  EXPECT_EQ(summary["status"], "failed");
+  EXPECT_EQ(summary["checkpoint_frame"], frame);
+  EXPECT_NE(summary["error"]["message"].get<std::string>().find("No space left on device"),
+            std::string::npos);
+  EXPECT_NE(full.out.find("continue with: rockfrac run " + scenario.string() + " --resume " +
+                          run.string() + " (from frame " + std::to_string(frame) + ")"),
+            std::string::npos)
+      << full.out;
+  expect_only_existing_files_named(full.out, run);
+  EXPECT_TRUE(test::temporary_files(run).empty());
+
+  // moved where there is room, the run resumes from that checkpoint to the exact end
+  const fs::path moved = dir.path() / "moved";
+  fs::copy(run, moved, fs::copy_options::recursive);
+  ASSERT_EQ(test::run_loop_in_process(scenario, moved, {.resume = true}).code, exit_ok);
+  EXPECT_EQ(nlohmann::json::parse(test::read_text(moved / "summary.json"))["state_hash"],
+            nlohmann::json::parse(test::read_text(straight / "summary.json"))["state_hash"]);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -87,6 +88,9 @@ struct LoopOptions {
   // would arrive; 0 = never.
   std::int64_t interrupt_after = 0;
   int signals = 1;
+  // When set, replaces the scripted interrupts above: what take_interrupts returns.
+  std::function<int()> interrupts = {};
+  std::string ffmpeg = "ffmpeg";  // the animation encoder (LoopIo::ffmpeg)
 };
 
 // `rockfrac run SCENARIO --out out_dir` (or --resume) through the game loop in-process.
@@ -109,6 +113,8 @@ inline CliResult run_loop_in_process(const std::filesystem::path& scenario,
       countdown = 10;
   };
   io.take_interrupts = [&] { return countdown > 0 && --countdown == 0 ? options.signals : 0; };
+  if (options.interrupts) io.take_interrupts = options.interrupts;
+  io.ffmpeg = options.ffmpeg;
   RunLoop loop(request, io);
   CliResult r;
   r.code = loop.run();
