@@ -3,7 +3,9 @@
 // Interrupts without a signal handler or global flag: a long command blocks SIGINT and
 // SIGTERM in its main thread before any other thread exists (every thread it starts
 // inherits the mask), and polls for them with sigtimedwait(). Child processes start with
-// an empty mask and default dispositions, so ffmpeg and sweep runs react to signals normally.
+// an empty mask and default dispositions, in their own process group when the parent
+// handles the interrupt for them: a sweep forwards SIGINT to its runs, a run kills its
+// ffmpeg (run_process with `stop`), so a half-encoded animation never gets its final name.
 #pragma once
 
 #include <signal.h>

@@ -183,12 +183,9 @@ struct RunLoop::Impl {
     const fs::path checkpoint = dir / "checkpoint.bin";
     std::error_code ec;
     if (!fs::exists(checkpoint, ec)) return;
-    std::string status = "no summary.json";
-    try {
-      status = "status " + read_run_summary(dir / "summary.json").status;
-      if (status == "status complete") return;
-    } catch (const std::exception&) {
-    }
+    const std::string read = summary_status();
+    if (read == "complete") return;
+    const std::string status = read.empty() ? "no summary.json" : "status " + read;
     throw RequestProblem{dir.string() + " holds an unfinished run (checkpoint.bin, " + status +
                          "); continue it with `rockfrac run " + request.scenario_file.string() +
                          " --resume " + dir.string() +

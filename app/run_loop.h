@@ -16,8 +16,16 @@
 //
 // Ctrl-C (SIGINT, SIGTERM) finishes the current frame, flushes every output, writes
 // checkpoint.bin and exits 130; a second one stops at once and checkpoints the state of the
-// frame's start. A StepError (non-finite value, CFL violation) ends the run after a last
-// frame of the broken state and a checkpoint of the frame's start; exit 1.
+// frame's start. Interrupts are also polled through the end of a run (the last frame, the
+// final checkpoint, the animation encoding, which is killed): the run then ends
+// "interrupted" with the stop criterion in its checkpoint, and --resume makes the missing
+// outputs without a step. A StepError (non-finite value, CFL violation) ends the run after
+// a last frame of the broken state and a checkpoint of the frame's start; exit 1.
+//
+// The run folder (app/run_folder.h): summary.json is written first (status "running"), so
+// that a crash leaves one; after a failed write (a full disk) no new checkpoint is made,
+// the summary says what failed (in place over the running one if need be) and the last
+// line lists only the outputs on disk; exit 1.
 #pragma once
 
 #include <filesystem>
