@@ -654,7 +654,8 @@ struct RunLoop::Impl {
     std::sort(in.outputs.begin(), in.outputs.end());
     in.checkpoint_frame = checkpoint_frame;
     const SummaryWrite written = write_run_summary(dir / "summary.json", in);
-    if (status == "running" && !written.written) throw OutputError(written.error);
+    if (status == "running" && !written.written)
+      throw OutputError("cannot write " + (dir / "summary.json").string() + ": " + written.error);
     return written;
   }
 
@@ -680,9 +681,10 @@ struct RunLoop::Impl {
     }
     out << "  outputs in " << dir.string() << ": " << (names.empty() ? "none" : names) << "\n";
     if (!summary.written)
-      out << "  summary.json could not be written: " << summary.error << "\n";
+      out << "  summary.json could not be written (" << summary.error << ")\n";
     else if (summary.in_place)
-      out << "  summary.json was written over the old one in place (" << summary.error << ")\n";
+      out << "  summary.json was written over the old one in place (a new file could not be: "
+          << summary.error << ")\n";
     if (status != "complete" && checkpoint_frame >= 0 && !failure)
       out << "  continue with: rockfrac run " << request.scenario_file.string() << " --resume "
           << dir.string() << " (from frame " << checkpoint_frame << ")\n";

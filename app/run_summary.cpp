@@ -172,7 +172,10 @@ SummaryWrite write_run_summary(const std::filesystem::path& file, const RunSumma
     result.written = true;
     return result;
   } catch (const OutputError& e) {
-    result.error = e.what();
+    // the reason only: the writer's message names its temporary file, which is gone
+    const std::string what = e.what();
+    const auto colon = what.rfind(": ");
+    result.error = colon == std::string::npos ? what : what.substr(colon + 2);
   }
   const std::string in_place = write_summary_in_place(file, in);
   if (in_place.empty()) {

@@ -62,7 +62,7 @@ inline constexpr std::size_t summary_reserve_bytes = 2048;
 struct SummaryWrite {
   bool written = false;
   bool in_place = false;  // over the old summary.json, the atomic write having failed
-  std::string error;      // why the atomic write (and the in-place one) failed
+  std::string error;      // why the atomic write (and the in-place one) failed; names no file
 };
 
 // Writes summary.json atomically (app/atomic_file.h). When that fails (a full disk, a file

@@ -14,6 +14,8 @@
 #include "app/checkpoint.h"
 #include "app/commands.h"
 #include "app/run_loop.h"
+#include "app/run_summary.h"
+#include "engine/specimen/specimen.h"
 #include "render/png_io.h"
 #include "run_test_support.h"
 
@@ -240,6 +242,65 @@ TEST(FullDisk, AResumedRunKeepsItsLastGoodCheckpoint) {
   ASSERT_EQ(test::run_loop_in_process(scenario, moved, {.resume = true}).code, exit_ok);
   EXPECT_EQ(nlohmann::json::parse(test::read_text(moved / "summary.json"))["state_hash"],
             nlohmann::json::parse(test::read_text(straight / "summary.json"))["state_hash"]);
+}
+
+// Fills the file system of `dir` to the last byte: a file grown until the kernel says no.
+void fill_file_system(const fs::path& dir) {
+  std::FILE* filler = std::fopen((dir / "filler").c_str(), "wb");
+  ASSERT_NE(filler, nullptr);
+  const std::string block(4096, 'x');
+  while (std::fwrite(block.data(), 1, block.size(), filler) == block.size()) {
+  }
+  std::fclose(filler);
+  std::FILE* last = std::fopen((dir / "filler").c_str(), "ab");  // the partial block
+  while (last && std::fputc('x', last) != EOF && std::fflush(last) == 0) {
+  }
+  if (last) std::fclose(last);
+}
+
+// The seam of the in-place write: the running summary's trailing spaces hold the final
+// summary when not one more byte can be allocated; a summary.json without that room is
+// left whole and the failure is reported, not half-written.
+TEST(FullDisk, TheRunningSummaryReservesRoomForTheFinalOne) {
+  ScratchDir dir;
+  SmallFileSystem small(dir.path() / "small", "64k");
+  SKIP_UNLESS_MOUNTED(small);
+  const fs::path scenario = disc_that_outgrows_200_kb(dir);
+  const ScenarioConfig config = load_scenario(scenario).config;
+  const Model model = build_model(config.simulation, build_specimen(config.simulation));
+  const State state = initial_state(model);
+  const TrackerState tracker;
+  RunSummaryInputs in;
+  in.config = &config;
+  in.model = &model;
+  in.state = &state;
+  in.tracker = &tracker;
+  in.status = "running";
+  const fs::path summary = dir.path() / "small" / "summary.json";
+  const SummaryWrite running = write_run_summary(summary, in);
+  ASSERT_TRUE(running.written) << running.error;
+  EXPECT_FALSE(running.in_place);
+  const std::string tiny = "{\"status\": \"running\"}\n";
+  const fs::path other = dir.write("small/other.json", tiny);
+  fill_file_system(dir.path() / "small");
+
+  in.status = "failed";
+  in.error = "cannot append to curves.csv: No space left on device";
+  in.outputs = {"curves.csv", "frames/ (9 files)", "summary.json"};
+  const SummaryWrite final_summary = write_run_summary(summary, in);
+  EXPECT_TRUE(final_summary.written) << final_summary.error;
+  EXPECT_TRUE(final_summary.in_place);
+  EXPECT_NE(final_summary.error.find("No space left on device"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(summary));
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_EQ(j["error"]["message"], in.error);
+  EXPECT_EQ(j["outputs"].size(), 3u);
+
+  const SummaryWrite no_room = write_run_summary(other, in);
+  EXPECT_FALSE(no_room.written);
+  EXPECT_NE(no_room.error.find("does not fit"), std::string::npos) << no_room.error;
+  EXPECT_EQ(test::read_text(other), tiny);
+  EXPECT_TRUE(test::temporary_files(dir.path() / "small").empty());
 }
 
 }  // namespace
