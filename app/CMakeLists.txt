@@ -1,6 +1,10 @@
 # The rockfrac executable and rockfrac_app_lib (everything but main(), so tests link it).
 find_package(tomlplusplus 3.3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)  # summary.json (app/run_summary.cpp)
+# cpp-httplib for --serve (app/live_server.cpp): Debian ships it as a shared library whose
+# header must see the same CPPHTTPLIB_*_SUPPORT macros it was built with; pkg-config has them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib>=0.11)
 
 add_library(rockfrac_app_lib STATIC
   units.cpp
@@ -26,6 +30,9 @@ add_library(rockfrac_app_lib STATIC
   run_summary.cpp
   hot_reload.cpp
   run_loop.cpp
+  live_view.cpp
+  live_server.cpp
+  live_page.cpp
   sweep_runner.cpp
   report_runs.cpp
   report_figures.cpp
@@ -35,7 +42,7 @@ add_library(rockfrac_app_lib STATIC
 )
 target_link_libraries(rockfrac_app_lib
   PUBLIC rockfrac_settings rockfrac_engine rockfrac_render
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json PkgConfig::CPP_HTTPLIB)
 target_compile_definitions(rockfrac_app_lib PRIVATE ROCKFRAC_VERSION="${PROJECT_VERSION}")
 
 add_executable(rockfrac main.cpp)

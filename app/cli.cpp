@@ -135,6 +135,21 @@ std::int64_t positive_integer(const Args& args, const std::string& name, std::in
   return v;
 }
 
+const OptionSpec serve_option{"--serve", "[HOST:]PORT",
+                              "live web view on http://HOST:PORT/ (HOST default 127.0.0.1; "
+                              "PORT 0: any free port)"};
+
+std::optional<ServeAddress> serve_address_of(const Args& args) {
+  const auto text = args.value("--serve");
+  if (!text) return std::nullopt;
+  const auto address = parse_serve_address(*text);
+  if (!address)
+    throw UsageError{"--serve " + *text +
+                     ": expected [HOST:]PORT with PORT from 0 to 65535, e.g. 8080 or "
+                     "0.0.0.0:8080"};
+  return address;
+}
+
 // --out DIR, or runs/<name>; DIR must not be an existing file.
 fs::path out_dir(const Args& args, const std::string& name) {
   const fs::path dir =
@@ -185,6 +200,7 @@ int run_command(const Command& c, const Args& args, Context& ctx) {
   }
   request.watch = args.has("--watch");
   request.render = !args.has("--no-render");
+  request.serve = serve_address_of(args);
   return hand_over(ctx.hooks.run, request, ctx, c.name,
                    "scenario '" + request.scenario.config.scenario.name + "' (" +
                        request.scenario_file.string() + ") is valid, output would go to " +
@@ -205,6 +221,7 @@ int sweep_command(const Command& c, const Args& args, Context& ctx) {
   request.plan = load_sweep(single_operand(c, args), overrides_of(args));
   request.jobs = static_cast<int>(positive_integer(args, "--jobs", 1));
   request.out_dir = out_dir(args, request.plan.name);
+  request.serve = serve_address_of(args);
   if (args.has("--list")) {
     ctx.out << sweep_summary(request.plan);
     return exit_ok;
@@ -284,6 +301,7 @@ const std::vector<Command>& commands() {
         set_option,
         {"--watch", "", "hot-reload the scenario files while running"},
         {"--no-render", "", "no frames (curves and summary only)"},
+        serve_option,
         {"--resume", "DIR", "continue the checkpointed run in DIR"},
         {"--dump-config", "", "print the resolved configuration as TOML and exit"},
         help_option},
@@ -300,6 +318,7 @@ const std::vector<Command>& commands() {
        {{"--out", "DIR", "output folder (default runs/<sweep name>)"},
         {"--jobs", "N", "runs at the same time (default 1)"},
         {"--list", "", "print the runs and exit"},
+        serve_option,
         set_option,
         help_option},
        sweep_command},
@@ -387,6 +406,20 @@ int dispatch(const Command& c, const std::vector<std::string>& rest, char** raw_
 std::string version_text() {
   return std::string("rockfrac ") + ROCKFRAC_VERSION + " (scenario schema_version " +
          std::to_string(scenario_schema_version) + ")";
+}
+
+std::optional<ServeAddress> parse_serve_address(const std::string& text) {
+  ServeAddress address;
+  const auto colon = text.rfind(':');
+  const std::string port = colon == std::string::npos ? text : text.substr(colon + 1);
+  if (colon != std::string::npos) address.host = text.substr(0, colon);
+  int value = -1;
+  const auto [end, ec] = std::from_chars(port.data(), port.data() + port.size(), value);
+  if (port.empty() || ec != std::errc() || end != port.data() + port.size() || value < 0 ||
+      value > 65535 || address.host.empty())
+    return std::nullopt;
+  address.port = value;
+  return address;
 }
 
 int run_cli(int argc, char** argv, const CommandHooks& hooks, std::ostream& out,

@@ -26,6 +26,12 @@ inline constexpr int exit_usage = 2;          // bad arguments or invalid config
 inline constexpr int exit_not_available = 3;  // the command is not wired into this build
 inline constexpr int exit_interrupted = 130;  // stopped by SIGINT/SIGTERM (128 + SIGINT)
 
+// --serve [HOST:]PORT: where the live web view listens (app/live_server.h).
+struct ServeAddress {
+  std::string host = "127.0.0.1";  // loopback unless a host is named
+  int port = 0;                    // 0: any free port (the URL is printed and in live.json)
+};
+
 // `rockfrac run SCENARIO ...`
 struct RunRequest {
   std::filesystem::path scenario_file;
@@ -35,6 +41,7 @@ struct RunRequest {
   bool watch = false;               // --watch: hot-reload the scenario files
   bool render = true;               // false with --no-render
   std::optional<std::filesystem::path> resume_dir;  // --resume DIR: continue a checkpoint
+  std::optional<ServeAddress> serve;                // --serve [HOST:]PORT: live web view
 };
 
 // `rockfrac specimen SCENARIO ...`
@@ -48,6 +55,7 @@ struct SweepRequest {
   SweepPlan plan;
   std::filesystem::path out_dir;  // --out, default runs/<sweep name>; run r in out_dir/<name>
   int jobs = 1;                   // --jobs: runs at the same time
+  std::optional<ServeAddress> serve;  // --serve [HOST:]PORT: a web table of the runs
 };
 
 // `rockfrac bench SCENARIO ...`
@@ -81,5 +89,8 @@ int run_cli(int argc, char** argv, const CommandHooks& hooks, std::ostream& out,
 
 // "rockfrac 0.1.0 (scenario schema_version 1)"
 std::string version_text();
+
+// Parses "[HOST:]PORT" (PORT 0 to 65535); nullopt when it is not of that form.
+std::optional<ServeAddress> parse_serve_address(const std::string& text);
 
 }  // namespace rockfrac::app

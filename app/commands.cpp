@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "app/atomic_file.h"
+#include "app/live_server.h"
+#include "app/live_view.h"
 #include "app/process.h"
 #include "app/report.h"
 #include "app/run_loop.h"
@@ -35,8 +37,25 @@ int run_command(const RunRequest& request, std::ostream& out, std::ostream& err)
   io.terminal = ::isatty(STDERR_FILENO) == 1 && &err == &std::cerr;
   io.take_interrupts = [&signals] { return signals.take(); };
   io.watcher = watcher ? &*watcher : nullptr;
+  std::unique_ptr<LiveServer> server;
+  std::shared_ptr<LiveChannel> channel;
+  if (request.serve) {
+    channel = std::make_shared<LiveChannel>();
+    try {
+      server = LiveServer::for_run(*request.serve, channel);
+    } catch (const std::exception& e) {
+      err << "rockfrac run: " << e.what() << "\n";
+      return exit_usage;
+    }
+    err << "rockfrac run: live view on " << server->url()
+        << " (read-only; docs/usage.md \"Watching a run live\")\n";
+  }
+  LiveView live(channel, server ? server->url() : "");
+  io.on_frame = [&live](const RunLoop& loop) { live.on_frame(loop); };
   RunLoop loop(request, io);
-  return loop.run();
+  const int code = loop.run();
+  live.finish(loop, code);
+  return code;
 }
 
 namespace {
@@ -177,12 +196,41 @@ int bench_command(const BenchRequest& request, std::ostream& out, std::ostream& 
   }
 }
 
+namespace {
+
+// --serve on a sweep: a page with a row per run, read from the runs' folders (live.json,
+// live.png, summary.json) as the sweep runner's children write them. Null when it cannot
+// listen (the reason is on err).
+std::unique_ptr<LiveServer> serve_sweep(const SweepRequest& request, std::ostream& err) {
+  std::vector<SweepEntry> runs;
+  for (const SweepRun& run : request.plan.runs) {
+    std::string varied;
+    for (const auto& [key, value] : run.varied)
+      varied += (varied.empty() ? "" : ", ") + key + " = " + value;
+    runs.push_back({run.name, request.out_dir / run.name,
+                    run.scenario.config.simulation.loading.strain_rate, varied});
+  }
+  try {
+    auto server = LiveServer::for_sweep(*request.serve, request.plan.name, std::move(runs));
+    err << "rockfrac sweep: live view on " << server->url()
+        << " (read-only; docs/usage.md \"Watching a run live\")\n";
+    return server;
+  } catch (const std::exception& e) {
+    err << "rockfrac sweep: " << e.what() << "\n";
+    return nullptr;
+  }
+}
+
+}  // namespace
+
 CommandHooks standard_hooks(std::ostream& out, std::ostream& err, const fs::path& executable) {
   CommandHooks hooks;
   hooks.run = [&out, &err](const RunRequest& r) { return run_command(r, out, err); };
   hooks.specimen = [&out, &err](const SpecimenRequest& r) { return specimen_command(r, out, err); };
   hooks.bench = [&out, &err](const BenchRequest& r) { return bench_command(r, out, err); };
   hooks.sweep = [&out, &err, executable](const SweepRequest& r) {
+    std::unique_ptr<LiveServer> server;
+    if (r.serve && !(server = serve_sweep(r, err))) return exit_usage;
     return run_sweep(r, {executable, &out, &err});
   };
   hooks.report = [&out, &err](const ReportRequest& r) {

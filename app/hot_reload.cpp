@@ -44,6 +44,7 @@ std::optional<ScenarioEdit> FileWatcher::poll() {
     edit.scenario = load_scenario(scenario_file_, overrides_);
   } catch (const ConfigError& e) {
     for (const Diagnostic& d : e.diagnostics()) edit.error += d.format() + "\n";
+    edit.diagnostics = e.diagnostics();
     if (!e.diagnostics().empty()) {
       const Diagnostic& d = e.diagnostics().front();
       edit.first_error = d.message + " (" +

@@ -116,6 +116,7 @@ struct RunLoop::Impl {
   ProgressLine progress;
   std::string message;
   bool message_error = false;
+  ReloadResult last_reload;
 
   // --- bookkeeping of this session
   int default_threads = 1;
@@ -506,7 +507,9 @@ struct RunLoop::Impl {
     if (!io.watcher) return;
     std::optional<ScenarioEdit> edit = io.watcher->poll();
     if (!edit) return;
+    last_reload = {last_reload.sequence + 1, next_frame, state.time, "invalid", {}, {}, {}};
     if (!edit->scenario) {
+      last_reload.errors = edit->diagnostics;
       set_message("reload failed, settings kept: " + edit->first_error, true);
       progress.note(
           "rockfrac run: the edited scenario is not valid; the run goes on with the "
@@ -516,6 +519,10 @@ struct RunLoop::Impl {
     }
     io.watcher->watch(edit->scenario->files);
     const ConfigDiff diff = diff_configs(config, edit->scenario->config);
+    last_reload.changes = diff.changes;
+    last_reload.outcome = diff.empty()           ? "unchanged"
+                          : diff.needs_restart() ? "restarted"
+                                                 : "applied";
     if (diff.empty()) {
       set_message("scenario saved: nothing changed", false);
       return;
@@ -536,6 +543,8 @@ struct RunLoop::Impl {
     try {
       rebuilt = std::make_unique<Model>(build_run_model(next));
     } catch (const std::exception& e) {
+      last_reload.outcome = "restart failed";
+      last_reload.error = e.what();
       set_message("restart failed, still running the previous settings: " + std::string(e.what()),
                   true);
       progress.note("rockfrac run: " + message);
@@ -708,5 +717,6 @@ std::int64_t RunLoop::frames_written() const { return impl_->next_frame; }
 const std::string& RunLoop::message() const { return impl_->message; }
 bool RunLoop::message_is_error() const { return impl_->message_error; }
 const fs::path& RunLoop::run_dir() const { return impl_->dir; }
+const ReloadResult& RunLoop::last_reload() const { return impl_->last_reload; }
 
 }  // namespace rockfrac::app

@@ -41,6 +41,19 @@ struct ScenarioEdit {
   std::optional<LoadedScenario> scenario;
   std::string error;        // the diagnostics, one per line, when scenario is empty
   std::string first_error;  // the first one, short for the overlay: "message (file:line)"
+  std::vector<Diagnostic> diagnostics;  // the same, each with file, line and key
+};
+
+// The outcome of the last edit the loop saw (--watch), for observers (app/live_view.h).
+struct ReloadResult {
+  int sequence = 0;         // 1, 2, ... per edit seen; 0: none yet
+  std::int64_t frame = -1;  // the frame the edit was seen before (it shows in this frame)
+  double time = 0.0;        // simulated time then [s]
+  // "applied" (live keys), "restarted", "unchanged", "invalid", "restart failed"
+  std::string outcome;
+  std::vector<ConfigChange> changes;  // applied / restarted
+  std::vector<Diagnostic> errors;     // invalid
+  std::string error;                  // restart failed: why the Model could not be built
 };
 
 // Tells the loop about edits of the scenario files (--watch). Polled once per frame.
@@ -115,6 +128,7 @@ class RunLoop {
   const std::string& message() const;   // the overlay's message line
   bool message_is_error() const;
   const std::filesystem::path& run_dir() const;
+  const ReloadResult& last_reload() const;
 
  private:
   struct Impl;

@@ -19,6 +19,8 @@
 #   gnuplot-nox                 the reproduction figures (force-displacement, DIF plots)
 #   fonts-dejavu-core           the font gnuplot's pngcairo terminal draws its labels with
 #   ccache                      faster rebuilds on 2 cores (used automatically when present)
+#   libcpp-httplib-dev          the HTTP server of `--serve`, the live web view (a shared library)
+#   chromium                    the headless browser of the live-view page test (large, ~300 MB)
 set -euo pipefail
 
 packages=(
@@ -26,6 +28,7 @@ packages=(
   libeigen3-dev libcgal-dev libosmesa6-dev libimgui-dev libpng-dev
   libgtest-dev libgmock-dev libtomlplusplus-dev nlohmann-json3-dev
   ffmpeg gnuplot-nox fonts-dejavu-core ccache
+  libcpp-httplib-dev chromium
 )
 
 missing=()

@@ -23,6 +23,18 @@ target_compile_definitions(app_loop_tests PRIVATE
   ROCKFRAC_EXECUTABLE="$<TARGET_FILE:rockfrac>")
 add_dependencies(app_loop_tests rockfrac)
 
+# The live view (issue 16): live.json/live.png, the --serve routes through an HTTP client,
+# the same state with and without --serve, the page in headless Chromium (skipped without
+# one); the executable as a child process, about a minute in all.
+rockfrac_add_test(app_live_tests
+  SOURCES live_view_test.cpp
+  LIBS rockfrac_app_lib nlohmann_json::nlohmann_json PkgConfig::CPP_HTTPLIB
+  LABELS app)
+target_compile_definitions(app_live_tests PRIVATE
+  ROCKFRAC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ROCKFRAC_EXECUTABLE="$<TARGET_FILE:rockfrac>")
+add_dependencies(app_live_tests rockfrac)
+
 # The README's main job at paper resolution (~40 s): excluded from the default suite.
 rockfrac_add_test(app_paper_run_test
   SOURCES paper_run_test.cpp
