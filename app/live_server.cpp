@@ -3,6 +3,7 @@
 
 #include <httplib.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
@@ -87,6 +88,12 @@ void answer_png(httplib::Response& res, const fs::path& file) {
 
 void configure(httplib::Server& server) {
   server.new_task_queue = [] { return new NicedPool(); };
+  // SO_REUSEADDR only: cpp-httplib's default SO_REUSEPORT would let a second run bind the
+  // same port and the kernel share the connections between the two.
+  server.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   server.set_payload_max_length(serve_max_body_bytes);
   server.set_read_timeout(5, 0);   // a client that stops sending frees its thread after 5 s
   server.set_write_timeout(5, 0);  // one that stops reading, too
@@ -185,7 +192,8 @@ json sweep_row(std::size_t index, const SweepEntry& e) {
       row["status"] = j.value("status", "running");
       if (j.contains("peak") && j["peak"].is_object()) row["strength_Pa"] = j["peak"]["stress_Pa"];
       row["step"] = j.value("step", json(nullptr));
-      row["frame"] = j.value("frame", json(nullptr));
+      // the frame live.png shows (written before live.json names it)
+      if (j.contains("frames") && !j["frames"].empty()) row["frame"] = j["frames"][0]["frame"];
       row["nominal_strain"] = j.value("nominal_strain", json(nullptr));
       return row;
     }

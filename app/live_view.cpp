@@ -278,13 +278,15 @@ void LiveView::update(const RunLoop& loop, const std::string& status) {
   // The parameters change only on a reload: their text is made then and spliced in.
   panel->json = j.dump();
   panel->json.insert(panel->json.size() - 1, ",\"parameters\":" + parameters_json_);
+  // The server first, then live.png, then live.json: once live.json names the server or a
+  // frame, both answer.
+  if (channel_) channel_->publish(panel, std::move(points), restart);
+  point_live_png(loop, panel->frames);
   try {
     replace_file(loop.run_dir() / "live.json", panel->json);
   } catch (const OutputError&) {
     // live.json is a view; the run's own outputs report a full disk.
   }
-  point_live_png(loop, panel->frames);
-  if (channel_) channel_->publish(std::move(panel), std::move(points), restart);
 }
 
 }  // namespace rockfrac::app

@@ -1,9 +1,12 @@
 // The live view (issue 16, app/live_view.h, app/live_server.h): live.json and live.png in
 // the run folder, the --serve routes through an HTTP client, the same state hash and frames
 // with and without --serve, and the page in a real browser (headless Chromium).
+#include <arpa/inet.h>
 #include <httplib.h>
+#include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -119,6 +122,24 @@ struct ServedRun {
   std::string url() const { return "http://" + host + ":" + std::to_string(port) + "/"; }
 };
 
+// `count` connections that send the start of a request line and nothing more.
+std::vector<int> stall_connections(int port, int count) {
+  std::vector<int> fds;
+  for (int i = 0; i < count; ++i) {
+    const int fd = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<std::uint16_t>(port));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0) {
+      const char partial[] = "GET /live.json HT";
+      EXPECT_EQ(send(fd, partial, sizeof partial - 1, 0), static_cast<ssize_t>(sizeof partial - 1));
+    }
+    fds.push_back(fd);
+  }
+  return fds;
+}
+
 TEST(ServeAddress, ParsesHostAndPort) {
   const auto port_only = parse_serve_address("8080");
   ASSERT_TRUE(port_only);
@@ -137,6 +158,26 @@ TEST(ServeCli, RejectsAMalformedAddressWithTheOptionNamed) {
       {"run", (source_dir() / "scenarios/fast/brazilian_fast.toml").string(), "--serve", "port80"});
   EXPECT_EQ(r.code, exit_usage);
   EXPECT_NE(r.err.find("--serve port80: expected [HOST:]PORT"), std::string::npos) << r.err;
+}
+
+// A second server on a port in use is refused with the address named.
+TEST(LiveServer, PortInUseIsRefusedWithTheAddressNamed) {
+  const auto channel = std::make_shared<LiveChannel>();
+  const auto first = LiveServer::for_run({"127.0.0.1", 0}, channel);
+  ASSERT_GT(first->port(), 0);
+  const std::string address = "127.0.0.1:" + std::to_string(first->port());
+  try {
+    LiveServer::for_run({"127.0.0.1", first->port()}, channel);
+    ADD_FAILURE() << "a second server listened on " << address;
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("--serve " + address + ": cannot listen"),
+              std::string::npos)
+        << e.what();
+  }
+  httplib::Client client("127.0.0.1", first->port());
+  const auto before_first_frame = client.Get("/live.json");
+  ASSERT_TRUE(before_first_frame);
+  EXPECT_EQ(before_first_frame->status, 503);
 }
 
 // live.json holds the run panel and live.png the newest damage frame, without --serve.
@@ -226,9 +267,22 @@ TEST(LiveServer, RoutesAnswerWithTheirTypesAndRefuseTheRest) {
   ASSERT_TRUE(long_uri);
   EXPECT_EQ(long_uri->status, 414);
 
+  // Clients that send half a request and vanish hold every server thread (for up to the 5 s
+  // read timeout); the run goes on meanwhile, two frames at least, and the server recovers.
+  std::vector<int> stalled = stall_connections(run->port, 16);
+  const std::int64_t frame_stalled = (*read_json(run->out / "live.json"))["frame"];
   const auto later = wait_for_live(
-      run->out, [&](const json& j) { return j["step"].get<std::int64_t>() > step_before; }, 60s);
+      run->out,
+      [&](const json& j) {
+        return j["step"].get<std::int64_t>() > step_before &&
+               j["frame"].get<std::int64_t>() >= frame_stalled + 2;
+      },
+      60s);
   EXPECT_TRUE(later) << "the run stopped advancing";
+  for (const int fd : stalled) close(fd);
+  const auto after_stall = client.Get("/live.json");
+  ASSERT_TRUE(after_stall);
+  EXPECT_EQ(after_stall->status, 200);
   EXPECT_TRUE(run->child.running());
   EXPECT_EQ(run->child.interrupt_and_wait(), exit_interrupted);
   EXPECT_EQ((*read_json(run->out / "summary.json"))["status"], "interrupted");
