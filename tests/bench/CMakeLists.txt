@@ -15,3 +15,19 @@ target_link_libraries(rockfrac_bench_material PRIVATE rockfrac_settings rockfrac
 # Frame cost of render/ (issue 5): render with overlay, PNG encode off the main thread.
 add_executable(rockfrac_bench_render render_bench.cpp)
 target_link_libraries(rockfrac_bench_render PRIVATE rockfrac_settings rockfrac_render)
+
+# What --serve costs a run (issue 16): unserved, served, served with 50 polling clients,
+# interleaved; runs the rockfrac executable.
+find_package(nlohmann_json 3.11 REQUIRED)
+add_executable(rockfrac_bench_serve serve_bench.cpp)
+target_link_libraries(rockfrac_bench_serve PRIVATE rockfrac_settings PkgConfig::CPP_HTTPLIB
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(rockfrac_bench_serve PRIVATE
+  ROCKFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROCKFRAC_EXECUTABLE="$<TARGET_FILE:rockfrac>")
+add_dependencies(rockfrac_bench_serve rockfrac)
+
+# What the live view's observer (live.json, live.png, the --serve hand-over) costs the loop's
+# thread per frame, in-process.
+add_executable(rockfrac_bench_live_view live_view_bench.cpp)
+target_link_libraries(rockfrac_bench_live_view PRIVATE rockfrac_app_lib)
+target_compile_definitions(rockfrac_bench_live_view PRIVATE ROCKFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
