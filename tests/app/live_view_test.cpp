@@ -288,6 +288,39 @@ TEST(LiveServer, RoutesAnswerWithTheirTypesAndRefuseTheRest) {
   EXPECT_EQ((*read_json(run->out / "summary.json"))["status"], "interrupted");
 }
 
+void replace_in_file(const fs::path& file, const std::string& from, const std::string& to) {
+  std::string text = read_text(file);
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  const fs::path temporary = file.string() + ".edit";
+  std::ofstream(temporary, std::ios::binary) << text;
+  fs::rename(temporary, file);
+}
+
+// A restart edit begins a new curve: /curves.json moves to the next generation and starts
+// again from the new run's first rows; the page resets on the generation (app/live_page.cpp).
+TEST(LiveServer, RestartEditBeginsANewCurveGeneration) {
+  const auto run = std::make_unique<ServedRun>();
+  ASSERT_GT(run->port, 0) << read_text(run->dir.path() / "child_stderr.txt");
+  httplib::Client client(run->host, run->port);
+  ASSERT_TRUE(wait_for_live(run->out, [](const json& j) { return j["curve"]["rows"] > 30; }));
+  const json before = json::parse(client.Get("/curves.json")->body);
+  EXPECT_EQ(before["generation"], 0);
+  replace_in_file(run->scenario, "material = \"elastic\"", "material = \"utss_damage\"");
+  const auto restarted = wait_for_live(run->out, [](const json& j) {
+    return j["reload"].is_object() && j["reload"]["outcome"] == "restarted";
+  });
+  ASSERT_TRUE(restarted);
+  EXPECT_EQ((*restarted)["curve"]["generation"], 1);
+  const json after = json::parse(client.Get("/curves.json")->body);
+  EXPECT_EQ(after["generation"], 1);
+  // the first panel of the new run: its frame 0 and the frame the reload loop went on with
+  EXPECT_LT((*restarted)["curve"]["rows"].get<int>(), before["total"].get<int>());
+  EXPECT_LE((*restarted)["frame"].get<int>(), 1);
+  EXPECT_EQ(run->child.interrupt_and_wait(), exit_interrupted);
+}
+
 std::string state_hash_of(const fs::path& run) {
   return (*read_json(run / "summary.json"))["state_hash"];
 }
@@ -418,16 +451,6 @@ std::string reload_box(const std::string& dom) {
   const auto start = dom.find("id=\"reload\"");
   if (start == std::string::npos) return "";
   return dom.substr(start, dom.find("</div></div>", start) - start);
-}
-
-void replace_in_file(const fs::path& file, const std::string& from, const std::string& to) {
-  std::string text = read_text(file);
-  const auto at = text.find(from);
-  ASSERT_NE(at, std::string::npos) << from;
-  text.replace(at, from.size(), to);
-  const fs::path temporary = file.string() + ".edit";
-  std::ofstream(temporary, std::ios::binary) << text;
-  fs::rename(temporary, file);
 }
 
 int line_of(const fs::path& file, const std::string& text) {
