@@ -2,6 +2,10 @@
 find_package(tomlplusplus 3.3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)  # summary.json (app/run_summary.cpp)
 find_package(ZLIB REQUIRED)                # crc32 of checkpoint.bin (app/checkpoint.cpp)
+# cpp-httplib for --serve (app/live_server.cpp): Debian ships it as a shared library whose
+# header must see the same CPPHTTPLIB_*_SUPPORT macros it was built with; pkg-config has them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib>=0.11)
 
 add_library(rockfrac_app_lib STATIC
   units.cpp
@@ -28,6 +32,9 @@ add_library(rockfrac_app_lib STATIC
   hot_reload.cpp
   run_folder.cpp
   run_loop.cpp
+  live_view.cpp
+  live_server.cpp
+  live_page.cpp
   sweep_runner.cpp
   report_runs.cpp
   report_figures.cpp
@@ -37,7 +44,8 @@ add_library(rockfrac_app_lib STATIC
 )
 target_link_libraries(rockfrac_app_lib
   PUBLIC rockfrac_settings rockfrac_engine rockfrac_render
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB
+          PkgConfig::CPP_HTTPLIB)
 target_compile_definitions(rockfrac_app_lib PRIVATE ROCKFRAC_VERSION="${PROJECT_VERSION}")
 
 add_executable(rockfrac main.cpp)

@@ -15,9 +15,9 @@ namespace {
 
 enum class OutputKind { none, file, folder };
 
-constexpr std::array<const char*, 7> kOutputFiles = {
-    "curves.csv", "summary.json",  "checkpoint.bin", "states.pvd",
-    "ffmpeg.log", "animation.mp4", "animation.gif"};
+constexpr std::array<const char*, 9> kOutputFiles = {
+    "curves.csv",    "summary.json",  "checkpoint.bin", "states.pvd", "ffmpeg.log",
+    "animation.mp4", "animation.gif", "live.json",      "live.png"};
 constexpr std::array<const char*, 3> kOutputFolders = {"frames", "vtk", "previous"};
 
 bool has_digits_only(const std::string& s) {
