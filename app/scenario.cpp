@@ -21,21 +21,41 @@ std::string leaf_of(std::string_view key) {
   return std::string(dot == std::string_view::npos ? key : key.substr(dot + 1));
 }
 
+// Why `file` is not something a scenario may be read from ("" when it is): only regular
+// files (an include of /dev/zero, /dev/urandom or a FIFO would read for ever or block), and
+// only up to max_toml_bytes.
+std::string unreadable_reason(const fs::path& file) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(file, ec);  // follows symbolic links
+  if (!fs::exists(status)) return "does not exist";
+  if (fs::is_directory(status)) return "is a directory, not a file";
+  if (!fs::is_regular_file(status))
+    return "is not a regular file (a device, FIFO or socket); scenarios are read only from "
+           "regular files";
+  const std::uintmax_t size = fs::file_size(file, ec);
+  if (!ec && size > max_toml_bytes)
+    return "holds " + std::to_string(size) + " bytes; at most " + std::to_string(max_toml_bytes) +
+           " (1 MiB) are read";
+  return "";
+}
+
 // Reads a whole file; on failure returns false with the reason in `error`.
 bool read_text(const fs::path& file, std::string& text, std::string& error) {
-  std::error_code ec;
-  if (fs::is_directory(file, ec)) {
-    error = "is a directory, not a file";
-    return false;
-  }
+  error = unreadable_reason(file);
+  if (!error.empty()) return false;
   std::ifstream in(file, std::ios::binary);
   if (!in) {
-    error = fs::exists(file, ec) ? "cannot be read" : "does not exist";
+    error = "cannot be read";
     return false;
   }
-  std::ostringstream s;
-  s << in.rdbuf();
-  text = s.str();
+  // At most one byte more than the cap, in case the file grew since it was measured.
+  text.assign(max_toml_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) {
+    error = "cannot be read";
+    return false;
+  }
   return true;
 }
 
@@ -46,7 +66,8 @@ TomlValue override_value(const Param& p, const std::string& raw) {
   bool is_toml = true;
   try {
     v = parse_toml_value(raw);
-  } catch (const TomlSyntaxError&) {
+  } catch (const TomlSyntaxError& e) {
+    if (e.limit) throw;  // too large or too deep to be read as a string either
     is_toml = false;
   }
   const bool wants_string = p.type == ParamType::text || p.type == ParamType::choice;
@@ -70,6 +91,18 @@ TomlValue override_value(const Param& p, const std::string& raw) {
   return v;
 }
 
+std::string toml_error_message(const TomlSyntaxError& e) {
+  return e.limit ? e.message : "TOML syntax error: " + e.message;
+}
+
+// The longest leading part of `key` ("loading.strain_rate" of "loading.strain_rate.a") that
+// is a key of the table or a file directive, or "".
+std::string value_key_prefix(const std::string& key) {
+  for (std::string head = parent_of(key); !head.empty(); head = parent_of(head))
+    if (find_param(head) || head == "include" || head == "schema_version") return head;
+  return "";
+}
+
 class Loader {
  public:
   void load_top(const fs::path& file) {
@@ -84,7 +117,7 @@ class Loader {
     try {
       load_entries(parse_toml(text, label), fs::path(label), label, {});
     } catch (const TomlSyntaxError& e) {
-      error({label, e.position, "", "TOML syntax error: " + e.message, {}});
+      error({label, e.position, "", toml_error_message(e), {}});
     }
   }
 
@@ -179,7 +212,8 @@ class Loader {
     if (e.key == "schema_version" || e.key == "include") return;
     const Param* p = find_param(e.key);
     if (!p) {
-      error({label, e.key_position, e.key, unknown_key_message(e.key), notes});
+      const std::string problem = misplaced_key_message(e);
+      if (!problem.empty()) error({label, e.key_position, e.key, problem, notes});
       return;
     }
     const ConvertedValue cv = convert_value(*p, e.value);
@@ -189,6 +223,26 @@ class Loader {
     }
     p->set(result_.config, cv.value);
     result_.origins[e.key] = {label, e.key_position};
+  }
+
+  // An entry whose key is not a key of the table: an empty section (`[loading]` with no keys,
+  // `loading = {}`) is fine; a section given a value, a value given a table or an unknown key
+  // is an error.
+  std::string misplaced_key_message(const TomlEntry& e) const {
+    const bool empty_table = e.value.kind == TomlValue::Kind::table;
+    if (is_section_name(e.key))
+      return empty_table ? ""
+                         : e.key + " = " + toml_value_text(e.value) + ": [" + e.key +
+                               "] is a table of keys, not a value";
+    const std::string head = value_key_prefix(e.key);
+    if (!head.empty())
+      return head + " = {...}: expected " +
+             (find_param(head)
+                  ? describe_allowed(*find_param(head))
+                  : std::string(head == "include" ? "a file name or an array of file names"
+                                                  : "an integer")) +
+             ", got a table";
+    return unknown_key_message(e.key);
   }
 
   LoadedScenario result_;
@@ -266,6 +320,12 @@ ConvertedValue convert_typed(const Param& p, const TomlValue& v) {
 
 }  // namespace
 
+bool is_section_name(std::string_view key) {
+  const std::string prefix = std::string(key) + ".";
+  return std::any_of(schema().begin(), schema().end(),
+                     [&](const Param& p) { return p.key.rfind(prefix, 0) == 0; });
+}
+
 std::string source_location(const std::string& file, SourcePosition p) {
   if (p.line <= 0) return file;
   return file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column);
@@ -282,7 +342,7 @@ std::optional<std::vector<TomlEntry>> read_toml_file(const fs::path& file, const
   try {
     return parse_toml(text, label);
   } catch (const TomlSyntaxError& e) {
-    errors.push_back({label, e.position, "", "TOML syntax error: " + e.message, notes});
+    errors.push_back({label, e.position, "", toml_error_message(e), notes});
     return std::nullopt;
   }
 }
@@ -315,7 +375,14 @@ void apply_override(LoadedScenario& scenario, const Override& o, std::vector<Dia
     errors.push_back({label, {}, o.key, unknown_key_message(o.key), {}});
     return;
   }
-  const ConvertedValue cv = convert_value(*p, override_value(*p, o.value));
+  TomlValue value;
+  try {
+    value = override_value(*p, o.value);
+  } catch (const TomlSyntaxError& e) {
+    errors.push_back({label, {}, o.key, o.key + " = ...: " + e.message, {}});
+    return;
+  }
+  const ConvertedValue cv = convert_value(*p, value);
   if (!cv.error.empty()) {
     errors.push_back({label, {}, o.key, cv.error, {}});
     return;

@@ -96,6 +96,9 @@ std::optional<std::vector<TomlEntry>> read_toml_file(const std::filesystem::path
 // Append a diagnostic unless `entries` hold schema_version = scenario_schema_version.
 void check_schema_version(const std::vector<TomlEntry>& entries, const std::string& label,
                           const std::vector<std::string>& notes, std::vector<Diagnostic>& errors);
+// True when `key` names a table of scenario keys ("loading", "minerals.quartz"), which a
+// file may leave empty (`[loading]` with no keys, `loading = {}`).
+bool is_section_name(std::string_view key);
 // "file:line:column" (or just "file" without a line).
 std::string source_location(const std::string& file, SourcePosition position);
 

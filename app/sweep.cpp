@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <sstream>
 
 namespace rockfrac::app {
@@ -76,7 +77,7 @@ class SweepLoader {
   }
 
   void classify(const TomlEntry& e) {
-    if (e.key == "schema_version") return;
+    if (e.key == "schema_version" || is_empty_section(e)) return;
     if (e.key.rfind("set.", 0) == 0) return add_fixed(e, e.key.substr(4));
     if (e.key.rfind("vary.", 0) == 0) {
       ++vary_entries_;
@@ -105,6 +106,16 @@ class SweepLoader {
           "; a sweep has [sweep] name, base, mode, run_name, and the tables [set] and "
           "[vary] of scenario keys";
     error(e.key_position, e.key, message);
+  }
+
+  // `[sweep]`, `[set]`, `[vary]` or a section of scenario keys below them, left empty.
+  static bool is_empty_section(const TomlEntry& e) {
+    if (e.value.kind != TomlValue::Kind::table) return false;
+    if (e.key == "sweep" || e.key == "set" || e.key == "vary") return true;
+    for (const char* table : {"set.", "vary."})
+      if (e.key.rfind(table, 0) == 0 && is_section_name(e.key.substr(std::strlen(table))))
+        return true;
+    return false;
   }
 
   void add_fixed(const TomlEntry& e, const std::string& key) {
@@ -300,8 +311,9 @@ bool is_sweep_file(const fs::path& file) {
   std::vector<Diagnostic> ignored;
   const auto entries = read_toml_file(file, file.string(), {}, ignored);
   if (!entries) return false;
-  return std::any_of(entries->begin(), entries->end(),
-                     [](const TomlEntry& e) { return e.key.rfind("sweep.", 0) == 0; });
+  return std::any_of(entries->begin(), entries->end(), [](const TomlEntry& e) {
+    return e.key == "sweep" || e.key.rfind("sweep.", 0) == 0;
+  });
 }
 
 std::string sweep_summary(const SweepPlan& plan) {

@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <sstream>
 #include <utility>
@@ -73,7 +74,8 @@ void flatten(const toml::table& table, const std::string& prefix, std::vector<To
   for (auto&& [key, node] : table) {
     const std::string path =
         prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
-    if (const toml::table* sub = node.as_table()) {
+    const toml::table* sub = node.as_table();
+    if (sub && !sub->empty()) {
       flatten(*sub, path, out);
     } else {
       out.push_back({path, position_of(key.source()), convert(node)});
@@ -81,7 +83,129 @@ void flatten(const toml::table& table, const std::string& prefix, std::vector<To
   }
 }
 
+// The scan of check_toml_limits: one pass over the text that skips strings and comments,
+// counts the parts of each dotted chain (`a.b."c".d`, whitespace allowed around the dots)
+// and the brackets open at once. It does not validate anything else: toml++ does.
+class LimitScanner {
+ public:
+  explicit LimitScanner(std::string_view text) : text_(text) {}
+
+  void run() {
+    if (text_.size() > max_toml_bytes)
+      fail({}, "the file holds " + std::to_string(text_.size()) + " bytes; at most " +
+                   std::to_string(max_toml_bytes) + " (1 MiB) are read");
+    while (i_ < text_.size()) step();
+  }
+
+ private:
+  void fail(SourcePosition where, const std::string& message) {
+    throw TomlSyntaxError{where, message, true};
+  }
+  SourcePosition here() const { return {line_, static_cast<int>(i_ - line_start_) + 1}; }
+  bool starts_with(std::string_view s) const { return text_.substr(i_, s.size()) == s; }
+  static bool is_bare(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '+' ||
+           c == ':';
+  }
+
+  // A key part (a bare word or a quoted string) begins here.
+  void begin_part() {
+    parts_ = dot_pending_ ? parts_ + 1 : 1;
+    dot_pending_ = false;
+    if (parts_ > max_toml_key_parts)
+      fail(here(), "a dotted key or table header of more than " +
+                       std::to_string(max_toml_key_parts) + " parts; at most " +
+                       std::to_string(max_toml_key_parts) + " are allowed");
+  }
+  void break_chain() {
+    parts_ = 0;
+    dot_pending_ = false;
+    in_word_ = false;
+  }
+  void newline() {
+    ++line_;
+    line_start_ = i_ + 1;
+  }
+
+  void step() {
+    const char c = text_[i_];
+    if (c == '"' || c == '\'') return string(c);
+    if (c == '#') return comment();
+    if (is_bare(c)) {
+      if (!in_word_) begin_part();
+      in_word_ = true;
+    } else if (c == '.' && parts_ > 0) {
+      dot_pending_ = true;
+      in_word_ = false;
+    } else if (c == ' ' || c == '\t') {
+      in_word_ = false;
+    } else {
+      bracket(c);
+      if (c == '\n') newline();
+      break_chain();
+    }
+    ++i_;
+  }
+
+  void bracket(char c) {
+    if (c == '[' || c == '{') {
+      if (++depth_ > max_toml_nesting)
+        fail(here(), "brackets nested " + std::to_string(depth_) + " deep; at most " +
+                         std::to_string(max_toml_nesting) + " levels of '[' and '{' are allowed");
+    } else if ((c == ']' || c == '}') && depth_ > 0) {
+      --depth_;
+    }
+  }
+
+  void comment() {
+    while (i_ < text_.size() && text_[i_] != '\n') ++i_;
+  }
+
+  // A basic ("...") or literal ('...') string, single- or multi-line; a one-line string is a
+  // key part when it stands in a key.
+  void string(char quote) {
+    const std::string triple(3, quote);
+    const bool multi_line = starts_with(triple);
+    if (multi_line) {
+      break_chain();
+      i_ += 3;
+    } else {
+      begin_part();
+      ++i_;
+    }
+    while (i_ < text_.size()) {
+      const char c = text_[i_];
+      if (c == '\\' && quote == '"') {  // the escaped character may be a line end
+        if (++i_ < text_.size() && text_[i_] == '\n') newline();
+        ++i_;
+        continue;
+      }
+      if (c == '\n') {
+        if (!multi_line) return;  // unterminated: toml++ reports it; step() counts the line
+        newline();
+      }
+      if (multi_line ? starts_with(triple) : c == quote) {
+        i_ += multi_line ? 3 : 1;
+        while (multi_line && i_ < text_.size() && text_[i_] == quote) ++i_;  // """a"""""
+        in_word_ = false;
+        return;
+      }
+      ++i_;
+    }
+  }
+
+  std::string_view text_;
+  std::size_t i_ = 0;
+  std::size_t line_start_ = 0;
+  int line_ = 1;
+  int parts_ = 0;             // parts of the dotted chain being read (0: none)
+  bool dot_pending_ = false;  // a '.' follows the last part
+  bool in_word_ = false;      // inside a bare key part
+  int depth_ = 0;             // '[' and '{' open
+};
+
 toml::table parse_or_throw(std::string_view text, std::string_view source_name) {
+  check_toml_limits(text);
   try {
     return toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
@@ -110,6 +234,8 @@ std::string toml_kind_name(TomlValue::Kind kind) {
   }
   return "a value";
 }
+
+void check_toml_limits(std::string_view text) { LimitScanner(text).run(); }
 
 std::vector<TomlEntry> parse_toml(std::string_view text, std::string_view source_name) {
   const toml::table table = parse_or_throw(text, source_name);

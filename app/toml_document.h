@@ -3,6 +3,7 @@
 // translation unit that includes it), so the scenario and sweep loaders work on plain data.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -36,18 +37,35 @@ struct TomlEntry {
   TomlValue value;
 };
 
-// Thrown when the text is not valid TOML (syntax, duplicate keys, invalid UTF-8).
+// Limits checked on the raw text before toml++ sees it (docs/usage.md, "Limits"). toml++
+// recurses once per dotted key part while it parses, so a key or table header of about 50,000
+// parts overflows the stack (SIGSEGV); the longest key of the schema has 3 parts, 5 in a
+// sweep's [set] and [vary] tables.
+inline constexpr std::size_t max_toml_bytes = 1 << 20;  // 1 MiB; scenario files are ~1 kB
+inline constexpr int max_toml_key_parts = 64;           // parts of one dotted key or header
+inline constexpr int max_toml_nesting = 32;             // '[' and '{' open at once
+
+// Thrown when the text is not valid TOML (syntax, duplicate keys, invalid UTF-8), or when it
+// breaks one of the limits above (`limit` true; the message says which and by how much).
 struct TomlSyntaxError {
   SourcePosition position;
   std::string message;
+  bool limit = false;
 };
 
-// Parse TOML text into its leaf entries in document order. Tables are flattened into
-// dotted keys; an empty table gives no entry. `source_name` only labels toml++ messages.
+// Throws TomlSyntaxError (limit = true) when `text` is larger than max_toml_bytes, holds a
+// dotted key of more than max_toml_key_parts parts or nests brackets deeper than
+// max_toml_nesting. A light scan: strings and comments are skipped, nothing else is checked.
+void check_toml_limits(std::string_view text);
+
+// Parse TOML text into its leaf entries in document order, after check_toml_limits. Tables
+// are flattened into dotted keys; an empty table (`key = {}`, a `[section]` header with no
+// keys) gives an entry of kind table, so that the loaders can tell a section from a value
+// of the wrong type. `source_name` only labels toml++ messages.
 std::vector<TomlEntry> parse_toml(std::string_view text, std::string_view source_name);
 
-// Parse the right-hand side of "key = <value>" (a TOML value on its own). Throws
-// TomlSyntaxError when the text is not one TOML value.
+// Parse the right-hand side of "key = <value>" (a TOML value on its own), after
+// check_toml_limits. Throws TomlSyntaxError when the text is not one TOML value.
 TomlValue parse_toml_value(std::string_view text);
 
 // TOML text of a string value, with quotes and escapes: "a \"b\"".

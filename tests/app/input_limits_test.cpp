@@ -1,0 +1,183 @@
+// Hostile scenario input (issue 13, "Why"): every case is exit 2 with a message naming the
+// file, line and key, found before any work is done and without a crash or a hang.
+//   key parts     a dotted key or header of 50,000 parts (toml++ overflowed its stack)
+//   nesting       brackets nested deeper than max_toml_nesting
+//   file size     a scenario or include larger than max_toml_bytes
+//   includes      /dev/zero, /dev/urandom, a FIFO, a directory (read for ever or blocked)
+//   tables        `key = {}`, `include = {}`, `key = [..]` (accepted and ignored before)
+//   --set         the same values given on the command line
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <string>
+
+#include "app/cli.h"
+#include "app/scenario.h"
+#include "app/sweep.h"
+#include "test_support.h"
+
+namespace rockfrac::app {
+namespace {
+
+namespace fs = std::filesystem;
+using test::ScratchDir;
+
+// A scenario that includes the fast Brazilian disc, then `extra` (TOML lines).
+std::string scenario_with(const std::string& extra) {
+  const fs::path base = test::source_dir() / "scenarios/fast/brazilian_fast.toml";
+  return "schema_version = 1\ninclude = " + toml_quote(base.string()) + "\n" + extra;
+}
+
+std::string repeated(const std::string& part, int count, const std::string& separator) {
+  std::string out;
+  for (int i = 0; i < count; ++i) out += (i ? separator : "") + part;
+  return out;
+}
+
+// `rockfrac check FILE [args]`: exit 2 and every `expected` piece in stderr.
+void expect_check_refuses(const std::vector<std::string>& args,
+                          const std::vector<std::string>& expected) {
+  std::vector<std::string> argv = {"check"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const test::CliResult r = test::run_rockfrac(argv);
+  EXPECT_EQ(r.code, exit_usage) << r.err;
+  for (const std::string& piece : expected)
+    EXPECT_NE(r.err.find(piece), std::string::npos) << r.err;
+}
+
+TEST(InputLimits, DottedKeyOf50000PartsIsRefusedAtItsLine) {
+  ScratchDir dir;
+  const fs::path file =
+      dir.write("deep.toml", scenario_with("[loading]\n" + repeated("a", 50000, ".") + " = 1\n"));
+  // the 65th part starts at column 2 * 64 + 1
+  expect_check_refuses({file.string()},
+                       {file.string() + ":4:129: error: a dotted key or table header of more "
+                                        "than 64 parts"});
+}
+
+TEST(InputLimits, TableHeaderOf50000PartsIsRefused) {
+  ScratchDir dir;
+  const fs::path file =
+      dir.write("header.toml", scenario_with("[" + repeated("\"q\"", 50000, " . ") + "]\n"));
+  expect_check_refuses({file.string()}, {file.string() + ":3:", "more than 64 parts"});
+}
+
+TEST(InputLimits, KeysOfTheSchemaAndLongStringsPassTheScan) {
+  // a string full of dots is not a key; 64 parts is the limit, not an error
+  EXPECT_NO_THROW(check_toml_limits("a = \"" + repeated("x", 10000, ".") + "\"\n"));
+  EXPECT_NO_THROW(check_toml_limits(repeated("k", 64, ".") + " = 1\n"));
+  EXPECT_NO_THROW(check_toml_limits("a = '''\n" + repeated("[", 100, "") + "\n'''\n# [[[[\n"));
+  EXPECT_THROW(check_toml_limits(repeated("k", 65, ".") + " = 1\n"), TomlSyntaxError);
+}
+
+TEST(InputLimits, DeepNestingIsRefusedAtTheBracket) {
+  ScratchDir dir;
+  const fs::path file = dir.write(
+      "nest.toml",
+      scenario_with("output.fields = " + repeated("[", 40, "") + repeated("]", 40, "") + "\n"));
+  expect_check_refuses({file.string()}, {file.string() + ":3:49: error: brackets nested 33 deep"});
+}
+
+TEST(InputLimits, FileLargerThanTheCapIsRefusedBeforeParsing) {
+  ScratchDir dir;
+  const fs::path file =
+      dir.write("big.toml", scenario_with("# " + std::string(max_toml_bytes, 'x') + "\n"));
+  expect_check_refuses({file.string()},
+                       {file.string() + ": error: cannot read " + file.string(), "1 MiB"});
+  const fs::path includer = dir.write("includer.toml", scenario_with("include = \"big.toml\"\n"));
+  EXPECT_THROW(load_scenario(includer), ConfigError);
+}
+
+TEST(InputLimits, IncludesOfDevicesFifosAndFoldersAreRefused) {
+  ScratchDir dir;
+  const fs::path fifo = dir.path() / "fifo.toml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_directories(dir.path() / "folder.toml");
+  for (const std::string& target : {"/dev/zero", "/dev/urandom", "fifo.toml", "folder.toml"}) {
+    SCOPED_TRACE(target);
+    const fs::path file =
+        dir.write("inc.toml", "schema_version = 1\ninclude = " + toml_quote(target) + "\n");
+    expect_check_refuses({file.string()},
+                         {"error: cannot read ", "included from " + file.string() + ":2:11"});
+  }
+  // and as the scenario itself
+  expect_check_refuses({"/dev/zero"}, {"/dev/zero: error: cannot read /dev/zero: it is not a "
+                                       "regular file"});
+}
+
+TEST(InputLimits, IncludeCycleIsStillFound) {
+  ScratchDir dir;
+  dir.write("a.toml", "schema_version = 1\ninclude = \"b.toml\"\n");
+  const fs::path b = dir.write("b.toml", "schema_version = 1\ninclude = \"a.toml\"\n");
+  expect_check_refuses({b.string()}, {"include cycle: b.toml -> a.toml -> b.toml"});
+}
+
+TEST(InputLimits, IncludeTableIsAnErrorNotIgnored) {
+  ScratchDir dir;
+  const fs::path empty = dir.write("empty.toml", "schema_version = 1\ninclude = {}\n");
+  expect_check_refuses({empty.string()},
+                       {empty.string() + ":2:11: error: include = {...}: expected a file name"});
+  const fs::path full = dir.write("full.toml", "schema_version = 1\ninclude = {a = \"x.toml\"}\n");
+  expect_check_refuses({full.string()},
+                       {full.string() + ":2:", "include = {...}: expected a file"});
+}
+
+TEST(InputLimits, ValueOfTheWrongTomlTypeNamesFileLineAndKey) {
+  ScratchDir dir;
+  const fs::path file = dir.write("types.toml", scenario_with("[loading]\n"
+                                                              "strain_rate = {}\n"
+                                                              "ramp_time = {a = 1}\n"
+                                                              "[stop]\n"
+                                                              "end_time = [1]\n"
+                                                              "max_steps = 1.5\n"
+                                                              "[output]\n"
+                                                              "overlay = \"yes\"\n"
+                                                              "fields = {}\n"));
+  const std::string f = file.string();
+  expect_check_refuses(
+      {f}, {f + ":4:15: error: loading.strain_rate = {...}: expected a rate", "got a table",
+            f + ":5:", "loading.ramp_time = {...}: expected a time",
+            f + ":7:12: error: stop.end_time = [1]: expected a time", "got an array",
+            f + ":8:13: error: stop.max_steps = 1.5", f + ":10:11: error: output.overlay",
+            f + ":11:10: error: output.fields = {...}"});
+}
+
+TEST(InputLimits, SectionGivenAValueIsAnError) {
+  ScratchDir dir;
+  const fs::path file = dir.write("section.toml", scenario_with("loading = 5\n"));
+  expect_check_refuses({file.string()},
+                       {file.string() + ":3:1: error: loading = 5: [loading] is a table of keys"});
+}
+
+TEST(InputLimits, EmptySectionsStayValid) {
+  ScratchDir dir;
+  const fs::path file =
+      dir.write("empty.toml", scenario_with("stop = {}\n[output]\n[minerals.quartz]\n"));
+  EXPECT_NO_THROW(load_scenario(file));
+}
+
+TEST(InputLimits, OverridesOfTheWrongTypeAreRefused) {
+  const std::string base = (test::source_dir() / "scenarios/fast/brazilian_fast.toml").string();
+  expect_check_refuses(
+      {base, "--set", "loading.strain_rate={}"},
+      {"--set loading.strain_rate={}: error: loading.strain_rate = {...}", "got a table"});
+  expect_check_refuses({base, "--set", "stop.max_steps=[1]"},
+                       {"--set stop.max_steps=[1]: error: stop.max_steps = [1]"});
+  expect_check_refuses({base, "--set", "output.fields=" + repeated("[", 40, "")},
+                       {"error: output.fields = ...: brackets nested 33 deep"});
+}
+
+TEST(InputLimits, SweepTablesOfTheWrongTypeAreRefused) {
+  ScratchDir dir;
+  const std::string base = (test::source_dir() / "scenarios/fast/brazilian_fast.toml").string();
+  const fs::path file =
+      dir.write("sweep.toml", "schema_version = 1\n[sweep]\nbase = " + toml_quote(base) +
+                                  "\n[set]\nloading.strain_rate = {}\n"
+                                  "[set.output]\n[vary]\nsolver.courant = {}\n");
+  const std::string f = file.string();
+  expect_check_refuses({f}, {f + ":5:", "loading.strain_rate = {...}: expected a rate",
+                             f + ":8:", "solver.courant = {...}: expected a non-empty array"});
+}
+
+}  // namespace
+}  // namespace rockfrac::app
