@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/config_schema.h"
+#include "engine/limits.h"
 
 namespace rockfrac::app {
 
@@ -152,7 +153,7 @@ void check_polycrystal(Checker& ck) {
   for (const std::string& name : mineral_names())
     keys.push_back("minerals." + name + ".volume_fraction");
   for (double f : p.target_fractions) sum += f;
-  if (std::abs(sum - 1.0) > 1e-6)
+  if (!(std::abs(sum - 1.0) <= limits::fraction_sum_tolerance))
     ck.fail(keys, "the mineral volume fractions sum to " + format_number(sum) + ", not 1 (" +
                       show(ck.config(), keys[0]) + ", ...)");
 }

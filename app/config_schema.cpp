@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "app/toml_document.h"
+#include "engine/limits.h"
 
 namespace rockfrac::app {
 
@@ -258,15 +259,15 @@ void add_mineral_keys(std::vector<Param>& t) {
         "[DEFAULT]", "Mean tensile strength sigma_t (< sigma_c; alpha = sigma_t/sigma_c).");
     add("utss_b", &MineralProperties::utss_b, "", closed(0, 1), "[DEFAULT; P: 0.5..1 for rock]",
         "UTSS intermediate principal stress parameter b (physics.md 4.2).");
-    add("weibull_m", &MineralProperties::weibull_m, "", left_open(0, 1e6), "[P]",
+    add("weibull_m", &MineralProperties::weibull_m, "", closed(limits::min_weibull_m, 1e6), "[P]",
         "Weibull homogeneity index m of the particle strengths.");
-    add("fractured_B", &MineralProperties::fractured_B, "", closed(0, 100), "[DEFAULT]",
+    add("fractured_B", &MineralProperties::fractured_B, "", left_open(0, 100), "[DEFAULT]",
         "B_f, scale of the fractured strength surface (physics.md 4.4).");
     add("fractured_M", &MineralProperties::fractured_M, "", open(0, 1), "[DEFAULT]",
         "M_f, pressure exponent of the fractured surface.");
     add("damage_D1", &MineralProperties::damage_D1, "", left_open(0, 100), "[DEFAULT]",
         "D1, failure strain scale of the damage law (physics.md 4.5).");
-    add("damage_D2", &MineralProperties::damage_D2, "", closed(0, 100), "[DEFAULT]",
+    add("damage_D2", &MineralProperties::damage_D2, "", left_open(0, 100), "[DEFAULT]",
         "D2, failure strain exponent.");
     add("fracture_energy", &MineralProperties::fracture_energy, "N/m", left_open(0, 1e6),
         "[DEFAULT]", "G_f of the crack-band floor eps_f_min = G_f / (sigma_t h).");
@@ -280,9 +281,12 @@ void add_solver_keys(std::vector<Param>& t) {
       "Constitutive model by name: elastic, or utss_damage (UTSS strength, damage; "
       "physics.md 4)."));
   t.push_back(quantity("solver.smoothing_length_ratio",
-                       FIELD(simulation.solver.smoothing_length_ratio), "", closed(0.5, 4),
+                       FIELD(simulation.solver.smoothing_length_ratio), "",
+                       closed(limits::min_smoothing_length_ratio,
+                              limits::max_smoothing_length_ratio),
                        Reload::restart, "[P]", "h/dx (the paper: h = dx = 0.4 mm)."));
-  t.push_back(quantity("solver.courant", FIELD(simulation.solver.courant), "", left_open(0, 1),
+  t.push_back(quantity("solver.courant", FIELD(simulation.solver.courant), "",
+                       left_open(0, limits::max_courant),
                        Reload::restart, "[P]", "C in dt = C h / (c + |v|) (physics.md 3.9)."));
   t.push_back(quantity("solver.speed_allowance", FIELD(simulation.solver.speed_allowance), "m/s",
                        closed(0, 1e4), Reload::restart, "[DEFAULT]",
@@ -295,7 +299,8 @@ void add_solver_keys(std::vector<Param>& t) {
                        "Monaghan quadratic artificial viscosity beta_Pi."));
   t.push_back(quantity("solver.av_eta2", FIELD(simulation.solver.av_eta2), "", left_open(0, 1),
                        Reload::restart, "[L]", "eta^2 / h^2 in mu_ij of the viscosity."));
-  t.push_back(quantity("solver.smoothing", FIELD(simulation.solver.smoothing), "", closed(0, 0.5),
+  t.push_back(quantity("solver.smoothing", FIELD(simulation.solver.smoothing), "",
+                       closed(0, limits::max_smoothing),
                        Reload::live, "[DEFAULT]",
                        "Conservative smoothing alpha_cs, 0 = off; sensible 0.01-0.1 (physics.md "
                        "3.8)."));

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/format.h"
+#include "engine/limits.h"
 #include "engine/scratch.h"
 #include "engine/state.h"
 
@@ -25,13 +27,17 @@ void require(bool ok, const std::string& message) {
 void validate(const SimulationConfig& c, const Specimen& specimen) {
   require(specimen.size() > 0, "the specimen has no particles");
   require(specimen.spacing > 0.0, "specimen lattice spacing must be > 0");
-  require(c.solver.smoothing_length_ratio >= 0.5 && c.solver.smoothing_length_ratio <= 3.0,
-          "solver.smoothing_length_ratio (h/dx) must lie in [0.5, 3]");
-  require(c.solver.courant > 0.0 && c.solver.courant <= 1.0,
-          "solver.courant must lie in (0, 1]");
+  require(c.solver.smoothing_length_ratio >= limits::min_smoothing_length_ratio &&
+              c.solver.smoothing_length_ratio <= limits::max_smoothing_length_ratio,
+          "solver.smoothing_length_ratio (h/dx) must lie in [" +
+              format_number(limits::min_smoothing_length_ratio) + ", " +
+              format_number(limits::max_smoothing_length_ratio) + "]");
+  require(c.solver.courant > 0.0 && c.solver.courant <= limits::max_courant,
+          "solver.courant must lie in (0, " + format_number(limits::max_courant) + "]");
   require(c.solver.speed_allowance >= 0.0, "solver.speed_allowance must be >= 0");
-  require(c.solver.smoothing >= 0.0 && c.solver.smoothing <= 0.5,
-          "solver.smoothing (alpha_cs) must lie in [0, 0.5]");
+  require(c.solver.smoothing >= 0.0 && c.solver.smoothing <= limits::max_smoothing,
+          "solver.smoothing (alpha_cs) must lie in [0, " + format_number(limits::max_smoothing) +
+              "]");
   require(c.solver.av_alpha >= 0.0 && c.solver.av_beta >= 0.0,
           "solver.av_alpha and solver.av_beta must be >= 0");
   for (const auto& mineral : c.minerals) {

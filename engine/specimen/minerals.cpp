@@ -8,6 +8,7 @@
 #include <string>
 
 #include "engine/format.h"
+#include "engine/limits.h"
 #include "engine/specimen/random.h"
 
 namespace rockfrac {
@@ -33,7 +34,7 @@ void validate_target_fractions(const std::vector<double>& targets, int mineral_c
       throw std::invalid_argument("polycrystal.target_fractions: entry " + format_number(t) +
                                   " must be >= 0");
   const double sum = std::accumulate(targets.begin(), targets.end(), 0.0);
-  if (!(std::abs(sum - 1.0) <= 1e-9))
+  if (!(std::abs(sum - 1.0) <= limits::fraction_sum_tolerance))
     throw std::invalid_argument("polycrystal.target_fractions sum to " + format_significant(sum, 12) +
                                 ", they must sum to 1");
 }

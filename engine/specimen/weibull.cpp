@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "engine/format.h"
+#include "engine/limits.h"
 
 namespace rockfrac {
 
@@ -36,9 +37,11 @@ double weibull_cv(double m) {
 
 void validate_weibull_moduli(const std::vector<MineralProperties>& minerals) {
   for (const MineralProperties& mineral : minerals)
-    if (!(mineral.weibull_m > 0.0))
+    if (!(mineral.weibull_m >= limits::min_weibull_m))
       throw std::invalid_argument("minerals." + mineral.name + ".weibull_m = " +
-                                  format_number(mineral.weibull_m) + " must be > 0");
+                                  format_number(mineral.weibull_m) + " must be >= " +
+                                  format_number(limits::min_weibull_m) +
+                                  " (smaller m underflow the strength scales to 0)");
 }
 
 std::vector<double> weibull_scales(const std::vector<int>& particle_mineral,

@@ -9,11 +9,15 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cmath>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include "app/cli.h"
 #include "app/scenario.h"
 #include "app/sweep.h"
+#include "engine/model.h"
 #include "test_support.h"
 
 namespace rockfrac::app {
@@ -177,6 +181,64 @@ TEST(InputLimits, SweepTablesOfTheWrongTypeAreRefused) {
   const std::string f = file.string();
   expect_check_refuses({f}, {f + ":5:", "loading.strain_rate = {...}: expected a rate",
                              f + ":8:", "solver.courant = {...}: expected a non-empty array"});
+}
+
+}  // namespace
+}  // namespace rockfrac::app
+
+namespace rockfrac::app {
+namespace {
+
+// The values at the ends of a key's allowed interval (just inside an open end).
+std::vector<double> boundary_values(const Interval& range) {
+  std::vector<double> out;
+  if (range.min) out.push_back(range.min_open ? std::nextafter(*range.min, HUGE_VAL) : *range.min);
+  if (range.max) out.push_back(range.max_open ? std::nextafter(*range.max, -HUGE_VAL) : *range.max);
+  return out;
+}
+
+// Issue 13, acceptance point 5: no value that `rockfrac check` accepts fails at model
+// building. Every end of the range of every key the model builder and the materials read
+// (solver, minerals, the Weibull and classification keys, loading) on the small polycrystalline
+// disc with UTSS damage: either the loader refuses it, or the specimen and the model build.
+TEST(InputLimits, EveryBoundaryValueThatChecksAlsoBuilds) {
+  const fs::path base = test::source_dir() / "scenarios/fast/brazilian_fast.toml";
+  const std::vector<Override> polycrystalline = {parse_override("polycrystal.enabled=true"),
+                                                 parse_override("solver.material=utss_damage")};
+  int built = 0;
+  for (const Param& p : schema()) {
+    const bool engine_key = p.key.rfind("solver.", 0) == 0 || p.key.rfind("minerals.", 0) == 0 ||
+                            p.key.rfind("loading.", 0) == 0 ||
+                            p.key == "polycrystal.fraction_tolerance" ||
+                            p.key == "polycrystal.max_classification_draws";
+    if (!engine_key || (p.type != ParamType::real && p.type != ParamType::integer)) continue;
+    for (const double v : boundary_values(p.range)) {
+      std::ostringstream text;
+      text.precision(17);
+      text << v;
+      const std::string value =
+          p.type == ParamType::integer ? std::to_string(static_cast<std::int64_t>(v)) : text.str();
+      SCOPED_TRACE(p.key + " = " + value);
+      std::vector<Override> overrides = polycrystalline;
+      overrides.push_back(parse_override(p.key + "=" + value));
+      std::optional<LoadedScenario> scenario;
+      try {
+        scenario = load_scenario(base, overrides);
+      } catch (const ConfigError&) {
+        continue;  // refused by check: fine
+      }
+      const SimulationConfig& c = scenario->config.simulation;
+      try {
+        (void)build_model(c, build_specimen(c));
+        ++built;
+      } catch (const std::invalid_argument& e) {
+        ADD_FAILURE() << "accepted by check, refused by the model: " << e.what();
+      } catch (const std::runtime_error&) {
+        // a runtime failure (e.g. fractions not met in max_classification_draws = 1), exit 1
+      }
+    }
+  }
+  EXPECT_GT(built, 50);
 }
 
 }  // namespace

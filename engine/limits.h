@@ -1,0 +1,33 @@
+// Limits of the parameters the engine accepts: one table for the engine's own checks
+// (build_model, the specimen generator, the materials) and for the scenario schema
+// (app/config_schema.cpp) and its cross-key rules (app/config_constraints.cpp), so that every
+// value `rockfrac check` accepts also builds a model (issue 13, acceptance point 5).
+#pragma once
+
+#include <cstdint>
+
+namespace rockfrac::limits {
+
+// h/dx [-]. Below 0.5 the kernel support 2h holds fewer than the 4 nearest lattice
+// neighbours; above 3 the neighbour rows of 2 pi (2h/dx)^2 entries make a particle cost
+// ~1.3 kB + 0.63 kB (h/dx)^2 (docs/usage.md, "Limits"), and the physics is over-smoothed.
+inline constexpr double min_smoothing_length_ratio = 0.5;
+inline constexpr double max_smoothing_length_ratio = 3.0;
+
+// Courant number C of dt = C h / (c + |v|), 0 < C <= max_courant (physics.md 3.9).
+inline constexpr double max_courant = 1.0;
+
+// Conservative smoothing alpha_cs, 0 <= alpha_cs <= max_smoothing: above 1/2 a particle
+// would take more of its neighbours' average than it keeps of its own value (physics.md 3.8).
+inline constexpr double max_smoothing = 0.5;
+
+// Weibull homogeneity index m >= min_weibull_m. w = x^(1/m) / Gamma(1 + 1/m) with
+// x = -ln(1 - xi) >= 1.1e-16 (xi >= 2^-53) stays a normal double for 1/m <= 19 (x^19 >=
+// 1e-304); below m ~ 0.05 it underflows to 0 and Gamma(1 + 2/m) of weibull_cv overflows.
+// 0.1 leaves a factor 2 (physics.md 2.8; the paper's rocks have m of 1 to 50).
+inline constexpr double min_weibull_m = 0.1;
+
+// |sum of the target mineral fractions - 1| allowed (physics.md 2.5).
+inline constexpr double fraction_sum_tolerance = 1e-9;
+
+}  // namespace rockfrac::limits
