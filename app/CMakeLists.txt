@@ -9,6 +9,7 @@ add_library(rockfrac_app_lib STATIC
   config_schema.cpp
   config_constraints.cpp
   schema_docs.cpp
+  resources.cpp
   scenario.cpp
   scenario_summary.cpp
   sweep.cpp

@@ -5,6 +5,7 @@
 #include <map>
 #include <ostream>
 
+#include "app/resources.h"
 #include "app/scenario_summary.h"
 
 #ifndef ROCKFRAC_VERSION
@@ -160,11 +161,20 @@ int hand_over(const std::function<int(const Request&)>& hook, const Request& req
   return hook(request);
 }
 
+// load_scenario, then the memory the run would need against what this machine has
+// (app/resources.h): a run too large for it is a configuration error before any allocation.
+LoadedScenario load_within_memory(const fs::path& file, const std::vector<Override>& overrides) {
+  LoadedScenario scenario = load_scenario(file, overrides);
+  require_available_memory(scenario);
+  return scenario;
+}
+
 int run_command(const Command& c, const Args& args, Context& ctx) {
   RunRequest request;
   request.scenario_file = single_operand(c, args);
   request.overrides = overrides_of(args);
   request.scenario = load_scenario(request.scenario_file, request.overrides);
+  if (!args.has("--dump-config")) require_available_memory(request.scenario);
   if (args.has("--dump-config")) {
     std::vector<std::string> header = {version_text() + ": resolved configuration of " +
                                        request.scenario_file.string()};
@@ -193,7 +203,7 @@ int run_command(const Command& c, const Args& args, Context& ctx) {
 
 int specimen_command(const Command& c, const Args& args, Context& ctx) {
   SpecimenRequest request;
-  request.scenario = load_scenario(single_operand(c, args), overrides_of(args));
+  request.scenario = load_within_memory(single_operand(c, args), overrides_of(args));
   request.out_dir = out_dir(args, request.scenario.config.scenario.name);
   return hand_over(ctx.hooks.specimen, request, ctx, c.name,
                    "scenario '" + request.scenario.config.scenario.name +
@@ -217,7 +227,7 @@ int sweep_command(const Command& c, const Args& args, Context& ctx) {
 
 int bench_command(const Command& c, const Args& args, Context& ctx) {
   BenchRequest request;
-  request.scenario = load_scenario(single_operand(c, args), overrides_of(args));
+  request.scenario = load_within_memory(single_operand(c, args), overrides_of(args));
   request.steps = positive_integer(args, "--steps", request.steps);
   return hand_over(ctx.hooks.bench, request, ctx, c.name,
                    "scenario '" + request.scenario.config.scenario.name +
@@ -245,9 +255,13 @@ int report_command(const Command& c, const Args& args, Context& ctx) {
 int check_command(const Command& c, const Args& args, Context& ctx) {
   const std::string& file = single_operand(c, args);
   if (is_sweep_file(file)) {
-    ctx.out << sweep_summary(load_sweep(file, overrides_of(args)));
+    const SweepPlan plan = load_sweep(file, overrides_of(args));
+    ctx.out << sweep_summary(plan);
+    for (const SweepRun& run : plan.runs) require_available_memory(run.scenario);
   } else {
-    ctx.out << scenario_summary(load_scenario(file, overrides_of(args)));
+    const LoadedScenario scenario = load_scenario(file, overrides_of(args));
+    ctx.out << scenario_summary(scenario);
+    require_available_memory(scenario);
   }
   ctx.out << file << ": valid\n";
   return exit_ok;

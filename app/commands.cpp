@@ -13,6 +13,7 @@
 #include "app/atomic_file.h"
 #include "app/process.h"
 #include "app/report.h"
+#include "app/resources.h"
 #include "app/run_loop.h"
 #include "app/sweep_runner.h"
 #include "engine/format.h"
@@ -47,6 +48,16 @@ std::vector<std::string> names_of(const std::vector<MineralProperties>& minerals
   return names;
 }
 
+// Progress lines of the seed generation on `err`; SIGINT/SIGTERM keep their default action
+// here (these commands install no InterruptSignals), so nothing needs polling.
+WorkMonitor progress_monitor(std::ostream& err, const std::string& command) {
+  WorkMonitor monitor;
+  monitor.progress = [&err, command](const std::string& line) {
+    err << command << ": " << line << "\n";
+  };
+  return monitor;
+}
+
 render::Particles particles_of(const Specimen& s) { return {s.x, s.y, s.spacing}; }
 
 // A figure frame with the specimen's aspect ratio: its plot area about 1024 px on the larger
@@ -77,7 +88,7 @@ int specimen_command(const SpecimenRequest& request, std::ostream& out, std::ost
   const SimulationConfig& c = request.scenario.config.simulation;
   try {
     prepare_output_folder(request.out_dir);
-    const Specimen n1 = build_n1_specimen(c);
+    const Specimen n1 = build_n1_specimen(c, progress_monitor(err, "rockfrac specimen"));
     const Specimen sample = cut_specimen(n1, c.lattice, c.sample);
     const std::vector<std::string> names = names_of(c.minerals);
     std::vector<LabelledSpecimen> table = {{"N1", &n1}};
@@ -132,6 +143,9 @@ int specimen_command(const SpecimenRequest& request, std::ostream& out, std::ost
     for (const std::string& w : written) out << " " << w;
     out << "\n";
     return exit_ok;
+  } catch (const std::bad_alloc&) {
+    err << "rockfrac specimen: " << out_of_memory_message(request.scenario.config) << "\n";
+    return exit_run_failed;
   } catch (const std::exception& e) {
     err << "rockfrac specimen: " << e.what() << "\n";
     return exit_run_failed;
@@ -142,7 +156,8 @@ int bench_command(const BenchRequest& request, std::ostream& out, std::ostream& 
   const ScenarioConfig& c = request.scenario.config;
   try {
     if (c.run.threads > 0) omp_set_num_threads(c.run.threads);
-    const Model m = build_model(c.simulation, build_specimen(c.simulation));
+    const Model m = build_model(
+        c.simulation, build_specimen(c.simulation, progress_monitor(err, "rockfrac bench")));
     State s = initial_state(m);
     Scratch w = make_scratch(m);
     step(m, s, w);  // warm-up: thread pool, first touch; not timed
@@ -171,6 +186,9 @@ int bench_command(const BenchRequest& request, std::ostream& out, std::ostream& 
       out << line;
     }
     return exit_ok;
+  } catch (const std::bad_alloc&) {
+    err << "rockfrac bench: " << out_of_memory_message(request.scenario.config) << "\n";
+    return exit_run_failed;
   } catch (const std::exception& e) {
     err << "rockfrac bench: " << e.what() << "\n";
     return exit_run_failed;

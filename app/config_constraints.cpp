@@ -8,6 +8,7 @@
 
 #include "app/config_schema.h"
 #include "engine/limits.h"
+#include "engine/specimen/seeds.h"
 
 namespace rockfrac::app {
 
@@ -148,6 +149,9 @@ void check_polycrystal(Checker& ck) {
     ck.fail({"polycrystal.max_seed_distance", "polycrystal.min_seed_distance"},
             show(ck.config(), "polycrystal.max_seed_distance") + " must be larger than " +
                 show(ck.config(), "polycrystal.min_seed_distance"));
+  const LatticeConfig& lattice = ck.config().simulation.lattice;
+  const std::string seeds = seed_work_problem(p, {0.0, 0.0, lattice.width, lattice.height});
+  if (!seeds.empty()) ck.fail({"polycrystal.min_seed_distance"}, seeds);
   double sum = 0.0;
   std::vector<std::string> keys;
   for (const std::string& name : mineral_names())

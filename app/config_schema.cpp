@@ -198,7 +198,8 @@ void add_polycrystal_keys(std::vector<Param>& t) {
                        "l_max of (6): a trial point farther than this from every seed is "
                        "rejected."));
   t.push_back(integer("polycrystal.max_consecutive_rejections",
-                      FIELD(simulation.polycrystal.max_consecutive_rejections), closed(1, 1e9),
+                      FIELD(simulation.polycrystal.max_consecutive_rejections),
+                      closed(1, limits::max_consecutive_rejections),
                       Reload::restart, "[DEFAULT]",
                       "Seeding stops after this many consecutive rejected trial points."));
   t.push_back(quantity("polycrystal.fraction_tolerance",

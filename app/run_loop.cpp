@@ -21,6 +21,7 @@
 #include "app/frame_schedule.h"
 #include "app/frame_views.h"
 #include "app/progress.h"
+#include "app/resources.h"
 #include "app/run_summary.h"
 #include "app/vtk_output.h"
 #include "engine/analysis.h"
@@ -41,8 +42,9 @@ struct RequestProblem {
   std::string message;
 };
 
-Model build_run_model(const ScenarioConfig& c) {
-  return build_model(c.simulation, build_specimen(c.simulation));
+// `monitor` reaches the seed generation, the one part of the build that can take long.
+Model build_run_model(const ScenarioConfig& c, const WorkMonitor& monitor = {}) {
+  return build_model(c.simulation, build_specimen(c.simulation, monitor));
 }
 
 // The live keys of the Model (engine/model.h): viscosity, smoothing, platen speed.
@@ -150,6 +152,12 @@ struct RunLoop::Impl {
     } catch (const OutputError& e) {
       *io.err << "rockfrac run: " << e.what() << "\n";
       return exit_run_failed;
+    } catch (const WorkCancelled& e) {  // SIGINT/SIGTERM while the specimen was generated
+      *io.err << "rockfrac run: " << e.what() << "; no output was written\n";
+      return exit_interrupted;
+    } catch (const std::bad_alloc&) {
+      *io.err << "rockfrac run: " << out_of_memory_message(request.scenario.config) << "\n";
+      return exit_run_failed;
     } catch (const std::exception& e) {
       *io.err << "rockfrac run: cannot start '" << request.scenario.config.scenario.name
               << "': " << e.what() << "\n";
@@ -162,8 +170,17 @@ struct RunLoop::Impl {
     refuse_unfinished_run();
     remove_old_outputs();
     config = request.scenario.config;
-    model = std::make_unique<Model>(build_run_model(config));
+    model = std::make_unique<Model>(build_run_model(config, build_monitor()));
     begin_run();
+  }
+
+  // Interrupts stop the specimen's generation (signals are blocked and only polled here);
+  // its progress lines go to the progress output.
+  WorkMonitor build_monitor() {
+    WorkMonitor monitor;
+    monitor.cancelled = [this] { return io.take_interrupts && io.take_interrupts() > 0; };
+    monitor.progress = [this](const std::string& line) { progress.note("rockfrac run: " + line); };
+    return monitor;
   }
 
   // A folder with a checkpoint but no complete summary holds work a new run would destroy.
@@ -238,7 +255,7 @@ struct RunLoop::Impl {
                            "); to go on, raise the stop criterion (stop.* keys, live) in the "
                            "scenario or with --set"};
     config = request.scenario.config;
-    model = std::make_unique<Model>(build_run_model(config));
+    model = std::make_unique<Model>(build_run_model(config, build_monitor()));
     if (specimen_hash(*model->specimen) != ck.specimen_hash)
       throw std::runtime_error("the rebuilt specimen differs from the checkpoint's (hash " +
                                hash_hex(specimen_hash(*model->specimen)) + " vs " +

@@ -450,8 +450,14 @@ LoadedScenario load_scenario_text(std::string_view text, const std::string& labe
 std::vector<Diagnostic> constraint_diagnostics(const ScenarioConfig& config,
                                                const std::map<std::string, ValueOrigin>& origins,
                                                const std::string& fallback_file) {
+  return violation_diagnostics(check_constraints(config), origins, fallback_file);
+}
+
+std::vector<Diagnostic> violation_diagnostics(const std::vector<ConstraintViolation>& violations,
+                                              const std::map<std::string, ValueOrigin>& origins,
+                                              const std::string& fallback_file) {
   std::vector<Diagnostic> out;
-  for (const ConstraintViolation& v : check_constraints(config)) {
+  for (const ConstraintViolation& v : violations) {
     Diagnostic d{fallback_file, {}, v.keys.front(), v.message, {}};
     bool placed = false;
     for (const std::string& key : v.keys) {

@@ -107,6 +107,10 @@ std::string source_location(const std::string& file, SourcePosition position);
 std::vector<Diagnostic> constraint_diagnostics(const ScenarioConfig& config,
                                                const std::map<std::string, ValueOrigin>& origins,
                                                const std::string& fallback_file);
+// The same for any list of violations (the memory check of app/resources.h).
+std::vector<Diagnostic> violation_diagnostics(const std::vector<ConstraintViolation>& violations,
+                                              const std::map<std::string, ValueOrigin>& origins,
+                                              const std::string& fallback_file);
 
 // Convert one TOML value to the type of `param` and check it. On failure `error` holds the
 // whole message ("key = value: reason") and `position` where it points.

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/frame_schedule.h"
+#include "app/resources.h"
 #include "engine/specimen/lattice.h"
 
 namespace rockfrac::app {
@@ -146,6 +147,8 @@ std::string scenario_summary(const LoadedScenario& scenario) {
     out << (i ? ", " : "") << scenario.files[i].string();
   out << "\n";
   describe_specimen(out, c.simulation);
+  out << "memory:    " << describe_estimate(estimate_memory(c), c)
+      << " (estimated peak; docs/usage.md, \"Limits\")\n";
   describe_loading(out, c);
   describe_output(out, c);
   std::size_t from_set = 0;

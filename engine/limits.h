@@ -27,6 +27,18 @@ inline constexpr double max_smoothing = 0.5;
 // 0.1 leaves a factor 2 (physics.md 2.8; the paper's rocks have m of 1 to 50).
 inline constexpr double min_weibull_m = 0.1;
 
+// Seed points of the polycrystal (physics.md 2.4). Random sequential addition with spacing
+// l_min jams at a covered fraction of 0.547 of discs of diameter l_min, about
+// 0.697 A / l_min^2 points in a box of area A (estimated_seed_count, seeds.h): the default
+// N1 (50 mm x 100 mm, l_min = 3 mm) has 384. max_seed_points allows l_min down to 0.19 mm
+// there (the paper's text, 0.3 mm, gives 36425 seeds in 6 s). Each trial compares itself with
+// the seeds of the 3 x 3 grid cells of side l_max around it, ~6.3 (l_max / l_min)^2 of them
+// near saturation: max_seed_distance_checks bounds that work whatever the keys are (docs/
+// usage.md, "Limits", has the measured rate), and the schema caps max_consecutive_rejections.
+inline constexpr double max_seed_points = 1e5;
+inline constexpr std::int64_t max_seed_distance_checks = 2'000'000'000;
+inline constexpr int max_consecutive_rejections = 10'000'000;
+
 // |sum of the target mineral fractions - 1| allowed (physics.md 2.5).
 inline constexpr double fraction_sum_tolerance = 1e-9;
 

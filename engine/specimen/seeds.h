@@ -11,10 +11,12 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "engine/config.h"
 #include "engine/specimen/polygon.h"
+#include "engine/work_monitor.h"
 
 namespace rockfrac {
 
@@ -29,11 +31,26 @@ struct SeedPoints {
 enum class SeedSearch { grid, all_points };
 
 // Throws std::invalid_argument naming the parameter if l_min <= 0, l_max <= l_min or
-// max_consecutive_rejections < 1.
+// max_consecutive_rejections is not in [1, limits::max_consecutive_rejections].
 void validate_seed_parameters(const PolycrystalConfig& config);
 
-// Validates (as above) and generates.
+// Points random sequential addition puts in `box` before it jams: 0.547 A / (pi l_min^2 / 4)
+// = 0.697 A / l_min^2 (the jamming coverage of discs of diameter l_min in 2D, Feder 1980;
+// l_max only lowers it). The default N1 gets 384 seeds, this estimate 387.
+double estimated_seed_count(const PolycrystalConfig& config, const Rectangle& box);
+
+// What is wrong when more than limits::max_seed_points seeds are estimated for `box` (names
+// polycrystal.min_seed_distance and the smallest l_min that fits), else "".
+std::string seed_work_problem(const PolycrystalConfig& config, const Rectangle& box);
+// Throws std::invalid_argument with seed_work_problem when there is one.
+void validate_seed_work(const PolycrystalConfig& config, const Rectangle& box);
+
+// Validates (both of the above) and generates. `monitor` is polled every 1024 trials
+// (WorkCancelled when it says so) and gets a progress line every 2 s; after
+// limits::max_seed_distance_checks distance checks the generation ends with a
+// std::runtime_error naming the keys to change.
 SeedPoints generate_seed_points(const PolycrystalConfig& config, const Rectangle& box,
-                                SeedSearch search = SeedSearch::grid);
+                                SeedSearch search = SeedSearch::grid,
+                                const WorkMonitor& monitor = {});
 
 }  // namespace rockfrac

@@ -72,10 +72,11 @@ std::vector<double> classification_weights(const std::vector<Grain>& grains,
 // Stages 1-4: seeds, cells, particle -> grain, grain -> mineral. Fills particle_grain.
 std::shared_ptr<Polycrystal> generate_polycrystal(const Lattice& lattice,
                                                   const SimulationConfig& config,
-                                                  std::vector<int>& particle_grain) {
+                                                  std::vector<int>& particle_grain,
+                                                  const WorkMonitor& monitor) {
   const PolycrystalConfig& pc = config.polycrystal;
   const Rectangle box = lattice_rectangle(lattice);
-  const SeedPoints seeds = generate_seed_points(pc, box);
+  const SeedPoints seeds = generate_seed_points(pc, box, SeedSearch::grid, monitor);
   std::vector<std::vector<Point2>> cells = voronoi_cells_in_rectangle(seeds.points, box);
   const ParticleAssignment assignment = assign_particles(lattice, seeds.points, cells);
   particle_grain = assignment.grain;
@@ -100,10 +101,11 @@ std::shared_ptr<Polycrystal> generate_polycrystal(const Lattice& lattice,
 }
 
 // All stages: the polycrystal, then the particles' minerals and Weibull scales (stage 5).
-Specimen polycrystalline_n1(const Lattice& lattice, const SimulationConfig& config) {
+Specimen polycrystalline_n1(const Lattice& lattice, const SimulationConfig& config,
+                            const WorkMonitor& monitor) {
   const PolycrystalConfig& pc = config.polycrystal;
   Specimen s = homogeneous_n1(lattice, 0);
-  auto polycrystal = generate_polycrystal(lattice, config, s.grain);
+  auto polycrystal = generate_polycrystal(lattice, config, s.grain, monitor);
   for (int k = 0; k < lattice.size(); ++k) s.mineral[k] = polycrystal->grains[s.grain[k]].mineral;
   if (pc.scatter_strength)
     s.strength_scale = weibull_scales(s.mineral, config.minerals, pc.weibull, pc.seed,
@@ -136,20 +138,21 @@ void validate_polycrystal(const PolycrystalConfig& config,
   validate_weibull_moduli(minerals);
 }
 
-Specimen build_n1_specimen(const SimulationConfig& config) {
+Specimen build_n1_specimen(const SimulationConfig& config, const WorkMonitor& monitor) {
   const Lattice lattice = n1_lattice(config.lattice);
   validate_polycrystal(config.polycrystal, config.minerals);
   if (!config.polycrystal.enabled)
     return homogeneous_n1(lattice, config.polycrystal.homogeneous_mineral);
-  return polycrystalline_n1(lattice, config);
+  validate_seed_work(config.polycrystal, lattice_rectangle(lattice));
+  return polycrystalline_n1(lattice, config, monitor);
 }
 
 Specimen cut_specimen(const Specimen& n1, const LatticeConfig& lattice, const SampleConfig& sample) {
   return select_particles(n1, cut_sample(n1_lattice(lattice), sample), shape_name(sample.shape));
 }
 
-Specimen build_specimen(const SimulationConfig& config) {
-  return cut_specimen(build_n1_specimen(config), config.lattice, config.sample);
+Specimen build_specimen(const SimulationConfig& config, const WorkMonitor& monitor) {
+  return cut_specimen(build_n1_specimen(config, monitor), config.lattice, config.sample);
 }
 
 Specimen select_particles(const Specimen& parent, const std::vector<int>& keep,

@@ -18,6 +18,7 @@
 
 #include "engine/config.h"
 #include "engine/specimen/polygon.h"
+#include "engine/work_monitor.h"
 
 namespace rockfrac {
 
@@ -61,14 +62,15 @@ struct Specimen {
 // The parent specimen N1: its lattice, with the polycrystal when config.polycrystal.enabled,
 // otherwise the homogeneous mineral without scatter. Throws std::invalid_argument naming the
 // parameter for bad parameters, std::runtime_error if the mineral fractions cannot be met.
-Specimen build_n1_specimen(const SimulationConfig& config);
+// `monitor` reaches the seed generation (seeds.h), the one stage that can take long.
+Specimen build_n1_specimen(const SimulationConfig& config, const WorkMonitor& monitor = {});
 
 // The sample of `sample` cut from n1 (built from `lattice`), inheriting its particles' data.
 Specimen cut_specimen(const Specimen& n1, const LatticeConfig& lattice, const SampleConfig& sample);
 
 // Build N1 and cut the sample of config.sample from its centre. Cut samples inherit N1's
 // minerals and Weibull samples particle by particle (physics.md 2.2).
-Specimen build_specimen(const SimulationConfig& config);
+Specimen build_specimen(const SimulationConfig& config, const WorkMonitor& monitor = {});
 
 // Keep only the particles whose indices are listed (in that order).
 Specimen select_particles(const Specimen& parent, const std::vector<int>& keep,

@@ -5,6 +5,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 rockfrac_add_test(app_tests
   SOURCES units_test.cpp schema_test.cpp scenario_test.cpp sweep_test.cpp cli_test.cpp
           outputs_test.cpp tracker_test.cpp report_test.cpp input_limits_test.cpp
+          resources_test.cpp
   LIBS rockfrac_app_lib)
 target_compile_definitions(app_tests PRIVATE
   ROCKFRAC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

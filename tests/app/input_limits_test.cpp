@@ -17,6 +17,7 @@
 #include "app/cli.h"
 #include "app/scenario.h"
 #include "app/sweep.h"
+#include "check_refusal.h"
 #include "engine/model.h"
 #include "test_support.h"
 
@@ -24,6 +25,7 @@ namespace rockfrac::app {
 namespace {
 
 namespace fs = std::filesystem;
+using test::expect_check_refuses;
 using test::ScratchDir;
 
 // A scenario that includes the fast Brazilian disc, then `extra` (TOML lines).
@@ -36,17 +38,6 @@ std::string repeated(const std::string& part, int count, const std::string& sepa
   std::string out;
   for (int i = 0; i < count; ++i) out += (i ? separator : "") + part;
   return out;
-}
-
-// `rockfrac check FILE [args]`: exit 2 and every `expected` piece in stderr.
-void expect_check_refuses(const std::vector<std::string>& args,
-                          const std::vector<std::string>& expected) {
-  std::vector<std::string> argv = {"check"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  const test::CliResult r = test::run_rockfrac(argv);
-  EXPECT_EQ(r.code, exit_usage) << r.err;
-  for (const std::string& piece : expected)
-    EXPECT_NE(r.err.find(piece), std::string::npos) << r.err;
 }
 
 TEST(InputLimits, DottedKeyOf50000PartsIsRefusedAtItsLine) {
