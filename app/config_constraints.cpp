@@ -151,7 +151,10 @@ void check_polycrystal(Checker& ck) {
                 show(ck.config(), "polycrystal.min_seed_distance"));
   const LatticeConfig& lattice = ck.config().simulation.lattice;
   const std::string seeds = seed_work_problem(p, {0.0, 0.0, lattice.width, lattice.height});
-  if (!seeds.empty()) ck.fail({"polycrystal.min_seed_distance"}, seeds);
+  if (!seeds.empty())
+    ck.fail({"polycrystal.min_seed_distance", "polycrystal.max_consecutive_rejections",
+             "polycrystal.max_seed_distance"},
+            seeds);
   double sum = 0.0;
   std::vector<std::string> keys;
   for (const std::string& name : mineral_names())

@@ -37,9 +37,36 @@ double estimated_seed_count(const PolycrystalConfig& config, const Rectangle& bo
   return jamming_coverage * box.width() * box.height() / disc_area;
 }
 
+namespace {
+
+// Distance checks of one trial in a saturated box: the seeds in the 3 x 3 cells of side l_max,
+// 9 x 0.697 (l_max / l_min)^2 (3940 measured for l_max / l_min = 25).
+double distance_checks_per_trial(const PolycrystalConfig& config) {
+  const double ratio = config.max_seed_distance / config.min_seed_distance;
+  return 9.0 * 0.697 * ratio * ratio;
+}
+
+// The last max_consecutive_rejections trials all meet a nearly saturated box: a lower bound
+// of the work, refused when even that exceeds the budget.
+std::string final_stretch_problem(const PolycrystalConfig& config) {
+  const double checks = config.max_consecutive_rejections * distance_checks_per_trial(config);
+  if (checks <= static_cast<double>(limits::max_seed_distance_checks)) return "";
+  return "polycrystal.max_consecutive_rejections = " +
+         std::to_string(config.max_consecutive_rejections) + " trials of ~" +
+         format_significant(distance_checks_per_trial(config), 3) +
+         " distance checks each (6.3 (l_max / l_min)^2, polycrystal.max_seed_distance / "
+         "polycrystal.min_seed_distance = " +
+         format_significant(config.max_seed_distance / config.min_seed_distance, 3) +
+         ") exceed the " +
+         format_significant(static_cast<double>(limits::max_seed_distance_checks), 3) +
+         " the seed generation makes: lower max_consecutive_rejections or max_seed_distance";
+}
+
+}  // namespace
+
 std::string seed_work_problem(const PolycrystalConfig& config, const Rectangle& box) {
   const double seeds = estimated_seed_count(config, box);
-  if (seeds <= limits::max_seed_points) return "";
+  if (seeds <= limits::max_seed_points) return final_stretch_problem(config);
   // l_min at which the estimate is max_seed_points
   const double smallest = config.min_seed_distance * std::sqrt(seeds / limits::max_seed_points);
   return "polycrystal.min_seed_distance = " +

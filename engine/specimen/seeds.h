@@ -39,8 +39,10 @@ void validate_seed_parameters(const PolycrystalConfig& config);
 // l_max only lowers it). The default N1 gets 384 seeds, this estimate 387.
 double estimated_seed_count(const PolycrystalConfig& config, const Rectangle& box);
 
-// What is wrong when more than limits::max_seed_points seeds are estimated for `box` (names
-// polycrystal.min_seed_distance and the smallest l_min that fits), else "".
+// What is wrong, else "": more than limits::max_seed_points seeds estimated for `box` (names
+// polycrystal.min_seed_distance and the smallest l_min that fits), or a final stretch of
+// max_consecutive_rejections trials of ~6.3 (l_max / l_min)^2 distance checks each that alone
+// exceeds limits::max_seed_distance_checks.
 std::string seed_work_problem(const PolycrystalConfig& config, const Rectangle& box);
 // Throws std::invalid_argument with seed_work_problem when there is one.
 void validate_seed_work(const PolycrystalConfig& config, const Rectangle& box);

@@ -58,6 +58,18 @@ TEST(SeedLimits, HugeRejectionCountIsRefusedByCheck) {
       {"polycrystal.max_consecutive_rejections = 1e9: expected an integer"});
 }
 
+// A lower bound of the work before it starts: the last 1e7 trials, each against ~3940 seeds
+// (l_max / l_min = 25), exceed the budget of 2e9 distance checks.
+TEST(SeedLimits, FinalStretchBeyondTheBudgetIsRefusedByCheck) {
+  expect_check_refuses({scenario_path("brazilian.toml"), "--set",
+                        "polycrystal.min_seed_distance=0.2 mm", "--set",
+                        "polycrystal.max_consecutive_rejections=10000000"},
+                       {"--set polycrystal.min_seed_distance=0.2 mm: error: "
+                        "polycrystal.max_consecutive_rejections = 10000000 trials of ~3.92e+03 "
+                        "distance checks each",
+                        "exceed the 2e+09 the seed generation makes"});
+}
+
 // The paper's default: 384 seeds, the estimate 0.697 A / l_min^2 says 387.
 TEST(SeedLimits, SeedCountEstimateMatchesTheDefaultSpecimen) {
   const SimulationConfig config;
