@@ -103,6 +103,12 @@ std::string value_key_prefix(const std::string& key) {
   return "";
 }
 
+std::size_t longest_key_length() {
+  std::size_t longest = 0;
+  for (const Param& p : schema()) longest = std::max(longest, p.key.size());
+  return longest;
+}
+
 class Loader {
  public:
   void load_top(const fs::path& file) {
@@ -489,6 +495,13 @@ ConvertedValue convert_value(const Param& param, const TomlValue& value) {
 }
 
 std::string unknown_key_message(std::string_view key) {
+  // Far longer than every key of the table: no suggestion (the edit distance of a 1 MB key
+  // to every name took minutes), and only its start in the message.
+  constexpr std::size_t longest_suggested = 200;
+  if (key.size() > longest_suggested)
+    return "unknown key '" + std::string(key.substr(0, 60)) + "...' (" +
+           std::to_string(key.size()) + " characters; the keys of the table are at most " +
+           std::to_string(longest_key_length()) + ", docs/scenarios.md lists them)";
   const std::string message = "unknown key '" + std::string(key) + "'";
   const std::vector<std::string> names = all_key_names();
   // A mineral that is not in the table gets the list of minerals.

@@ -98,6 +98,7 @@ class SweepLoader {
     }
     const std::vector<std::string> known = {"schema_version", "sweep.name", "sweep.base",
                                             "sweep.mode", "sweep.run_name"};
+    if (e.key.size() > 200) return error(e.key_position, "", unknown_key_message(e.key));
     std::string message = "unknown key '" + e.key + "' in a sweep file";
     if (const auto near = nearest_name(e.key, known))
       message += "; did you mean '" + *near + "'?";

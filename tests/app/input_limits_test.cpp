@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -63,6 +64,20 @@ TEST(InputLimits, KeysOfTheSchemaAndLongStringsPassTheScan) {
   EXPECT_NO_THROW(check_toml_limits(repeated("k", 64, ".") + " = 1\n"));
   EXPECT_NO_THROW(check_toml_limits("a = '''\n" + repeated("[", 100, "") + "\n'''\n# [[[[\n"));
   EXPECT_THROW(check_toml_limits(repeated("k", 65, ".") + " = 1\n"), TomlSyntaxError);
+}
+
+// A 1 MB key, and a --set key of 50,000 parts: no edit-distance suggestion (it took minutes),
+// only the key's start in the message.
+TEST(InputLimits, HugeUnknownKeyIsReportedAtOnce) {
+  ScratchDir dir;
+  const fs::path file = dir.write("long.toml", scenario_with(std::string(1000000, 'k') + " = 1\n"));
+  const auto start = std::chrono::steady_clock::now();
+  expect_check_refuses({file.string()},
+                       {file.string() + ":3:1: error: unknown key '" + std::string(60, 'k') +
+                        "...' (1000000 characters; the keys of the table are at most"});
+  const std::string parts = repeated("a", 50000, ".");
+  expect_check_refuses({file.string(), "--set", parts + "=1"}, {"(99999 characters"});
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
 }
 
 TEST(InputLimits, DeepNestingIsRefusedAtTheBracket) {
