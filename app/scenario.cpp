@@ -207,10 +207,30 @@ class Loader {
                notes});
         continue;
       }
+      if (!include_allowed(label, name.position, notes)) return;
       std::vector<std::string> inner = {"included from " + source_location(label, name.position)};
       inner.insert(inner.end(), notes.begin(), notes.end());
       load_file(target, target_label, inner);
     }
+  }
+
+  // Includes nested deeper than max_include_depth, or more than max_included_files file
+  // reads in all (a chain of files each including the next twice reads 2^n files without a
+  // cycle), are refused; the project's scenarios nest 3 deep and read 4 files.
+  bool include_allowed(const std::string& label, SourcePosition where,
+                       const std::vector<std::string>& notes) {
+    constexpr std::size_t max_include_depth = 16, max_included_files = 256;
+    const bool too_deep = stack_.size() >= max_include_depth;
+    if (too_deep || ++included_files_ > max_included_files) {
+      error({label, where, "include",
+             too_deep ? "includes nested more than " + std::to_string(max_include_depth) +
+                            " deep"
+                      : "more than " + std::to_string(max_included_files) +
+                            " included files in all",
+             notes});
+      return false;
+    }
+    return true;
   }
 
   void apply_entry(const TomlEntry& e, const std::string& label,
@@ -254,6 +274,7 @@ class Loader {
   LoadedScenario result_;
   std::string top_label_;
   std::vector<fs::path> stack_;  // canonical paths of the files being loaded (cycle check)
+  std::size_t included_files_ = 0;
   std::vector<Diagnostic> errors_;
 };
 

@@ -122,6 +122,26 @@ TEST(InputLimits, IncludeCycleIsStillFound) {
   expect_check_refuses({b.string()}, {"include cycle: b.toml -> a.toml -> b.toml"});
 }
 
+// 30 files, each including the next twice: no cycle, but 2^30 file reads.
+TEST(InputLimits, IncludeChainsAreBoundedInDepthAndCount) {
+  ScratchDir dir;
+  for (int i = 0; i < 30; ++i)
+    dir.write("f" + std::to_string(i) + ".toml", "schema_version = 1\ninclude = [\"f" +
+                                                     std::to_string(i + 1) + ".toml\", \"f" +
+                                                     std::to_string(i + 1) + ".toml\"]\n");
+  dir.write("f30.toml", "schema_version = 1\n");
+  expect_check_refuses({(dir.path() / "f0.toml").string()},
+                       {"f15.toml:2:12: error: includes nested more than 16 deep"});
+  for (int i = 0; i < 8; ++i)  // 2^8 = 256 reads at depth 8, then one more
+    dir.write("g" + std::to_string(i) + ".toml", "schema_version = 1\ninclude = [\"g" +
+                                                     std::to_string(i + 1) + ".toml\", \"g" +
+                                                     std::to_string(i + 1) + ".toml\"]\n");
+  dir.write("g8.toml", "schema_version = 1\ninclude = [\"g9.toml\"]\n");
+  dir.write("g9.toml", "schema_version = 1\n");
+  expect_check_refuses({(dir.path() / "g0.toml").string()},
+                       {"error: more than 256 included files in all"});
+}
+
 TEST(InputLimits, IncludeTableIsAnErrorNotIgnored) {
   ScratchDir dir;
   const fs::path empty = dir.write("empty.toml", "schema_version = 1\ninclude = {}\n");
