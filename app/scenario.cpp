@@ -149,12 +149,25 @@ class Loader {
       for (Diagnostic& d : constraint_diagnostics(result_.config, result_.origins, top_label_))
         errors_.push_back(std::move(d));
     }
+    if (unreported_ > 0)
+      errors_.push_back({top_label_, {}, "",
+                         std::to_string(unreported_) + " more errors not shown (the first " +
+                             std::to_string(max_reported_errors) + " are)",
+                         {}});
     if (!errors_.empty()) throw ConfigError(std::move(errors_));
     return std::move(result_);
   }
 
  private:
-  void error(Diagnostic d) { errors_.push_back(std::move(d)); }
+  // At most max_reported_errors diagnostics: 90,000 unknown keys took 14 s to describe.
+  static constexpr std::size_t max_reported_errors = 100;
+  bool errors_full() const { return errors_.size() >= max_reported_errors; }
+  void error(Diagnostic d) {
+    if (errors_full())
+      ++unreported_;
+    else
+      errors_.push_back(std::move(d));
+  }
 
   void load_file(const fs::path& file, const std::string& label,
                  const std::vector<std::string>& notes) {
@@ -236,6 +249,7 @@ class Loader {
   void apply_entry(const TomlEntry& e, const std::string& label,
                    const std::vector<std::string>& notes) {
     if (e.key == "schema_version" || e.key == "include") return;
+    if (errors_full()) return error({});  // counted, not described
     const Param* p = find_param(e.key);
     if (!p) {
       const std::string problem = misplaced_key_message(e);
@@ -275,6 +289,7 @@ class Loader {
   std::string top_label_;
   std::vector<fs::path> stack_;  // canonical paths of the files being loaded (cycle check)
   std::size_t included_files_ = 0;
+  std::size_t unreported_ = 0;  // errors past max_reported_errors
   std::vector<Diagnostic> errors_;
 };
 

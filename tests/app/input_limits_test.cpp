@@ -80,6 +80,16 @@ TEST(InputLimits, HugeUnknownKeyIsReportedAtOnce) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
 }
 
+// 90,000 unknown keys (under 1 MiB): the first 100 described, the rest counted (14 s before).
+TEST(InputLimits, ManyErrorsAreCountedBeyondTheFirstHundred) {
+  ScratchDir dir;
+  std::string keys;
+  for (int i = 0; i < 90000; ++i) keys += "k" + std::to_string(i) + " = 1\n";
+  const fs::path file = dir.write("many.toml", scenario_with(keys));
+  expect_check_refuses({file.string()}, {file.string() + ":102:1: error: unknown key 'k99'",
+                                         file.string() + ": error: 89900 more errors not shown"});
+}
+
 TEST(InputLimits, DeepNestingIsRefusedAtTheBracket) {
   ScratchDir dir;
   const fs::path file = dir.write(
