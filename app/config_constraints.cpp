@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "app/config_schema.h"
+#include "engine/limits.h"
+#include "engine/specimen/seeds.h"
 
 namespace rockfrac::app {
 
@@ -147,12 +149,18 @@ void check_polycrystal(Checker& ck) {
     ck.fail({"polycrystal.max_seed_distance", "polycrystal.min_seed_distance"},
             show(ck.config(), "polycrystal.max_seed_distance") + " must be larger than " +
                 show(ck.config(), "polycrystal.min_seed_distance"));
+  const LatticeConfig& lattice = ck.config().simulation.lattice;
+  const std::string seeds = seed_work_problem(p, {0.0, 0.0, lattice.width, lattice.height});
+  if (!seeds.empty())
+    ck.fail({"polycrystal.min_seed_distance", "polycrystal.max_consecutive_rejections",
+             "polycrystal.max_seed_distance"},
+            seeds);
   double sum = 0.0;
   std::vector<std::string> keys;
   for (const std::string& name : mineral_names())
     keys.push_back("minerals." + name + ".volume_fraction");
   for (double f : p.target_fractions) sum += f;
-  if (std::abs(sum - 1.0) > 1e-6)
+  if (!(std::abs(sum - 1.0) <= limits::fraction_sum_tolerance))
     ck.fail(keys, "the mineral volume fractions sum to " + format_number(sum) + ", not 1 (" +
                       show(ck.config(), keys[0]) + ", ...)");
 }

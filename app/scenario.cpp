@@ -21,21 +21,41 @@ std::string leaf_of(std::string_view key) {
   return std::string(dot == std::string_view::npos ? key : key.substr(dot + 1));
 }
 
+// Why `file` is not something a scenario may be read from ("" when it is): only regular
+// files (an include of /dev/zero, /dev/urandom or a FIFO would read for ever or block), and
+// only up to max_toml_bytes.
+std::string unreadable_reason(const fs::path& file) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(file, ec);  // follows symbolic links
+  if (!fs::exists(status)) return "does not exist";
+  if (fs::is_directory(status)) return "is a directory, not a file";
+  if (!fs::is_regular_file(status))
+    return "is not a regular file (a device, FIFO or socket); scenarios are read only from "
+           "regular files";
+  const std::uintmax_t size = fs::file_size(file, ec);
+  if (!ec && size > max_toml_bytes)
+    return "holds " + std::to_string(size) + " bytes; at most " + std::to_string(max_toml_bytes) +
+           " (1 MiB) are read";
+  return "";
+}
+
 // Reads a whole file; on failure returns false with the reason in `error`.
 bool read_text(const fs::path& file, std::string& text, std::string& error) {
-  std::error_code ec;
-  if (fs::is_directory(file, ec)) {
-    error = "is a directory, not a file";
-    return false;
-  }
+  error = unreadable_reason(file);
+  if (!error.empty()) return false;
   std::ifstream in(file, std::ios::binary);
   if (!in) {
-    error = fs::exists(file, ec) ? "cannot be read" : "does not exist";
+    error = "cannot be read";
     return false;
   }
-  std::ostringstream s;
-  s << in.rdbuf();
-  text = s.str();
+  // At most one byte more than the cap, in case the file grew since it was measured.
+  text.assign(max_toml_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) {
+    error = "cannot be read";
+    return false;
+  }
   return true;
 }
 
@@ -46,7 +66,8 @@ TomlValue override_value(const Param& p, const std::string& raw) {
   bool is_toml = true;
   try {
     v = parse_toml_value(raw);
-  } catch (const TomlSyntaxError&) {
+  } catch (const TomlSyntaxError& e) {
+    if (e.limit) throw;  // too large or too deep to be read as a string either
     is_toml = false;
   }
   const bool wants_string = p.type == ParamType::text || p.type == ParamType::choice;
@@ -70,6 +91,24 @@ TomlValue override_value(const Param& p, const std::string& raw) {
   return v;
 }
 
+std::string toml_error_message(const TomlSyntaxError& e) {
+  return e.limit ? e.message : "TOML syntax error: " + e.message;
+}
+
+// The longest leading part of `key` ("loading.strain_rate" of "loading.strain_rate.a") that
+// is a key of the table or a file directive, or "".
+std::string value_key_prefix(const std::string& key) {
+  for (std::string head = parent_of(key); !head.empty(); head = parent_of(head))
+    if (find_param(head) || head == "include" || head == "schema_version") return head;
+  return "";
+}
+
+std::size_t longest_key_length() {
+  std::size_t longest = 0;
+  for (const Param& p : schema()) longest = std::max(longest, p.key.size());
+  return longest;
+}
+
 class Loader {
  public:
   void load_top(const fs::path& file) {
@@ -84,7 +123,7 @@ class Loader {
     try {
       load_entries(parse_toml(text, label), fs::path(label), label, {});
     } catch (const TomlSyntaxError& e) {
-      error({label, e.position, "", "TOML syntax error: " + e.message, {}});
+      error({label, e.position, "", toml_error_message(e), {}});
     }
   }
 
@@ -110,12 +149,25 @@ class Loader {
       for (Diagnostic& d : constraint_diagnostics(result_.config, result_.origins, top_label_))
         errors_.push_back(std::move(d));
     }
+    if (unreported_ > 0)
+      errors_.push_back({top_label_, {}, "",
+                         std::to_string(unreported_) + " more errors not shown (the first " +
+                             std::to_string(max_reported_errors) + " are)",
+                         {}});
     if (!errors_.empty()) throw ConfigError(std::move(errors_));
     return std::move(result_);
   }
 
  private:
-  void error(Diagnostic d) { errors_.push_back(std::move(d)); }
+  // At most max_reported_errors diagnostics: 90,000 unknown keys took 14 s to describe.
+  static constexpr std::size_t max_reported_errors = 100;
+  bool errors_full() const { return errors_.size() >= max_reported_errors; }
+  void error(Diagnostic d) {
+    if (errors_full())
+      ++unreported_;
+    else
+      errors_.push_back(std::move(d));
+  }
 
   void load_file(const fs::path& file, const std::string& label,
                  const std::vector<std::string>& notes) {
@@ -168,18 +220,40 @@ class Loader {
                notes});
         continue;
       }
+      if (!include_allowed(label, name.position, notes)) return;
       std::vector<std::string> inner = {"included from " + source_location(label, name.position)};
       inner.insert(inner.end(), notes.begin(), notes.end());
       load_file(target, target_label, inner);
     }
   }
 
+  // Includes nested deeper than max_include_depth, or more than max_included_files file
+  // reads in all (a chain of files each including the next twice reads 2^n files without a
+  // cycle), are refused; the project's scenarios nest 3 deep and read 4 files.
+  bool include_allowed(const std::string& label, SourcePosition where,
+                       const std::vector<std::string>& notes) {
+    constexpr std::size_t max_include_depth = 16, max_included_files = 256;
+    const bool too_deep = stack_.size() >= max_include_depth;
+    if (too_deep || ++included_files_ > max_included_files) {
+      error({label, where, "include",
+             too_deep ? "includes nested more than " + std::to_string(max_include_depth) +
+                            " deep"
+                      : "more than " + std::to_string(max_included_files) +
+                            " included files in all",
+             notes});
+      return false;
+    }
+    return true;
+  }
+
   void apply_entry(const TomlEntry& e, const std::string& label,
                    const std::vector<std::string>& notes) {
     if (e.key == "schema_version" || e.key == "include") return;
+    if (errors_full()) return error({});  // counted, not described
     const Param* p = find_param(e.key);
     if (!p) {
-      error({label, e.key_position, e.key, unknown_key_message(e.key), notes});
+      const std::string problem = misplaced_key_message(e);
+      if (!problem.empty()) error({label, e.key_position, e.key, problem, notes});
       return;
     }
     const ConvertedValue cv = convert_value(*p, e.value);
@@ -191,9 +265,31 @@ class Loader {
     result_.origins[e.key] = {label, e.key_position};
   }
 
+  // An entry whose key is not a key of the table: an empty section (`[loading]` with no keys,
+  // `loading = {}`) is fine; a section given a value, a value given a table or an unknown key
+  // is an error.
+  std::string misplaced_key_message(const TomlEntry& e) const {
+    const bool empty_table = e.value.kind == TomlValue::Kind::table;
+    if (is_section_name(e.key))
+      return empty_table ? ""
+                         : e.key + " = " + toml_value_text(e.value) + ": [" + e.key +
+                               "] is a table of keys, not a value";
+    const std::string head = value_key_prefix(e.key);
+    if (!head.empty())
+      return head + " = {...}: expected " +
+             (find_param(head)
+                  ? describe_allowed(*find_param(head))
+                  : std::string(head == "include" ? "a file name or an array of file names"
+                                                  : "an integer")) +
+             ", got a table";
+    return unknown_key_message(e.key);
+  }
+
   LoadedScenario result_;
   std::string top_label_;
   std::vector<fs::path> stack_;  // canonical paths of the files being loaded (cycle check)
+  std::size_t included_files_ = 0;
+  std::size_t unreported_ = 0;  // errors past max_reported_errors
   std::vector<Diagnostic> errors_;
 };
 
@@ -266,6 +362,12 @@ ConvertedValue convert_typed(const Param& p, const TomlValue& v) {
 
 }  // namespace
 
+bool is_section_name(std::string_view key) {
+  const std::string prefix = std::string(key) + ".";
+  return std::any_of(schema().begin(), schema().end(),
+                     [&](const Param& p) { return p.key.rfind(prefix, 0) == 0; });
+}
+
 std::string source_location(const std::string& file, SourcePosition p) {
   if (p.line <= 0) return file;
   return file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column);
@@ -282,7 +384,7 @@ std::optional<std::vector<TomlEntry>> read_toml_file(const fs::path& file, const
   try {
     return parse_toml(text, label);
   } catch (const TomlSyntaxError& e) {
-    errors.push_back({label, e.position, "", "TOML syntax error: " + e.message, notes});
+    errors.push_back({label, e.position, "", toml_error_message(e), notes});
     return std::nullopt;
   }
 }
@@ -315,7 +417,14 @@ void apply_override(LoadedScenario& scenario, const Override& o, std::vector<Dia
     errors.push_back({label, {}, o.key, unknown_key_message(o.key), {}});
     return;
   }
-  const ConvertedValue cv = convert_value(*p, override_value(*p, o.value));
+  TomlValue value;
+  try {
+    value = override_value(*p, o.value);
+  } catch (const TomlSyntaxError& e) {
+    errors.push_back({label, {}, o.key, o.key + " = ...: " + e.message, {}});
+    return;
+  }
+  const ConvertedValue cv = convert_value(*p, value);
   if (!cv.error.empty()) {
     errors.push_back({label, {}, o.key, cv.error, {}});
     return;
@@ -383,8 +492,14 @@ LoadedScenario load_scenario_text(std::string_view text, const std::string& labe
 std::vector<Diagnostic> constraint_diagnostics(const ScenarioConfig& config,
                                                const std::map<std::string, ValueOrigin>& origins,
                                                const std::string& fallback_file) {
+  return violation_diagnostics(check_constraints(config), origins, fallback_file);
+}
+
+std::vector<Diagnostic> violation_diagnostics(const std::vector<ConstraintViolation>& violations,
+                                              const std::map<std::string, ValueOrigin>& origins,
+                                              const std::string& fallback_file) {
   std::vector<Diagnostic> out;
-  for (const ConstraintViolation& v : check_constraints(config)) {
+  for (const ConstraintViolation& v : violations) {
     Diagnostic d{fallback_file, {}, v.keys.front(), v.message, {}};
     bool placed = false;
     for (const std::string& key : v.keys) {
@@ -416,6 +531,13 @@ ConvertedValue convert_value(const Param& param, const TomlValue& value) {
 }
 
 std::string unknown_key_message(std::string_view key) {
+  // Far longer than every key of the table: no suggestion (the edit distance of a 1 MB key
+  // to every name took minutes), and only its start in the message.
+  constexpr std::size_t longest_suggested = 200;
+  if (key.size() > longest_suggested)
+    return "unknown key '" + std::string(key.substr(0, 60)) + "...' (" +
+           std::to_string(key.size()) + " characters; the keys of the table are at most " +
+           std::to_string(longest_key_length()) + ", docs/scenarios.md lists them)";
   const std::string message = "unknown key '" + std::string(key) + "'";
   const std::vector<std::string> names = all_key_names();
   // A mineral that is not in the table gets the list of minerals.

@@ -96,6 +96,9 @@ std::optional<std::vector<TomlEntry>> read_toml_file(const std::filesystem::path
 // Append a diagnostic unless `entries` hold schema_version = scenario_schema_version.
 void check_schema_version(const std::vector<TomlEntry>& entries, const std::string& label,
                           const std::vector<std::string>& notes, std::vector<Diagnostic>& errors);
+// True when `key` names a table of scenario keys ("loading", "minerals.quartz"), which a
+// file may leave empty (`[loading]` with no keys, `loading = {}`).
+bool is_section_name(std::string_view key);
 // "file:line:column" (or just "file" without a line).
 std::string source_location(const std::string& file, SourcePosition position);
 
@@ -104,6 +107,10 @@ std::string source_location(const std::string& file, SourcePosition position);
 std::vector<Diagnostic> constraint_diagnostics(const ScenarioConfig& config,
                                                const std::map<std::string, ValueOrigin>& origins,
                                                const std::string& fallback_file);
+// The same for any list of violations (the memory check of app/resources.h).
+std::vector<Diagnostic> violation_diagnostics(const std::vector<ConstraintViolation>& violations,
+                                              const std::map<std::string, ValueOrigin>& origins,
+                                              const std::string& fallback_file);
 
 // Convert one TOML value to the type of `param` and check it. On failure `error` holds the
 // whole message ("key = value: reason") and `position` where it points.

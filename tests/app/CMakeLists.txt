@@ -6,7 +6,7 @@ find_package(ZLIB REQUIRED)  # checkpoint_file_test reseals edited payloads
 rockfrac_add_test(app_tests
   SOURCES units_test.cpp schema_test.cpp scenario_test.cpp sweep_test.cpp cli_test.cpp
           outputs_test.cpp tracker_test.cpp report_test.cpp checkpoint_file_test.cpp
-          output_targets_test.cpp
+          output_targets_test.cpp input_limits_test.cpp resources_test.cpp
   LIBS rockfrac_app_lib ZLIB::ZLIB)
 target_compile_definitions(app_tests PRIVATE
   ROCKFRAC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -315,9 +315,12 @@ TEST(LiveServer, RestartEditBeginsANewCurveGeneration) {
   EXPECT_EQ((*restarted)["curve"]["generation"], 1);
   const json after = json::parse(client.Get("/curves.json")->body);
   EXPECT_EQ(after["generation"], 1);
-  // the first panel of the new run: its frame 0 and the frame the reload loop went on with
-  EXPECT_LT((*restarted)["curve"]["rows"].get<int>(), before["total"].get<int>());
-  EXPECT_LE((*restarted)["frame"].get<int>(), 1);
+  // The new generation is the new run's curve from its initial state, not the old run's
+  // continued: its first point is at zero strain. (How far the new run has got when the
+  // test first sees it depends on the machine's load, so no frame count is asserted.)
+  ASSERT_FALSE(after["points"].empty());
+  EXPECT_EQ(after["from"], 0);
+  EXPECT_EQ(after["points"][0][0].get<double>(), 0.0);
   EXPECT_EQ(run->child.interrupt_and_wait(), exit_interrupted);
 }
 
