@@ -138,6 +138,17 @@ int specimen_command(const SpecimenRequest& request, std::ostream& out, std::ost
   }
 }
 
+namespace {
+
+// Mean row length of the neighbour list [-].
+double mean_neighbours(const NeighbourList& list) {
+  double total = 0.0;
+  for (const int n : list.count) total += n;
+  return list.count.empty() ? 0.0 : total / static_cast<double>(list.count.size());
+}
+
+}  // namespace
+
 int bench_command(const BenchRequest& request, std::ostream& out, std::ostream& err) {
   const ScenarioConfig& c = request.scenario.config;
   try {
@@ -159,6 +170,9 @@ int bench_command(const BenchRequest& request, std::ostream& out, std::ostream& 
         << " particle-steps/s, "
         << format_significant(1e3 * seconds / static_cast<double>(request.steps), 4)
         << " ms per step\n"
+        << "  h = " << format_significant(m.smoothing_length / m.spacing, 3) << " dx: "
+        << format_significant(mean_neighbours(timed.neighbours), 4)
+        << " neighbours per particle (within 2h, wall ghosts included, last step)\n"
         << "  stage            share   us/step\n";
     double total = 0;
     for (const double t : timed.stage_seconds) total += t;

@@ -138,6 +138,25 @@ void add_lattice_keys(std::vector<Param>& t) {
   t.push_back(quantity("lattice.height", FIELD(simulation.lattice.height), "mm", left_open(0, 1.0),
                        Reload::restart, "[P]",
                        "Height of N1 (the loading direction); a whole number of spacings."));
+  t.push_back(choice<Arrangement>(
+      "lattice.arrangement", FIELD(simulation.lattice.arrangement),
+      {{"square", Arrangement::square},
+       {"hexagonal", Arrangement::hexagonal},
+       {"blue_noise", Arrangement::blue_noise}},
+      Reload::restart, "[P: square]",
+      "Particle arrangement filling N1: the paper's square lattice, a hexagonal (triangular) "
+      "lattice (both of area dx^2 per particle), or blue noise (a jittered square lattice "
+      "relaxed by Lloyd iterations, Lloyd 1982; each particle has its Voronoi cell's area, "
+      "mean dx^2). docs/discretisation.md."));
+  t.push_back(integer("lattice.arrangement_seed", FIELD(simulation.lattice.arrangement_seed),
+                      closed(0, 9.2e18), Reload::restart, "[DEFAULT]",
+                      "Seed of std::mt19937_64 for the blue-noise jitter (blue_noise only)."));
+  t.push_back(integer("lattice.relaxation_iterations",
+                      FIELD(simulation.lattice.relaxation_iterations), closed(0, 1000),
+                      Reload::restart, "[DEFAULT; L: Lloyd 1982]",
+                      "Lloyd iterations of the blue-noise arrangement; 30 even the Voronoi "
+                      "areas from 25 % to 5.6 % rms of dx^2, and each particle carries its own "
+                      "cell area (docs/discretisation.md)."));
 }
 
 void add_sample_keys(std::vector<Param>& t) {

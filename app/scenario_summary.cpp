@@ -41,7 +41,7 @@ std::string sample_text(const SimulationConfig& s) {
 }
 
 void describe_specimen(std::ostream& out, const SimulationConfig& s) {
-  const Lattice lattice = n1_lattice(s.lattice);
+  const Lattice lattice = n1_lattice(s.lattice, relaxation_cuts(s.sample));
   const std::size_t particles = cut_sample(lattice, s.sample).size();
   out << "specimen:  " << sample_text(s)
       << (s.sample.shape == SampleShape::n1 ? ", " : ", cut from N1 ") << mm(s.lattice.width)

@@ -40,11 +40,22 @@ struct MineralProperties {
 // in the order feldspar (0), quartz (1), biotite (2).
 std::vector<MineralProperties> default_granite_minerals();
 
+// How the particle centres fill the N1 rectangle (docs/discretisation.md). Every arrangement
+// gives each particle the volume dx^2 (mass rho dx^2).
+enum class Arrangement {
+  square,      // the paper's square lattice of spacing dx [P]
+  hexagonal,   // triangular lattice of spacing a = dx sqrt(2/sqrt 3), area dx^2 per site
+  blue_noise,  // jittered square lattice relaxed by Lloyd iterations (centroidal Voronoi)
+};
+
 // The SPH particle lattice of the parent specimen N1 (physics.md section 2.1).
 struct LatticeConfig {
   double spacing = 0.4e-3;  // dx [m]          [D: 50 mm / 125]
   double width = 50.0e-3;   // N1 width [m]    [P]
   double height = 100.0e-3; // N1 height [m]   [P]
+  Arrangement arrangement = Arrangement::square;  // [P: square lattice]
+  std::uint64_t arrangement_seed = 1;  // std::mt19937_64 seed of the blue-noise jitter [DEFAULT]
+  int relaxation_iterations = 30;      // Lloyd iterations of blue_noise [DEFAULT; L: Lloyd 1982]
   bool operator==(const LatticeConfig&) const = default;
 };
 

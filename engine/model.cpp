@@ -96,7 +96,7 @@ void fill_particles(Model& m, const SimulationConfig& c, const Specimen& sp,
     m.x0[i] = sp.x[k];
     m.y0[i] = sp.y[k];
     m.density0[i] = mp.density;
-    m.mass[i] = mp.density * m.spacing * m.spacing;
+    m.mass[i] = sp.area.empty() ? mp.density * m.spacing * m.spacing : mp.density * sp.area[k];
     m.youngs_modulus[i] = E;
     m.poisson_ratio[i] = nu;
     m.sound_speed[i] = longitudinal_wave_speed(mp, sp.modulus_scale[k]);

@@ -52,7 +52,7 @@ struct Model {
 
   // --- per-particle static data (size n, engine order)
   std::vector<double> x0, y0;            // reference positions [m]
-  std::vector<double> mass;              // m_i = rho_i dx^2 [kg/m] (per unit thickness)
+  std::vector<double> mass;              // m_i = rho_i dx^2 (blue noise: rho_i A_i) [kg/m]
   std::vector<double> density0;          // reference density rho_i [kg/m^3]
   std::vector<double> youngs_modulus;    // E_i [Pa]
   std::vector<double> poisson_ratio;     // nu_i [-]

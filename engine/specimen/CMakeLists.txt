@@ -1,5 +1,6 @@
 # Specimen generation: lattice and cuts, seeds, Voronoi grains, minerals, Weibull scatter.
 target_sources(rockfrac_engine PRIVATE
+  arrangement.cpp
   assignment.cpp
   lattice.cpp
   minerals.cpp

@@ -40,6 +40,42 @@ std::vector<int> nearest_seeds(const Lattice& lattice, const std::vector<Point2>
   return nearest;
 }
 
+namespace {
+
+// Calls visit(k) for every lattice particle k whose centre may lie in box (a superset).
+// Square lattice: the index ranges of the box; other arrangements: a bucket grid of the
+// centres with cells of dx, searched over the rings that cover the box.
+class CentreIndex {
+ public:
+  explicit CentreIndex(const Lattice& lattice)
+      : lattice_(lattice), grid_(lattice_rectangle(lattice), lattice.spacing) {
+    if (lattice.is_square()) return;
+    for (int k = 0; k < lattice.size(); ++k) grid_.insert(centre(lattice, k));  // id = k
+  }
+
+  template <class Visit>
+  void for_each_in(const Rectangle& box, Visit&& visit) const {
+    if (!lattice_.is_square()) {
+      const Point2 middle{0.5 * (box.x_min + box.x_max), 0.5 * (box.y_min + box.y_max)};
+      const double half = 0.5 * std::max(box.width(), box.height());
+      const int rings = static_cast<int>(std::ceil(half / grid_.cell_size())) + 1;
+      grid_.for_each_near(middle, rings, [&](int k, const Point2&) { visit(k); });
+      return;
+    }
+    const Lattice& l = lattice_;
+    const auto [i0, i1] = index_range(box.x_min, box.x_max, l.origin_x, l.spacing, l.nx);
+    const auto [j0, j1] = index_range(box.y_min, box.y_max, l.origin_y, l.spacing, l.ny);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) visit(j * l.nx + i);
+  }
+
+ private:
+  const Lattice& lattice_;
+  PointGrid grid_;
+};
+
+}  // namespace
+
 ParticleAssignment assign_particles(const Lattice& lattice, const std::vector<Point2>& seeds,
                                     const std::vector<std::vector<Point2>>& cells) {
   if (cells.size() != seeds.size())
@@ -47,16 +83,12 @@ ParticleAssignment assign_particles(const Lattice& lattice, const std::vector<Po
   ParticleAssignment result;
   result.grain.assign(lattice.size(), -1);
   std::vector<int> hits(lattice.size(), 0);
+  const CentreIndex centres(lattice);
   for (std::size_t g = 0; g < cells.size(); ++g) {
     if (cells[g].size() < 3) continue;
-    const Rectangle box = bounding_box(cells[g]);
-    const auto [i0, i1] = index_range(box.x_min, box.x_max, lattice.origin_x, lattice.spacing, lattice.nx);
-    const auto [j0, j1] = index_range(box.y_min, box.y_max, lattice.origin_y, lattice.spacing, lattice.ny);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) {
-        const int k = j * lattice.nx + i;
-        if (crossing_test(cells[g], centre(lattice, k))) ++hits[k], result.grain[k] = static_cast<int>(g);
-      }
+    centres.for_each_in(bounding_box(cells[g]), [&](int k) {
+      if (crossing_test(cells[g], centre(lattice, k))) ++hits[k], result.grain[k] = static_cast<int>(g);
+    });
   }
   const std::vector<int> nearest = nearest_seeds(lattice, seeds);
   for (int k = 0; k < lattice.size(); ++k) {

@@ -1,11 +1,19 @@
 #include "engine/specimen/lattice.h"
 
 #include <cmath>
+#include <utility>
 #include <stdexcept>
+
+#include "engine/specimen/arrangement.h"
 
 namespace rockfrac {
 
-Lattice n1_lattice(const LatticeConfig& config) {
+std::vector<double> relaxation_cuts(const SampleConfig& sample) {
+  if (sample.shape == SampleShape::block) return {sample.block_y_min, sample.block_y_max};
+  return {};
+}
+
+Lattice n1_lattice(const LatticeConfig& config, const std::vector<double>& relaxation_cuts) {
   if (!(config.spacing > 0.0)) throw std::invalid_argument("lattice spacing must be > 0");
   Lattice lattice;
   lattice.spacing = config.spacing;
@@ -13,6 +21,16 @@ Lattice n1_lattice(const LatticeConfig& config) {
   lattice.ny = static_cast<int>(std::lround(config.height / config.spacing));
   if (lattice.nx < 1 || lattice.ny < 1)
     throw std::invalid_argument("lattice must hold at least one particle in each direction");
+  lattice.arrangement = config.arrangement;
+  const Rectangle box = lattice_rectangle(lattice);
+  if (config.arrangement == Arrangement::hexagonal)
+    lattice.points = hexagonal_points(box, config.spacing);
+  else if (config.arrangement == Arrangement::blue_noise) {
+    BlueNoise noise = blue_noise_in_bands(box, config.spacing, config.arrangement_seed,
+                                          config.relaxation_iterations, relaxation_cuts);
+    lattice.points = std::move(noise.points);
+    lattice.areas = std::move(noise.areas);
+  }
   return lattice;
 }
 

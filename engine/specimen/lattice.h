@@ -1,4 +1,5 @@
-// The regular square lattice of SPH particle centres and the cuts of physics.md 2.1-2.2.
+// The SPH particle centres of N1 (the square lattice [P] or another arrangement) and the
+// cuts of physics.md 2.1-2.2.
 #pragma once
 
 #include <vector>
@@ -8,26 +9,41 @@
 
 namespace rockfrac {
 
-// Centres at (origin_x + (i + 0.5) dx, origin_y + (j + 0.5) dx), i < nx, j < ny,
-// numbered row-major: index = j * nx + i.
+// The square arrangement [P]: centres at (origin_x + (i + 0.5) dx, origin_y + (j + 0.5) dx),
+// i < nx, j < ny, numbered row-major: index = j * nx + i. The other arrangements
+// (arrangement.h) list their centres in `points`; nx dx by ny dx is then only the rectangle
+// they fill, and a centre's index is its position in `points`.
 struct Lattice {
   int nx = 0;
   int ny = 0;
-  double spacing = 0.0;   // dx [m]
+  double spacing = 0.0;   // dx [m]; every arrangement gives each particle the area dx^2
   double origin_x = 0.0;  // [m]
   double origin_y = 0.0;  // [m]
+  Arrangement arrangement = Arrangement::square;
+  std::vector<Point2> points;  // centres of non-square arrangements [m]; empty for square
+  std::vector<double> areas;   // particle areas [m^2] where they are not dx^2 (blue noise)
 
-  int size() const { return nx * ny; }
-  double x(int index) const { return origin_x + (index % nx + 0.5) * spacing; }
-  double y(int index) const { return origin_y + (index / nx + 0.5) * spacing; }
+  bool is_square() const { return points.empty(); }
+  int size() const { return is_square() ? nx * ny : static_cast<int>(points.size()); }
+  double x(int index) const {
+    return is_square() ? origin_x + (index % nx + 0.5) * spacing : points[index][0];
+  }
+  double y(int index) const {
+    return is_square() ? origin_y + (index / nx + 0.5) * spacing : points[index][1];
+  }
 };
 
 // The rectangle tiled by the lattice's dx x dx particle squares: [origin, origin + n dx] in
 // each direction (50 x 100 mm for N1). Seeds and Voronoi cells live in it (physics.md 2.4).
 Rectangle lattice_rectangle(const Lattice& lattice);
 
-// The N1 lattice: width/dx by height/dx particles (125 x 250 at the defaults) [P].
-Lattice n1_lattice(const LatticeConfig& config);
+// The N1 lattice: width/dx by height/dx particles (125 x 250 at the defaults) [P] on the
+// square arrangement, or the centres of config.arrangement filling the same rectangle.
+// relaxation_cuts: heights [m] the blue noise is relaxed between (blue_noise_in_bands).
+Lattice n1_lattice(const LatticeConfig& config, const std::vector<double>& relaxation_cuts = {});
+
+// The heights a sample needs flat faces at: the block's y_min and y_max (the platen faces).
+std::vector<double> relaxation_cuts(const SampleConfig& sample);
 
 // Lattice indices inside the sample of config (ascending order). A point on the cut
 // boundary (within 1e-6 dx) counts as inside.

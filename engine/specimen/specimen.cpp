@@ -35,7 +35,21 @@ Specimen homogeneous_n1(const Lattice& lattice, int mineral) {
   s.grain.assign(n, -1);
   s.strength_scale.assign(n, 1.0);
   s.modulus_scale.assign(n, 1.0);
+  s.area = lattice.areas;
   return s;
+}
+
+// The lattice of n1's own centres: the square lattice is rebuilt (its indices are row-major),
+// the other arrangements take n1's points rather than generating them again.
+Lattice lattice_of(const Specimen& n1, const LatticeConfig& config) {
+  if (config.arrangement == Arrangement::square) return n1_lattice(config);
+  LatticeConfig frame = config;
+  frame.arrangement = Arrangement::square;
+  Lattice lattice = n1_lattice(frame);
+  lattice.arrangement = config.arrangement;
+  lattice.points.resize(n1.size());
+  for (std::size_t k = 0; k < n1.size(); ++k) lattice.points[k] = {n1.x[k], n1.y[k]};
+  return lattice;
 }
 
 void validate_homogeneous_mineral(const PolycrystalConfig& config, int mineral_count) {
@@ -137,7 +151,7 @@ void validate_polycrystal(const PolycrystalConfig& config,
 }
 
 Specimen build_n1_specimen(const SimulationConfig& config) {
-  const Lattice lattice = n1_lattice(config.lattice);
+  const Lattice lattice = n1_lattice(config.lattice, relaxation_cuts(config.sample));
   validate_polycrystal(config.polycrystal, config.minerals);
   if (!config.polycrystal.enabled)
     return homogeneous_n1(lattice, config.polycrystal.homogeneous_mineral);
@@ -145,7 +159,7 @@ Specimen build_n1_specimen(const SimulationConfig& config) {
 }
 
 Specimen cut_specimen(const Specimen& n1, const LatticeConfig& lattice, const SampleConfig& sample) {
-  return select_particles(n1, cut_sample(n1_lattice(lattice), sample), shape_name(sample.shape));
+  return select_particles(n1, cut_sample(lattice_of(n1, lattice), sample), shape_name(sample.shape));
 }
 
 Specimen build_specimen(const SimulationConfig& config) {
@@ -166,6 +180,7 @@ Specimen select_particles(const Specimen& parent, const std::vector<int>& keep,
     s.grain.push_back(parent.grain[k]);
     s.strength_scale.push_back(parent.strength_scale[k]);
     s.modulus_scale.push_back(parent.modulus_scale[k]);
+    if (!parent.area.empty()) s.area.push_back(parent.area[k]);
   }
   return s;
 }
@@ -195,6 +210,7 @@ std::uint64_t specimen_hash(const Specimen& s) {
   h.add(s.spacing);
   h.add(s.x), h.add(s.y), h.add(s.lattice_index), h.add(s.mineral), h.add(s.grain);
   h.add(s.strength_scale), h.add(s.modulus_scale);
+  if (!s.area.empty()) h.add(s.area);  // square and hexagonal: dx^2, hashed as before
   if (s.polycrystal) {
     h.add(s.polycrystal->rng_seed);
     for (const Grain& g : s.polycrystal->grains) {

@@ -53,6 +53,8 @@ struct Specimen {
   std::vector<int> grain;              // grain id per particle, -1 without polycrystal
   std::vector<double> strength_scale;  // Weibull w per particle (sigma_c, sigma_t scale) [-]
   std::vector<double> modulus_scale;   // E scale per particle [-] (1 unless scattered)
+  std::vector<double> area;            // particle area [m^2] (mass rho area) where it is not
+                                       // dx^2: blue noise (arrangement.h); empty = dx^2 each
   std::shared_ptr<const Polycrystal> polycrystal;  // null for homogeneous specimens
 
   std::size_t size() const { return x.size(); }

@@ -37,4 +37,23 @@ struct Simulation {
   }
 };
 
+// Least-squares slope of the mean platen stress against the nominal strain over the readings
+// with strain in [from, to], stepping sim until the strain passes `to` [Pa].
+inline double stress_strain_slope(Simulation& sim, double from, double to) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int count = 0;
+  for (;;) {
+    sim.run(1);
+    const PlatenReading r = read_platens(sim.model, sim.scratch);
+    if (r.nominal_strain > to) break;
+    if (r.nominal_strain < from) continue;
+    sx += r.nominal_strain;
+    sy += r.stress;
+    sxx += r.nominal_strain * r.nominal_strain;
+    sxy += r.nominal_strain * r.stress;
+    ++count;
+  }
+  return (count * sxy - sx * sy) / (count * sxx - sx * sx);
+}
+
 }  // namespace rockfrac::testing

@@ -19,22 +19,8 @@ TEST(ElasticPlatenLoading, BlockStressStrainSlopeIsYoungsModulus) {
   SimulationConfig c = homogeneous_config(SampleShape::block, LoadingTest::ucs);
   c.loading.strain_rate = 10.0;
   Simulation sim(c);
-  // Least-squares slope of mean platen stress against nominal strain over 2e-4..1e-3, after
-  // the ramp (t0 = 2e-5 s ends at strain 1e-4).
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int count = 0;
-  for (;;) {
-    sim.run(1);
-    const PlatenReading r = read_platens(sim.model, sim.scratch);
-    if (r.nominal_strain > 1e-3) break;
-    if (r.nominal_strain < 2e-4) continue;
-    sx += r.nominal_strain;
-    sy += r.stress;
-    sxx += r.nominal_strain * r.nominal_strain;
-    sxy += r.nominal_strain * r.stress;
-    ++count;
-  }
-  const double slope = (count * sxy - sx * sy) / (count * sxx - sx * sx);
+  // Over 2e-4..1e-3, after the ramp (t0 = 2e-5 s ends at strain 1e-4).
+  const double slope = testing::stress_strain_slope(sim, 2e-4, 1e-3);
   const double E = sim.model.youngs_modulus[0];
   std::printf("[measured] UCS slope %.2f GPa, E = %.2f GPa, error %.2f%%\n", slope / 1e9, E / 1e9,
               100 * (slope / E - 1));

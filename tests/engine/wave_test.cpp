@@ -21,8 +21,10 @@ double peak_time(const std::vector<double>& t, const std::vector<double>& v) {
   return t[k] + shift * (t[k + 1] - t[k]);
 }
 
-TEST(ElasticWave, LongitudinalPulseInANarrowStripTravelsAtTheBarSpeed) {
+// Measured pulse speed over sqrt(E/rho), minus 1, at smoothing length h = ratio dx.
+double pulse_speed_error(double smoothing_length_ratio) {
   SimulationConfig c = testing::homogeneous_config(SampleShape::rectangle, LoadingTest::none);
+  c.solver.smoothing_length_ratio = smoothing_length_ratio;
   // 500 x 20 particles, 200 x 8 mm: the pulse (sigma = 8 mm, wavelengths ~50 mm) is long
   // against the width. Narrower strips are slower, because most of their particles sit
   // within 2h of a free edge where the kernel is truncated (docs/verification.md: -5.2% at
@@ -69,9 +71,25 @@ TEST(ElasticWave, LongitudinalPulseInANarrowStripTravelsAtTheBarSpeed) {
   }
   const double speed =
       (stations[1] - stations[0]) / (peak_time(times, signal[1]) - peak_time(times, signal[0]));
-  std::printf("[measured] pulse speed %.1f m/s, sqrt(E/rho) = %.1f m/s, error %.2f%%\n", speed,
-              c_bar, 100 * (speed / c_bar - 1));
-  EXPECT_NEAR(speed / c_bar, 1.0, 0.03);
+  std::printf("[measured] h = %.2f dx: pulse speed %.1f m/s, sqrt(E/rho) = %.1f m/s, error %.2f%%\n",
+              smoothing_length_ratio, speed, c_bar, 100 * (speed / c_bar - 1));
+  return speed / c_bar - 1.0;
+}
+
+TEST(ElasticWave, LongitudinalPulseInANarrowStripTravelsAtTheBarSpeed) {
+  EXPECT_NEAR(pulse_speed_error(1.0), 0.0, 0.03);
+}
+
+// The same strip with the wider kernels of solver.smoothing_length_ratio (docs/discretisation.md).
+// The error does NOT stay at h = dx's -2.2 %: the band of truncated kernels along each free edge
+// is 2h wide, so more of the 20 particles across sit in it (measured -3.25 % at 1.3 dx, -4.15 %
+// at 1.5 dx). The tolerance scales with that band: 3 % times h/dx.
+TEST(ElasticWave, PulseInTheStripSlowsWithTheWidthOfTheEdgeBandAtWiderKernels) {
+  for (double ratio : {1.3, 1.5}) {
+    const double error = pulse_speed_error(ratio);
+    EXPECT_LT(error, 0.0) << "the free edges soften the strip";
+    EXPECT_NEAR(error, 0.0, 0.03 * ratio) << "h = " << ratio << " dx";
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 # Tests of specimen/ (registered with rockfrac_add_test).
 rockfrac_add_test(specimen_tests
   SOURCES
+    arrangement_test.cpp
     assignment_test.cpp
     minerals_test.cpp
     seeds_test.cpp

@@ -1,0 +1,162 @@
+// Particle arrangements besides the square lattice (docs/discretisation.md): the hexagonal
+// lattice and the relaxed blue noise, each particle of area dx^2; the specimen cuts and the
+// crossing-test grain assignment on every arrangement.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "engine/specimen/arrangement.h"
+#include "engine/specimen/lattice.h"
+#include "engine/specimen/point_grid.h"
+#include "engine/specimen/specimen.h"
+#include "engine/specimen/voronoi.h"
+#include "tests/support/arrangements.h"
+
+namespace rockfrac {
+namespace {
+
+constexpr double kSpacing = 0.4e-3;  // dx [m]
+
+// Distance from each point to its nearest other point [m].
+std::vector<double> nearest_distances(const std::vector<Point2>& points, const Rectangle& box) {
+  PointGrid grid(box, kSpacing);
+  for (const Point2& p : points) grid.insert(p);
+  std::vector<double> nearest(points.size(), 1e9);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    grid.for_each_near(points[k], 3, [&](int j, const Point2& q) {
+      if (j != static_cast<int>(k))
+        nearest[k] = std::min(nearest[k], std::hypot(q[0] - points[k][0], q[1] - points[k][1]));
+    });
+  return nearest;
+}
+
+TEST(HexagonalArrangement, SitesAreATriangularLatticeOfAreaDxSquaredEach) {
+  const Rectangle box{0, 0, 20e-3, 40e-3};
+  const std::vector<Point2> points = hexagonal_points(box, kSpacing);
+  const double a = kSpacing * std::sqrt(2.0 / std::sqrt(3.0));
+  for (const Point2& p : points) ASSERT_TRUE(box.contains(p));
+  for (double d : nearest_distances(points, box)) ASSERT_NEAR(d, a, 1e-12);
+  // N dx^2 fills the rectangle up to the rounding of the column and row counts.
+  const double filled = points.size() * kSpacing * kSpacing / box.area();
+  std::printf("[measured] hexagonal: %zu sites, N dx^2 / area = %.5f\n", points.size(), filled);
+  EXPECT_NEAR(filled, 1.0, 0.01);
+  // Interior cells are hexagons of area a (sqrt(3)/2) a = dx^2; only the edge cells differ.
+  const AreaSpread spread = voronoi_area_spread(points, box, kSpacing * kSpacing);
+  std::printf("[measured] hexagonal Voronoi area / dx^2: rms %.4f, max |dev| %.4f (edge cells)\n",
+              spread.std_deviation, spread.max_deviation);
+  int exact = 0;
+  for (const auto& cell : voronoi_cells_in_rectangle(points, box))
+    exact += std::abs(polygon_area(cell) / (kSpacing * kSpacing) - 1.0) < 1e-9;
+  EXPECT_GE(exact, static_cast<int>(0.9 * points.size()));
+}
+
+TEST(BlueNoiseArrangement, IsDeterministicFromItsSeed) {
+  const Rectangle box{0, 0, 8e-3, 8e-3};
+  EXPECT_EQ(blue_noise_points(box, kSpacing, 7, 5), blue_noise_points(box, kSpacing, 7, 5));
+  EXPECT_NE(blue_noise_points(box, kSpacing, 7, 5), blue_noise_points(box, kSpacing, 8, 5));
+}
+
+// Lloyd relaxation evens the cells out from the jittered start (rms 25 %), but a centroidal
+// tessellation keeps the area differences of its 5- and 7-sided cells (about 5 % rms even
+// after 200 iterations): the particles therefore carry their Voronoi areas, not dx^2.
+TEST(BlueNoiseArrangement, LloydRelaxationEvensTheVoronoiAreasAndSpacing) {
+  const Rectangle box{0, 0, 20e-3, 40e-3};
+  const double target = kSpacing * kSpacing;
+  const AreaSpread jittered = voronoi_area_spread(blue_noise_points(box, kSpacing, 1, 0), box, target);
+  const std::vector<Point2> points = blue_noise_points(box, kSpacing, 1, 30);
+  const AreaSpread relaxed = voronoi_area_spread(points, box, target);
+  const std::vector<double> nearest = nearest_distances(points, box);
+  const double closest = *std::min_element(nearest.begin(), nearest.end());
+  std::printf("[measured] blue noise, 30 Lloyd iterations: %zu sites, Voronoi area / dx^2: "
+              "rms %.4f, max |dev| %.4f (jittered start: rms %.4f, max %.4f); closest pair "
+              "%.3f dx\n",
+              points.size(), relaxed.std_deviation, relaxed.max_deviation,
+              jittered.std_deviation, jittered.max_deviation, closest / kSpacing);
+  EXPECT_EQ(points.size(), 50u * 100u);  // the square count: mean area exactly dx^2
+  EXPECT_NEAR(relaxed.mean_ratio, 1.0, 1e-9);
+  EXPECT_LT(relaxed.std_deviation, 0.25 * jittered.std_deviation);
+  EXPECT_LT(relaxed.std_deviation, 0.07);
+  EXPECT_LT(relaxed.max_deviation, 0.30);
+  EXPECT_GT(closest, 0.7 * kSpacing);  // blue noise: no clumped pairs
+}
+
+TEST(BlueNoiseArrangement, ParticlesCarryTheirVoronoiAreasWhichTileN1) {
+  SimulationConfig c;
+  c.lattice.width = 8e-3;
+  c.lattice.height = 8e-3;
+  c.lattice.arrangement = Arrangement::blue_noise;
+  c.polycrystal.enabled = false;
+  const Specimen n1 = build_n1_specimen(c);
+  ASSERT_EQ(n1.area.size(), n1.size());
+  double total = 0.0;
+  for (double a : n1.area) total += a;
+  EXPECT_NEAR(total / (8e-3 * 8e-3), 1.0, 1e-12);
+  c.lattice.arrangement = Arrangement::hexagonal;
+  EXPECT_TRUE(build_n1_specimen(c).area.empty());  // regular: dx^2 each
+}
+
+// A small polycrystalline N1 (20 x 40 mm, about 5000 particles) on each arrangement.
+SimulationConfig small_polycrystal(Arrangement arrangement, SampleShape shape) {
+  SimulationConfig c = testing::small_polycrystal(arrangement, shape, 20e-3, 40e-3);
+  c.sample.disc_diameter = 16e-3;
+  c.sample.disc_centre = {10e-3, 20e-3};
+  c.sample.block_y_min = 12e-3;
+  c.sample.block_y_max = 28e-3;
+  return c;
+}
+
+class EveryArrangement : public ::testing::TestWithParam<Arrangement> {};
+
+TEST_P(EveryArrangement, CrossingTestAssignsEveryParticleToItsVoronoiGrain) {
+  const Specimen n1 = build_n1_specimen(small_polycrystal(GetParam(), SampleShape::n1));
+  const Polycrystal& pc = *n1.polycrystal;
+  std::printf("[measured] %zu particles, %zu grains; %d in no cell, %d in several, %d "
+              "disagreements with the nearest seed\n",
+              n1.size(), pc.grains.size(), pc.particles_without_polygon,
+              pc.particles_in_several_polygons, pc.nearest_seed_disagreements);
+  for (int g : n1.grain) ASSERT_GE(g, 0);
+  EXPECT_LE(pc.particles_without_polygon + pc.particles_in_several_polygons,
+            static_cast<int>(n1.size()) / 1000);
+  EXPECT_LE(pc.nearest_seed_disagreements, static_cast<int>(n1.size()) / 1000);
+  int assigned = 0;
+  for (const Grain& g : pc.grains) assigned += g.particle_count;
+  EXPECT_EQ(assigned, static_cast<int>(n1.size()));
+}
+
+double total_area(const Specimen& s) {
+  if (s.area.empty()) return s.size() * s.spacing * s.spacing;
+  double total = 0.0;
+  for (double a : s.area) total += a;
+  return total;
+}
+
+// The disc's area within 1 %; the block's within one particle row (the hexagonal row pitch
+// 0.93 dx is not a divisor of the 16 mm: 2.3 % of the block per row).
+TEST_P(EveryArrangement, DiscAndBlockCutsHaveTheirArea) {
+  const Specimen disc = build_specimen(small_polycrystal(GetParam(), SampleShape::disc));
+  const Specimen block = build_specimen(small_polycrystal(GetParam(), SampleShape::block));
+  const double disc_ratio = total_area(disc) / (std::numbers::pi * 8e-3 * 8e-3);
+  const double block_ratio = total_area(block) / (20e-3 * 16e-3);
+  std::printf("[measured] disc D = 16 mm: %zu particles, area sum / (pi D^2/4) = %.4f; block "
+              "20 x 16 mm: %zu particles, area sum / area = %.4f\n",
+              disc.size(), disc_ratio, block.size(), block_ratio);
+  EXPECT_NEAR(disc_ratio, 1.0, 0.01);
+  EXPECT_NEAR(block_ratio, 1.0, 0.93 * kSpacing / 16e-3);
+  for (std::size_t k = 0; k < disc.size(); ++k)
+    ASSERT_LE(std::hypot(disc.x[k] - 10e-3, disc.y[k] - 20e-3), 8e-3 * (1 + 1e-9));
+  for (std::size_t k = 0; k < block.size(); ++k) {
+    ASSERT_GE(block.y[k], 12e-3 - 1e-9);
+    ASSERT_LT(block.y[k], 28e-3);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Arrangements, EveryArrangement,
+                         ::testing::Values(Arrangement::square, Arrangement::hexagonal,
+                                           Arrangement::blue_noise),
+                         testing::arrangement_name);
+
+}  // namespace
+}  // namespace rockfrac
