@@ -318,6 +318,11 @@ void add_solver_keys(std::vector<Param>& t) {
                        Reload::live, "[DEFAULT]",
                        "Conservative smoothing alpha_cs, 0 = off; sensible 0.01-0.1 (physics.md "
                        "3.8)."));
+  t.push_back(flag("solver.gradient_correction", FIELD(simulation.solver.gradient_correction),
+                   Reload::restart, "[DEFAULT: off = the paper; L: Randles and Libersky 1996]",
+                   "Normalise the velocity gradient by M_i^-1, M_i = sum_j V_j (x_j - x_i) (x) "
+                   "grad W: exact for linear fields at free edges; momentum and energy sums "
+                   "stay uncorrected (docs/discretisation.md)."));
 }
 
 void add_loading_keys(std::vector<Param>& t) {

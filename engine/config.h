@@ -117,6 +117,10 @@ struct SolverConfig {
   double av_eta2 = 0.01;                // eta^2 / h^2 in mu_ij [L]
   double smoothing = 0.05;              // conservative smoothing alpha_cs, 0 = off [DEFAULT]
   std::string material = "elastic";     // material model by name: elastic | utss_damage
+  // Randles-Libersky (1996) normalisation of the velocity gradient, L_i <- L_i M_i^-1 with
+  // M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij: exact for linear fields, also at free edges.
+  // Off: the paper's uncorrected SPH [P]. The momentum and energy sums stay uncorrected.
+  bool gradient_correction = false;
   bool operator==(const SolverConfig&) const = default;
 };
 

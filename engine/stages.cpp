@@ -167,7 +167,26 @@ void find_pair_neighbours(const Model& m, Scratch& w) {
   }
 }
 
-void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
+namespace {
+
+// L <- L M^-1 (Randles and Libersky 1996): M = sum_j V_j (x_j - x_i) (x) grad_i W_ij is close
+// to the identity for a full kernel (1.013 I on the square lattice at h = dx) and far from it
+// at a free edge; for a linear velocity field v = G x, L = G M, so L M^-1 = G everywhere. A nearly singular M (|det M| < 1e-3: a particle with
+// almost no neighbours) is left uncorrected.
+void normalise_gradient(double mxx, double mxy, double myx, double myy, double& lxx,
+                        double& lxy, double& lyx, double& lyy) {
+  const double det = mxx * myy - mxy * myx;
+  if (!(std::abs(det) > 1e-3)) return;
+  const double ixx = myy / det, ixy = -mxy / det, iyx = -myx / det, iyy = mxx / det;
+  const double xx = lxx * ixx + lxy * iyx, xy = lxx * ixy + lxy * iyy;
+  const double yx = lyx * ixx + lyy * iyx, yy = lyx * ixy + lyy * iyy;
+  lxx = xx, lxy = xy, lyx = yx, lyy = yy;
+}
+
+// The pair sums, with (kCorrect) or without the gradient normalisation; without, the
+// arithmetic is exactly that of the uncorrected solver.
+template <bool kCorrect>
+void sum_pairs(const Model& m, State& s, Scratch& w) {
   const int n = m.particle_count;
   const PairInputs& p = w.pair;
   const NeighbourList& nb = w.neighbours;
@@ -181,6 +200,7 @@ void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
     const double sxxi = p.sxx_rho2[i], syyi = p.syy_rho2[i], sxyi = p.sxy_rho2[i];
     double drho = 0, ax = 0, ay = 0, de = 0;
     double lxx = 0, lxy = 0, lyx = 0, lyy = 0;
+    double mxx = 0, mxy = 0, myx = 0, myy = 0;  // M_i (kCorrect only)
     double wall_fx[2] = {0, 0}, wall_fy[2] = {0, 0};
     const int row = i * nb.stride;
     for (int k = row; k < row + nb.count[i]; ++k) {
@@ -196,6 +216,12 @@ void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
       lxy -= vj * vxij * gwy;
       lyx -= vj * vyij * gwx;
       lyy -= vj * vyij * gwy;
+      if constexpr (kCorrect) {  // x_j - x_i = -(dx, dy)
+        mxx -= vj * dx * gwx;
+        mxy -= vj * dx * gwy;
+        myx -= vj * dy * gwx;
+        myy -= vj * dy * gwy;
+      }
 
       double visc = 0.0;  // Pi_ij [Pa m^6/kg^2 = m^2/s^2 / (kg/m^3)]
       const double v_dot_x = vxij * dx + vyij * dy;
@@ -223,6 +249,7 @@ void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
     s.rate_vx[i] = ax;
     s.rate_vy[i] = ay;
     s.rate_e[i] = de;
+    if constexpr (kCorrect) normalise_gradient(mxx, mxy, myx, myy, lxx, lxy, lyx, lyy);
     w.lxx[i] = lxx;
     w.lxy[i] = lxy;
     w.lyx[i] = lyx;
@@ -234,6 +261,16 @@ void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
     }
   }
 }
+
+}  // namespace
+
+void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
+  if (m.solver.gradient_correction)
+    sum_pairs<true>(m, s, w);
+  else
+    sum_pairs<false>(m, s, w);
+}
+
 
 void compute_stress_rate(const Model& m, State& s, const Scratch& w) {
   const int n = m.particle_count;

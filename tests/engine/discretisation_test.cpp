@@ -117,6 +117,43 @@ TEST(SmoothingLength, BlueNoiseMeanNeighbourCountIsTheKernelSupportArea) {
   }
 }
 
+// Largest |L - G| / |G| over all particles (free edges and corners included) after one step
+// of a free body given the linear velocity field v = G x [-].
+double worst_velocity_gradient_error(Arrangement arrangement, bool corrected) {
+  SimulationConfig c = free_body(arrangement, 1.3);
+  c.solver.gradient_correction = corrected;
+  testing::Simulation sim(c);
+  const double g[2][2] = {{100.0, 50.0}, {-30.0, -200.0}};  // [1/s]
+  const double norm = std::sqrt(100.0 * 100 + 50.0 * 50 + 30.0 * 30 + 200.0 * 200);
+  for (int i = 0; i < sim.model.particle_count; ++i) {
+    sim.state.vx[i] = g[0][0] * sim.state.x[i] + g[0][1] * sim.state.y[i];
+    sim.state.vy[i] = g[1][0] * sim.state.x[i] + g[1][1] * sim.state.y[i];
+  }
+  sim.run(1);  // the first step's pair sums see exactly this field (Q* = Q^0)
+  const Scratch& w = sim.scratch;
+  double worst = 0.0;
+  for (int i = 0; i < sim.model.particle_count; ++i) {
+    const double exx = w.lxx[i] - g[0][0], exy = w.lxy[i] - g[0][1];
+    const double eyx = w.lyx[i] - g[1][0], eyy = w.lyy[i] - g[1][1];
+    worst = std::max(worst, std::sqrt(exx * exx + exy * exy + eyx * eyx + eyy * eyy) / norm);
+  }
+  return worst;
+}
+
+// solver.gradient_correction: the normalised velocity gradient of a linear field is exact at
+// every particle, free edges and corners included; uncorrected, the edges are far off.
+TEST(GradientCorrection, VelocityGradientOfALinearFieldIsExactAtFreeEdges) {
+  for (Arrangement a : {Arrangement::square, Arrangement::blue_noise}) {
+    const double plain = worst_velocity_gradient_error(a, false);
+    const double corrected = worst_velocity_gradient_error(a, true);
+    std::printf("[measured] %s, h = 1.3 dx: worst |L - G| / |G| uncorrected %.3f, corrected "
+                "%.2e\n",
+                arrangement_label(a), plain, corrected);
+    EXPECT_GT(plain, 0.1);  // the test can tell the two apart
+    EXPECT_LT(corrected, 1e-9);
+  }
+}
+
 // A small polycrystal (16 x 24 mm N1) with damage: a D = 12 mm disc or a 16 x 10 mm block at
 // 200 /s on `arrangement`.
 SimulationConfig small_loaded(Arrangement arrangement, SampleShape shape) {
