@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <fstream>
 #include <iterator>
@@ -112,6 +113,21 @@ std::string with_png_crcs_fixed(std::string png) {
   return png;
 }
 
+// checkpoint.bin: "rockfrac run checkpoint 3\n", the payload size (uint64) and its crc32
+// (uint32), host order (app/checkpoint.cpp), then the payload. Rewrites the size and the crc
+// to match what follows; inputs too short for a header are left as they are.
+std::string with_checkpoint_header_fixed(std::string bytes) {
+  const std::size_t magic = bytes.find('\n');
+  if (magic == std::string::npos || bytes.size() < magic + 1 + 12) return bytes;
+  const std::size_t payload_at = magic + 1 + 12;
+  const std::uint64_t size = bytes.size() - payload_at;
+  const auto* payload = reinterpret_cast<const Bytef*>(bytes.data() + payload_at);
+  const auto crc = static_cast<std::uint32_t>(crc32_z(crc32_z(0L, nullptr, 0), payload, size));
+  std::memcpy(bytes.data() + magic + 1, &size, sizeof size);
+  std::memcpy(bytes.data() + magic + 1 + sizeof size, &crc, sizeof crc);
+  return bytes;
+}
+
 class Targets {
  public:
   explicit Targets(fs::path work) : work_(std::move(work)) {
@@ -151,13 +167,19 @@ class Targets {
                      work_ / "dumped.toml");
   }
 
-  // What --resume does with a checkpoint of the fast rectangle: read it, load its
-  // configuration, and step the rebuilt model from its state.
+  // What --resume does with a checkpoint of the fast rectangle: decode it, load its
+  // configuration, check the state against the rebuilt model, and step it. Half the cases
+  // go through as they are (the header's size and crc32 catch most edits); the other half
+  // get a header that matches the mutated payload, so the field checks behind the checksum
+  // are fuzzed too.
   void checkpoint(const std::string& input) {
-    const fs::path file = work_ / "checkpoint.bin";
-    write_file(file, input);
-    app::RunCheckpoint ck = app::read_checkpoint(file);
-    app::load_scenario_text(ck.config_toml, file.string());
+    resume(input);
+    resume(with_checkpoint_header_fixed(input));
+  }
+
+  void resume(const std::string& bytes) {
+    app::RunCheckpoint ck = app::decode_checkpoint(bytes);
+    app::load_scenario_text(ck.config_toml, "checkpoint.bin");
     const Model& model = base_model();
     if (static_cast<int>(ck.state.size()) != model.particle_count) return;
     Scratch scratch = make_scratch(model);
@@ -197,11 +219,12 @@ class Targets {
   }
 
   void png(const std::string& input) const {
-    const fs::path file = work_ / "input.png";
-    write_file(file, input);
-    render::read_png(file.string());
-    write_file(file, with_png_crcs_fixed(input));
-    render::read_png(file.string());
+    decode(input);
+    decode(with_png_crcs_fixed(input));
+  }
+
+  static void decode(const std::string& png) {
+    render::decode_png({reinterpret_cast<const unsigned char*>(png.data()), png.size()});
   }
 
   std::vector<std::string> png_seeds() const {
@@ -226,10 +249,8 @@ class Targets {
   }
 
  private:
-  std::string checkpoint_bytes(const app::RunCheckpoint& ck) const {
-    const fs::path file = work_ / "seed_checkpoint.bin";
-    app::write_checkpoint(file, ck);
-    return read_file(file);
+  static std::string checkpoint_bytes(const app::RunCheckpoint& ck) {
+    return app::encode_checkpoint(ck);
   }
 
   fs::path work_;
