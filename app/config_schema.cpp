@@ -114,6 +114,8 @@ std::vector<std::pair<std::string, int>> mineral_choices() {
 std::string check_run_name(const std::string& name) {
   if (name.empty()) return "must not be empty";
   if (name.front() == '.') return "must not start with '.'";
+  if (name.size() > 200)  // a folder name: file systems allow 255 bytes
+    return "is " + std::to_string(name.size()) + " characters long; at most 200 (it names the output folder)";
   for (const char c : name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
       return "may only hold letters, digits, '_', '-' and '.' (it names the output folder)";
@@ -593,8 +595,11 @@ std::string check_value(const Param& p, const ParamValue& value) {
         return choice_error(p, v);
       return "";
     }
-    case ParamType::text:
-      return p.check_text ? p.check_text(std::get<std::string>(value)) : "";
+    case ParamType::text: {
+      const auto& text = std::get<std::string>(value);
+      if (std::string problem = check_toml_text(text); !problem.empty()) return problem;
+      return p.check_text ? p.check_text(text) : "";
+    }
     case ParamType::choice_list: {
       const auto& items = std::get<std::vector<std::string>>(value);
       if (items.empty()) return "must list at least one of " + join_text(p.choices, ", ");

@@ -261,6 +261,10 @@ class SweepLoader {
       if (r == 0) errors_.insert(errors_.end(), override_errors.begin(), override_errors.end());
       std::string failure;
       run.name = expand(pattern, run.scenario.config, r, failure);
+      if (failure.empty()) {  // the expanded name names the run's folder: check it as one
+        const std::string problem = find_param("scenario.name")->check_text(run.name);
+        if (!problem.empty()) failure = "run " + std::to_string(r + 1) + "'s name " + problem;
+      }
       if (!failure.empty()) {
         error(run_name_.position, "sweep.run_name",
               "sweep.run_name = \"" + pattern + "\": " + failure);

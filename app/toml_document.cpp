@@ -257,6 +257,47 @@ TomlValue parse_toml_value(std::string_view text) {
   return convert(*table.get("value"));
 }
 
+namespace {
+
+// Length of the UTF-8 sequence starting at text[at] (RFC 3629: no overlong forms, no
+// surrogates, at most U+10FFFF), or 0 when it is not one.
+std::size_t utf8_sequence_length(std::string_view text, std::size_t at) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  const unsigned char lead = byte(at);
+  if (lead < 0x80) return 1;
+  std::size_t length = 0;
+  unsigned char low = 0x80, high = 0xbf;  // the range of the second byte
+  if (lead >= 0xc2 && lead <= 0xdf) length = 2;
+  else if (lead >= 0xe0 && lead <= 0xef) {
+    length = 3;
+    if (lead == 0xe0) low = 0xa0;
+    if (lead == 0xed) high = 0x9f;
+  } else if (lead >= 0xf0 && lead <= 0xf4) {
+    length = 4;
+    if (lead == 0xf0) low = 0x90;
+    if (lead == 0xf4) high = 0x8f;
+  } else return 0;
+  if (at + length > text.size()) return 0;
+  if (byte(at + 1) < low || byte(at + 1) > high) return 0;
+  for (std::size_t i = 2; i < length; ++i)
+    if (byte(at + i) < 0x80 || byte(at + i) > 0xbf) return 0;
+  return length;
+}
+
+}  // namespace
+
+std::string check_toml_text(std::string_view text) {
+  if (text.size() > max_toml_text_bytes)
+    return "is " + std::to_string(text.size()) + " bytes long; at most " +
+           std::to_string(max_toml_text_bytes) + " are allowed";
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t n = utf8_sequence_length(text, at);
+    if (n == 0) return "is not valid UTF-8 (byte " + std::to_string(at + 1) + ")";
+    at += n;
+  }
+  return "";
+}
+
 std::string toml_quote(std::string_view text) {
   std::string out = "\"";
   for (const char c : text) {

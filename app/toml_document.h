@@ -43,6 +43,9 @@ struct TomlEntry {
 // sweep's [set] and [vary] tables.
 inline constexpr std::size_t max_toml_bytes = 1 << 20;  // 1 MiB; scenario files are ~1 kB
 inline constexpr int max_toml_key_parts = 64;           // parts of one dotted key or header
+// Characters of one text value (scenario.description, a name): a dumped configuration of
+// every key stays far below max_toml_bytes, so the checkpoint that holds it reads back.
+inline constexpr std::size_t max_toml_text_bytes = 4096;
 inline constexpr int max_toml_nesting = 32;             // '[' and '{' open at once
 
 // Thrown when the text is not valid TOML (syntax, duplicate keys, invalid UTF-8), or when it
@@ -67,6 +70,12 @@ std::vector<TomlEntry> parse_toml(std::string_view text, std::string_view source
 // Parse the right-hand side of "key = <value>" (a TOML value on its own), after
 // check_toml_limits. Throws TomlSyntaxError when the text is not one TOML value.
 TomlValue parse_toml_value(std::string_view text);
+
+// Empty when `text` is a string TOML can hold (valid UTF-8, at most max_toml_text_bytes),
+// else what is wrong. A `--set` value that is not TOML is taken as a string as it is, so it
+// has to be checked here: toml_quote would write invalid UTF-8 into the dumped
+// configuration, and the checkpoint holding it could not be resumed.
+std::string check_toml_text(std::string_view text);
 
 // TOML text of a string value, with quotes and escapes: "a \"b\"".
 std::string toml_quote(std::string_view text);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/checkpoint.h"
+#include "app/resources.h"
 #include "app/scenario.h"
 #include "app/sweep.h"
 #include "engine/model.h"
@@ -71,8 +72,10 @@ std::string describe(const app::ConfigDiff& diff) {
 }
 
 // An accepted configuration must survive its own dump and reload unchanged: checkpoints
-// and `rockfrac check --dump` rely on it.
+// and `rockfrac check --dump` rely on it. The memory estimate that `rockfrac check` prints
+// runs on it too (it counts the particles of the lattice before anything is allocated).
 void check_round_trip(const LoadedScenario& scenario, const fs::path& label) {
+  app::estimate_memory(scenario.config);
   const std::string dumped = app::dump_config(scenario.config);
   LoadedScenario again;
   try {
