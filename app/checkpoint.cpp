@@ -6,11 +6,13 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <streambuf>
 #include <type_traits>
 
 #include "app/atomic_file.h"
+#include "app/resources.h"
 
 namespace rockfrac::app {
 
@@ -299,17 +301,6 @@ State get_state(Reader& r) {
   return state;
 }
 
-// MemAvailable of /proc/meminfo [bytes]; 0 when unknown.
-std::uint64_t available_memory_bytes() {
-  std::ifstream meminfo("/proc/meminfo");
-  std::string key;
-  std::uint64_t kib = 0;
-  std::string unit;
-  while (meminfo >> key >> kib >> unit)
-    if (key == "MemAvailable:") return kib * 1024;
-  return 0;
-}
-
 // The whole file, after checking that it is a regular file that fits in memory twice over
 // (the bytes and the state decoded from them).
 std::string read_checkpoint_bytes(const fs::path& file) {
@@ -317,10 +308,10 @@ std::string read_checkpoint_bytes(const fs::path& file) {
   if (!fs::is_regular_file(file, ec)) fail_field("the file", "not a regular file");
   const std::uintmax_t size = fs::file_size(file, ec);
   if (ec) fail_field("the file", ec.message());
-  const std::uint64_t available = available_memory_bytes();
-  if (available > 0 && size > available / 2)
+  const std::optional<double> available = available_memory_bytes();  // app/resources.h
+  if (available && static_cast<double>(size) > *available / 2)
     fail_field("the file", std::to_string(size) + " bytes; reading it needs twice that, and " +
-                               std::to_string(available) + " bytes of memory are available");
+                               memory_text(*available) + " of memory are available");
   std::ifstream in(file, std::ios::binary);
   if (!in) fail_field("the file", "cannot open it");
   std::string bytes(static_cast<std::size_t>(size), '\0');

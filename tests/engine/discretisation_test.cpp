@@ -245,9 +245,7 @@ TEST_P(EveryArrangement, GoldenStateHashOfTheSmallDisc) {
       << arrangement_label(GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(Arrangements, EveryArrangement,
-                         ::testing::Values(Arrangement::square, Arrangement::hexagonal,
-                                           Arrangement::blue_noise),
+INSTANTIATE_TEST_SUITE_P(Arrangements, EveryArrangement, testing::every_arrangement(),
                          testing::arrangement_name);
 
 }  // namespace

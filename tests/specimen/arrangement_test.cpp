@@ -153,9 +153,7 @@ TEST_P(EveryArrangement, DiscAndBlockCutsHaveTheirArea) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Arrangements, EveryArrangement,
-                         ::testing::Values(Arrangement::square, Arrangement::hexagonal,
-                                           Arrangement::blue_noise),
+INSTANTIATE_TEST_SUITE_P(Arrangements, EveryArrangement, testing::every_arrangement(),
                          testing::arrangement_name);
 
 }  // namespace

@@ -19,6 +19,12 @@ inline std::string arrangement_name(const ::testing::TestParamInfo<Arrangement>&
   return arrangement_label(info.param);
 }
 
+// Every arrangement, for the tests that run on each:
+//   INSTANTIATE_TEST_SUITE_P(Arrangements, Suite, every_arrangement(), arrangement_name);
+inline auto every_arrangement() {
+  return ::testing::Values(Arrangement::square, Arrangement::hexagonal, Arrangement::blue_noise);
+}
+
 // A small polycrystalline N1 of width x height [m] on `arrangement`: grains of 2-3 mm (about
 // 150 in 20 x 40 mm) and a 3 % fraction tolerance, which so few grains can meet.
 inline SimulationConfig small_polycrystal(Arrangement arrangement, SampleShape shape,
