@@ -196,6 +196,12 @@ TEST(MemoryLimits, CheckAndRunRefuseARunLargerThanThisMachine) {
 // (MemAvailable knows nothing of the limit) and fails to allocate: exit 1 with the estimate
 // and the keys, not a bare "std::bad_alloc".
 TEST(MemoryLimits, OutOfMemoryNamesTheKeysThatSetTheSize) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of shadow address space at start-up, which the
+  // 800 MB RLIMIT_AS of the child below forbids: the sanitized child dies before main. The
+  // Release suite runs this test.
+  GTEST_SKIP() << "an address-space limit cannot be combined with AddressSanitizer";
+#endif
   ScratchDir dir;
   const fs::path log = dir.path() / "log.txt";
   const std::vector<std::string> args = {ROCKFRAC_EXECUTABLE,
