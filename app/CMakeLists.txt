@@ -1,47 +1,53 @@
 # The rockfrac executable and rockfrac_app_lib (everything but main(), so tests link it).
 find_package(tomlplusplus 3.3 REQUIRED)
-find_package(nlohmann_json 3.11 REQUIRED)  # summary.json (app/run_summary.cpp)
-find_package(ZLIB REQUIRED)                # crc32 of checkpoint.bin (app/checkpoint.cpp)
-# cpp-httplib for --serve (app/live_server.cpp): Debian ships it as a shared library whose
+find_package(nlohmann_json 3.11 REQUIRED)  # summary.json (app/run/run_summary.cpp)
+find_package(ZLIB REQUIRED)                # crc32 of checkpoint.bin (app/run/checkpoint.cpp)
+# cpp-httplib for --serve (app/live/live_server.cpp): Debian ships it as a shared library whose
 # header must see the same CPPHTTPLIB_*_SUPPORT macros it was built with; pkg-config has them.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib>=0.11)
 
 add_library(rockfrac_app_lib STATIC
-  units.cpp
-  toml_document.cpp
-  scenario_config.cpp
-  config_schema.cpp
-  config_constraints.cpp
-  schema_docs.cpp
-  resources.cpp
-  scenario.cpp
-  scenario_summary.cpp
-  sweep.cpp
-  cli.cpp
-  atomic_file.cpp
-  process.cpp
-  frame_schedule.cpp
-  curves.cpp
-  run_tracker.cpp
-  checkpoint.cpp
-  vtk_output.cpp
-  frame_views.cpp
-  progress.cpp
-  animation.cpp
-  run_summary.cpp
-  hot_reload.cpp
-  run_folder.cpp
-  run_loop.cpp
-  live_view.cpp
-  live_server.cpp
-  live_page.cpp
-  sweep_runner.cpp
-  report_runs.cpp
-  report_figures.cpp
-  report.cpp
-  commands.cpp
-  material_point_command.cpp
+  # app/sys/: files written whole, child processes, memory and disk
+  sys/atomic_file.cpp
+  sys/process.cpp
+  sys/resources.cpp
+  # app/config/: scenario and sweep files to validated configurations
+  config/units.cpp
+  config/toml_document.cpp
+  config/scenario_config.cpp
+  config/config_schema.cpp
+  config/config_constraints.cpp
+  config/schema_docs.cpp
+  config/scenario.cpp
+  config/scenario_summary.cpp
+  config/sweep.cpp
+  # app/run/: the game loop of one run and everything it writes
+  run/frame_schedule.cpp
+  run/curves.cpp
+  run/run_tracker.cpp
+  run/checkpoint.cpp
+  run/vtk_output.cpp
+  run/frame_views.cpp
+  run/progress.cpp
+  run/animation.cpp
+  run/run_summary.cpp
+  run/hot_reload.cpp
+  run/run_folder.cpp
+  run/run_loop.cpp
+  # app/live/: live.json, live.png and the --serve web view
+  live/live_view.cpp
+  live/live_server.cpp
+  live/live_page.cpp
+  # app/study/: sweeps of runs and the report over them
+  study/sweep_runner.cpp
+  study/report_runs.cpp
+  study/report_figures.cpp
+  study/report.cpp
+  # app/cli/: the command line and the commands behind it (main.cpp is the executable's)
+  cli/cli.cpp
+  cli/commands.cpp
+  cli/material_point_command.cpp
 )
 target_link_libraries(rockfrac_app_lib
   PUBLIC rockfrac_settings rockfrac_engine rockfrac_render
@@ -49,5 +55,5 @@ target_link_libraries(rockfrac_app_lib
           PkgConfig::CPP_HTTPLIB)
 target_compile_definitions(rockfrac_app_lib PRIVATE ROCKFRAC_VERSION="${PROJECT_VERSION}")
 
-add_executable(rockfrac main.cpp)
+add_executable(rockfrac cli/main.cpp)
 target_link_libraries(rockfrac PRIVATE rockfrac_app_lib)

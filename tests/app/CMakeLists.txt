@@ -1,12 +1,14 @@
-# Tests of app/ (registered with rockfrac_add_test).
+# Tests of app/ (registered with rockfrac_add_test), in folders that mirror its rooms
+# (config/, sys/, cli/, run/, study/, live/); support/ holds the helpers they share.
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(ZLIB REQUIRED)  # checkpoint_file_test reseals edited payloads
 
 # Configuration, CLI and output building blocks: no GL context, one short solver run (unit).
 rockfrac_add_test(app_tests
-  SOURCES units_test.cpp schema_test.cpp scenario_test.cpp sweep_test.cpp cli_test.cpp
-          outputs_test.cpp tracker_test.cpp report_test.cpp checkpoint_file_test.cpp
-          output_targets_test.cpp input_limits_test.cpp resources_test.cpp
+  SOURCES config/units_test.cpp config/schema_test.cpp config/scenario_test.cpp
+          config/sweep_test.cpp config/input_limits_test.cpp sys/resources_test.cpp
+          cli/cli_test.cpp run/outputs_test.cpp run/tracker_test.cpp
+          run/checkpoint_file_test.cpp run/output_targets_test.cpp study/report_test.cpp
   LIBS rockfrac_app_lib ZLIB::ZLIB)
 target_compile_definitions(app_tests PRIVATE
   ROCKFRAC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -30,15 +32,16 @@ endfunction()
 # The game loop and the commands: small solver runs, frames through OSMesa, the executable
 # as a child process (seconds each).
 rockfrac_add_loop_test(app_loop_tests
-  SOURCES run_end_to_end_test.cpp hot_reload_test.cpp checkpoint_test.cpp faults_test.cpp
-          commands_test.cpp signals_test.cpp signal_moments_test.cpp run_folder_test.cpp
+  SOURCES run/run_end_to_end_test.cpp run/hot_reload_test.cpp run/checkpoint_test.cpp
+          run/faults_test.cpp run/signals_test.cpp run/signal_moments_test.cpp
+          run/run_folder_test.cpp cli/commands_test.cpp
   DEFINES ROCKFRAC_SIGNAL_MOMENTS=4 ROCKFRAC_SIGNAL_MOMENTS_SUITE=SignalMoments
   LABEL app)
 
 # SIGINT and SIGTERM at 20 random moments of a small run (issue 13, acceptance 4; ~2 min):
 # excluded from the default suite, which runs 4 of the moments (app_loop_tests).
 rockfrac_add_loop_test(app_signal_moments_test
-  SOURCES signal_moments_test.cpp
+  SOURCES run/signal_moments_test.cpp
   DEFINES ROCKFRAC_SIGNAL_MOMENTS=20 ROCKFRAC_SIGNAL_MOMENTS_SUITE=SignalMomentsLong
   LABEL long)
 
@@ -46,7 +49,7 @@ rockfrac_add_loop_test(app_signal_moments_test
 # the same state with and without --serve, the page in headless Chromium (skipped without
 # one); the executable as a child process, about a minute in all.
 rockfrac_add_test(app_live_tests
-  SOURCES live_view_test.cpp
+  SOURCES live/live_view_test.cpp
   LIBS rockfrac_app_lib nlohmann_json::nlohmann_json PkgConfig::CPP_HTTPLIB
   LABELS app)
 target_compile_definitions(app_live_tests PRIVATE
@@ -55,4 +58,4 @@ target_compile_definitions(app_live_tests PRIVATE
 add_dependencies(app_live_tests rockfrac)
 
 # The README's main job at paper resolution (~40 s): excluded from the default suite.
-rockfrac_add_loop_test(app_paper_run_test SOURCES paper_run_test.cpp LABEL long)
+rockfrac_add_loop_test(app_paper_run_test SOURCES run/paper_run_test.cpp LABEL long)

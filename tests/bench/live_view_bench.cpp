@@ -13,9 +13,9 @@
 #include <sstream>
 #include <string>
 
-#include "app/live_view.h"
-#include "app/run_loop.h"
-#include "app/scenario.h"
+#include "app/config/scenario.h"
+#include "app/live/live_view.h"
+#include "app/run/run_loop.h"
 
 namespace {
 

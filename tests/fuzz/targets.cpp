@@ -4,16 +4,16 @@
 
 #include <cstdint>
 #include <cstring>
-#include <limits>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <sstream>
 
-#include "app/checkpoint.h"
-#include "app/resources.h"
-#include "app/scenario.h"
-#include "app/sweep.h"
+#include "app/config/scenario.h"
+#include "app/config/sweep.h"
+#include "app/run/checkpoint.h"
+#include "app/sys/resources.h"
 #include "engine/model.h"
 #include "engine/scratch.h"
 #include "engine/specimen/specimen.h"

@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "app/report.h"
+#include "app/study/report.h"
 
 namespace rockfrac::app {
 namespace {

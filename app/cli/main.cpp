@@ -1,0 +1,53 @@
+// rockfrac: the command-line entry point. Everything but the wiring lives in
+// rockfrac_app_lib (app/cli.h, app/commands.h) so that tests run the same code in-process.
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string_view>
+
+#include "app/cli/cli.h"
+#include "app/cli/commands.h"
+#include "render/diff_command.h"
+
+namespace {
+
+// OpenMP threads that wait by spinning take the cores llvmpipe renders with, and on a
+// shared machine they made the solver 20x slower (docs/performance.md "Game loop").
+// libgomp reads OMP_WAIT_POLICY once, when it is loaded, so the variable is set and the
+// program started again when the caller did not choose a policy.
+void exec_with_passive_openmp_wait(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  setenv("OMP_WAIT_POLICY", "passive", 1);
+  execv("/proc/self/exe", argv);  // returns only on failure: then go on as we are
+}
+
+// `run` and `sweep` poll SIGINT and SIGTERM (app/process.h InterruptSignals). They are
+// blocked from the first instruction, before the re-exec above (the mask survives execv)
+// and the reading of the scenario, so that a Ctrl-C in the first milliseconds is handled
+// like any later one (exit 130 after the first frame) instead of killing the process by the
+// default action. Every other command keeps the default: Ctrl-C ends it at once.
+void block_interrupts_for_polling_commands(int argc, char** argv) {
+  const std::string_view command = argc > 1 ? argv[1] : "";
+  sigset_t interrupts;
+  sigemptyset(&interrupts);
+  sigaddset(&interrupts, SIGINT);
+  sigaddset(&interrupts, SIGTERM);
+  const bool polls = command == "run" || command == "sweep";
+  pthread_sigmask(polls ? SIG_BLOCK : SIG_UNBLOCK, &interrupts, nullptr);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  block_interrupts_for_polling_commands(argc, argv);
+  exec_with_passive_openmp_wait(argv);
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  rockfrac::app::CommandHooks hooks = rockfrac::app::standard_hooks(
+      std::cout, std::cerr, ec ? std::filesystem::path(argv[0]) : self);
+  hooks.diff = [](int argc, char** argv) { return rockfrac::render::diff_command(argc, argv); };
+  return rockfrac::app::run_cli(argc, argv, hooks, std::cout, std::cerr);
+}

@@ -1,0 +1,745 @@
+// The parameter table of scenario files (see config_schema.h). Defaults are not written
+// here: they are read from the default-constructed structs of engine/config.h and
+// app/scenario_config.h, so the table and the structs cannot disagree.
+#include "app/config/config_schema.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "app/config/toml_document.h"
+#include "engine/limits.h"
+
+namespace rockfrac::app {
+
+namespace {
+
+// Accessor of one member of ScenarioConfig, usable on const and non-const configs.
+#define FIELD(path) \
+  [](auto& c) -> auto& { return c.path; }
+
+Interval unbounded() { return {}; }
+Interval closed(double lo, double hi) { return {lo, hi, false, false}; }
+Interval left_open(double lo, double hi) { return {lo, hi, true, false}; }   // (lo, hi]
+Interval right_open(double lo, double hi) { return {lo, hi, false, true}; }  // [lo, hi)
+Interval open(double lo, double hi) { return {lo, hi, true, true}; }
+
+Param base(std::string key, ParamType type, Reload reload, std::string provenance,
+           std::string doc) {
+  Param p;
+  p.key = std::move(key);
+  p.type = type;
+  p.reload = reload;
+  p.provenance = std::move(provenance);
+  p.doc = std::move(doc);
+  return p;
+}
+
+// A real number in `unit` ("" = dimensionless).
+template <class Access>
+Param quantity(std::string key, Access access, std::string unit, Interval range, Reload reload,
+               std::string provenance, std::string doc) {
+  Param p = base(std::move(key), ParamType::real, reload, std::move(provenance), std::move(doc));
+  p.dimension = parse_unit(unit).dimension;
+  p.unit = std::move(unit);
+  p.range = range;
+  p.get = [access](const ScenarioConfig& c) -> ParamValue { return access(c); };
+  p.set = [access](ScenarioConfig& c, const ParamValue& v) { access(c) = std::get<double>(v); };
+  return p;
+}
+
+template <class Access>
+Param integer(std::string key, Access access, Interval range, Reload reload, std::string provenance,
+              std::string doc, std::int64_t multiple_of = 1) {
+  Param p = base(std::move(key), ParamType::integer, reload, std::move(provenance), std::move(doc));
+  p.range = range;
+  p.multiple_of = multiple_of;
+  p.get = [access](const ScenarioConfig& c) -> ParamValue {
+    return static_cast<std::int64_t>(access(c));
+  };
+  p.set = [access](ScenarioConfig& c, const ParamValue& v) {
+    using Field = std::remove_reference_t<decltype(access(c))>;
+    access(c) = static_cast<Field>(std::get<std::int64_t>(v));
+  };
+  return p;
+}
+
+template <class Access>
+Param flag(std::string key, Access access, Reload reload, std::string provenance, std::string doc) {
+  Param p = base(std::move(key), ParamType::boolean, reload, std::move(provenance), std::move(doc));
+  p.get = [access](const ScenarioConfig& c) -> ParamValue { return static_cast<bool>(access(c)); };
+  p.set = [access](ScenarioConfig& c, const ParamValue& v) { access(c) = std::get<bool>(v); };
+  return p;
+}
+
+// A choice among named values of type T (an enum, or a mineral index).
+template <class T, class Access>
+Param choice(std::string key, Access access, std::vector<std::pair<std::string, T>> names,
+             Reload reload, std::string provenance, std::string doc) {
+  Param p = base(std::move(key), ParamType::choice, reload, std::move(provenance), std::move(doc));
+  for (const auto& n : names) p.choices.push_back(n.first);
+  p.get = [access, names](const ScenarioConfig& c) -> ParamValue {
+    for (const auto& n : names)
+      if (n.second == access(c)) return n.first;
+    return std::string("?");
+  };
+  p.set = [access, names](ScenarioConfig& c, const ParamValue& v) {
+    for (const auto& n : names)
+      if (n.first == std::get<std::string>(v)) access(c) = n.second;
+  };
+  return p;
+}
+
+template <class Access>
+Param text(std::string key, Access access, Reload reload, std::string provenance, std::string doc,
+           std::function<std::string(const std::string&)> check = {}) {
+  Param p = base(std::move(key), ParamType::text, reload, std::move(provenance), std::move(doc));
+  p.get = [access](const ScenarioConfig& c) -> ParamValue { return access(c); };
+  p.set = [access](ScenarioConfig& c, const ParamValue& v) {
+    access(c) = std::get<std::string>(v);
+  };
+  p.check_text = std::move(check);
+  return p;
+}
+
+std::vector<std::pair<std::string, int>> mineral_choices() {
+  std::vector<std::pair<std::string, int>> out;
+  const std::vector<std::string> names = mineral_names();
+  for (std::size_t k = 0; k < names.size(); ++k) out.emplace_back(names[k], static_cast<int>(k));
+  return out;
+}
+
+std::string check_run_name(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  if (name.front() == '.') return "must not start with '.'";
+  if (name.size() > 200)  // a folder name: file systems allow 255 bytes
+    return "is " + std::to_string(name.size()) + " characters long; at most 200 (it names the output folder)";
+  for (const char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      return "may only hold letters, digits, '_', '-' and '.' (it names the output folder)";
+  return "";
+}
+
+void add_scenario_keys(std::vector<Param>& t) {
+  t.push_back(text("scenario.name", FIELD(scenario.name), Reload::restart, "[DEFAULT]",
+                   "Run name; names the output folder. Default: the scenario file name "
+                   "without .toml.",
+                   check_run_name));
+  t.push_back(text("scenario.description", FIELD(scenario.description), Reload::live, "[DEFAULT]",
+                   "Free text shown by `rockfrac check` and in the overlay."));
+}
+
+void add_lattice_keys(std::vector<Param>& t) {
+  t.push_back(quantity("lattice.spacing", FIELD(simulation.lattice.spacing), "mm",
+                       left_open(0, 10e-3), Reload::restart, "[D]",
+                       "Square lattice spacing dx: 50 mm / 125 particles (physics.md 2.1)."));
+  t.push_back(quantity("lattice.width", FIELD(simulation.lattice.width), "mm", left_open(0, 1.0),
+                       Reload::restart, "[P]",
+                       "Width of the parent specimen N1; a whole number of spacings."));
+  t.push_back(quantity("lattice.height", FIELD(simulation.lattice.height), "mm", left_open(0, 1.0),
+                       Reload::restart, "[P]",
+                       "Height of N1 (the loading direction); a whole number of spacings."));
+  t.push_back(choice<Arrangement>(
+      "lattice.arrangement", FIELD(simulation.lattice.arrangement),
+      {{"square", Arrangement::square},
+       {"hexagonal", Arrangement::hexagonal},
+       {"blue_noise", Arrangement::blue_noise}},
+      Reload::restart, "[P: square]",
+      "Particle arrangement filling N1: the paper's square lattice, a hexagonal (triangular) "
+      "lattice (both of area dx^2 per particle), or blue noise (a jittered square lattice "
+      "relaxed by Lloyd iterations, Lloyd 1982; each particle has its Voronoi cell's area, "
+      "mean dx^2). docs/discretisation.md."));
+  t.push_back(integer("lattice.arrangement_seed", FIELD(simulation.lattice.arrangement_seed),
+                      closed(0, 9.2e18), Reload::restart, "[DEFAULT]",
+                      "Seed of std::mt19937_64 for the blue-noise jitter (blue_noise only)."));
+  t.push_back(integer("lattice.relaxation_iterations",
+                      FIELD(simulation.lattice.relaxation_iterations), closed(0, 1000),
+                      Reload::restart, "[DEFAULT; L: Lloyd 1982]",
+                      "Lloyd iterations of the blue-noise arrangement; 30 even the Voronoi "
+                      "areas from 25 % to 5.6 % rms of dx^2, and each particle carries its own "
+                      "cell area (docs/discretisation.md)."));
+}
+
+void add_sample_keys(std::vector<Param>& t) {
+  t.push_back(choice<SampleShape>(
+      "sample.shape", FIELD(simulation.sample.shape),
+      {{"n1", SampleShape::n1},
+       {"disc", SampleShape::disc},
+       {"block", SampleShape::block},
+       {"rectangle", SampleShape::rectangle}},
+      Reload::restart, "[P]",
+      "Sample cut from the centre of N1: n1 (all of it), disc (Brazilian test), block "
+      "(compression test), rectangle (centred, for verification tests)."));
+  t.push_back(quantity("sample.disc_diameter", FIELD(simulation.sample.disc_diameter), "mm",
+                       left_open(0, 1.0), Reload::restart, "[P]", "Brazilian disc diameter D."));
+  t.push_back(quantity("sample.disc_centre_x", FIELD(simulation.sample.disc_centre[0]), "mm",
+                       closed(0, 1.0), Reload::restart, "[D]",
+                       "Disc centre x: the N1 lattice point i = 62 (physics.md 2.2)."));
+  t.push_back(quantity("sample.disc_centre_y", FIELD(simulation.sample.disc_centre[1]), "mm",
+                       closed(0, 1.0), Reload::restart, "[D]",
+                       "Disc centre y: the lattice point j = 125, which gives the paper's 12281 "
+                       "particles."));
+  t.push_back(
+      quantity("sample.block_y_min", FIELD(simulation.sample.block_y_min), "mm", closed(0, 1.0),
+               Reload::restart, "[D]",
+               "Lowest particle row kept in the block (rows j = 87..161, physics.md 2.2)."));
+  t.push_back(quantity("sample.block_y_max", FIELD(simulation.sample.block_y_max), "mm",
+                       closed(0, 1.0), Reload::restart, "[D]",
+                       "Top of the block, exclusive: 30 mm high with block_y_min [P]."));
+  t.push_back(quantity("sample.rectangle_width", FIELD(simulation.sample.rectangle_width), "mm",
+                       left_open(0, 1.0), Reload::restart, "[DEFAULT]",
+                       "Width of the centred rectangle (shape = rectangle)."));
+  t.push_back(quantity("sample.rectangle_height", FIELD(simulation.sample.rectangle_height), "mm",
+                       left_open(0, 1.0), Reload::restart, "[DEFAULT]",
+                       "Height of the centred rectangle (shape = rectangle)."));
+}
+
+void add_polycrystal_keys(std::vector<Param>& t) {
+  t.push_back(flag("polycrystal.enabled", FIELD(simulation.polycrystal.enabled), Reload::restart,
+                   "[P]",
+                   "Voronoi grains, 6:3:1 minerals and Weibull scatter (physics.md 2.3-2.8); "
+                   "false: one homogeneous mineral without scatter."));
+  t.push_back(choice<int>("polycrystal.homogeneous_mineral",
+                          FIELD(simulation.polycrystal.homogeneous_mineral), mineral_choices(),
+                          Reload::restart, "[DEFAULT]",
+                          "Mineral of the whole sample when enabled = false."));
+  t.push_back(integer("polycrystal.seed", FIELD(simulation.polycrystal.seed), closed(0, 9.2e18),
+                      Reload::restart, "[DEFAULT]",
+                      "Seed of std::mt19937_64 for the grain seeds, minerals and Weibull draws."));
+  t.push_back(quantity("polycrystal.min_seed_distance",
+                       FIELD(simulation.polycrystal.min_seed_distance), "mm", left_open(0, 0.1),
+                       Reload::restart, "[DEFAULT]",
+                       "l_min of inequality (6); the paper's text says 0.3 mm, read as 3 mm "
+                       "(physics.md 2.4)."));
+  t.push_back(quantity("polycrystal.max_seed_distance",
+                       FIELD(simulation.polycrystal.max_seed_distance), "mm", left_open(0, 0.1),
+                       Reload::restart, "[DEFAULT]",
+                       "l_max of (6): a trial point farther than this from every seed is "
+                       "rejected."));
+  t.push_back(integer("polycrystal.max_consecutive_rejections",
+                      FIELD(simulation.polycrystal.max_consecutive_rejections),
+                      closed(1, limits::max_consecutive_rejections),
+                      Reload::restart, "[DEFAULT]",
+                      "Seeding stops after this many consecutive rejected trial points."));
+  t.push_back(quantity("polycrystal.fraction_tolerance",
+                       FIELD(simulation.polycrystal.fraction_tolerance), "", left_open(0, 1),
+                       Reload::restart, "[DEFAULT]",
+                       "Minerals are redrawn until every |f_k - target_k| <= this (physics.md "
+                       "2.5)."));
+  t.push_back(integer("polycrystal.max_classification_draws",
+                      FIELD(simulation.polycrystal.max_classification_draws), closed(1, 1e9),
+                      Reload::restart, "[DEFAULT]",
+                      "Mineral classification gives up after this many draws."));
+  t.push_back(choice<WeibullConvention>(
+      "polycrystal.weibull", FIELD(simulation.polycrystal.weibull),
+      {{"mean_preserving", WeibullConvention::mean_preserving},
+       {"scale_equals_mean", WeibullConvention::scale_equals_mean}},
+      Reload::restart, "[DEFAULT]",
+      "Weibull sampling: mean_preserving w = (-ln(1-xi))^(1/m) / Gamma(1+1/m), mean 1; "
+      "scale_equals_mean: RFPA's u0 = tabulated mean (physics.md 2.8)."));
+  t.push_back(flag("polycrystal.scatter_strength", FIELD(simulation.polycrystal.scatter_strength),
+                   Reload::restart, "[P]",
+                   "Scale sigma_c and sigma_t of each particle by its Weibull w."));
+  t.push_back(flag("polycrystal.scatter_modulus", FIELD(simulation.polycrystal.scatter_modulus),
+                   Reload::restart, "[DEFAULT]",
+                   "Also scale E by an independent Weibull draw with the same m."));
+}
+
+auto mineral_member(std::size_t k, double MineralProperties::*member) {
+  auto access = [ k, member ](auto& c) -> auto& { return c.simulation.minerals[k].*member; };
+  return access;
+}
+
+void add_mineral_keys(std::vector<Param>& t) {
+  const std::vector<std::string> names = mineral_names();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::string prefix = "minerals." + names[k] + ".";
+    // Elastic constants: S8 (Carmichael 1989) for feldspar and quartz, S9 for biotite.
+    const std::string source = names[k] == "biotite" ? "S9" : "S8";
+    auto add = [&](const std::string& leaf, double MineralProperties::*member,
+                   const std::string& unit, Interval range, const std::string& provenance,
+                   const std::string& doc) {
+      t.push_back(quantity(prefix + leaf, mineral_member(k, member), unit, range, Reload::restart,
+                           provenance, doc));
+    };
+    t.push_back(quantity(
+        prefix + "volume_fraction",
+        [k](auto& c) -> auto& { return c.simulation.polycrystal.target_fractions[k]; }, "",
+        closed(0, 1), Reload::restart, "[P]",
+        "Target area fraction of the mineral (6:3:1); the three sum to 1."));
+    add("density", &MineralProperties::density, "kg/m^3", left_open(0, 20000), "[L:" + source + "]",
+        "Density rho.");
+    add("youngs_modulus", &MineralProperties::youngs_modulus, "GPa", left_open(0, 1e12),
+        "[L:" + source + " -> D]", "Young's modulus E from the aggregate K, G (physics.md 2.7).");
+    add("poisson_ratio", &MineralProperties::poisson_ratio, "", open(-1, 0.5),
+        "[L:" + source + " -> D]", "Poisson's ratio nu from the aggregate K, G.");
+    add("compressive_strength", &MineralProperties::compressive_strength, "MPa", left_open(0, 1e10),
+        "[DEFAULT]", "Mean uniaxial compressive strength sigma_c.");
+    add("tensile_strength", &MineralProperties::tensile_strength, "MPa", left_open(0, 1e10),
+        "[DEFAULT]", "Mean tensile strength sigma_t (< sigma_c; alpha = sigma_t/sigma_c).");
+    add("utss_b", &MineralProperties::utss_b, "", closed(0, 1), "[DEFAULT; P: 0.5..1 for rock]",
+        "UTSS intermediate principal stress parameter b (physics.md 4.2).");
+    add("weibull_m", &MineralProperties::weibull_m, "", closed(limits::min_weibull_m, 1e6), "[P]",
+        "Weibull homogeneity index m of the particle strengths.");
+    add("fractured_B", &MineralProperties::fractured_B, "", left_open(0, 100), "[DEFAULT]",
+        "B_f, scale of the fractured strength surface (physics.md 4.4).");
+    add("fractured_M", &MineralProperties::fractured_M, "", open(0, 1), "[DEFAULT]",
+        "M_f, pressure exponent of the fractured surface.");
+    add("damage_D1", &MineralProperties::damage_D1, "", left_open(0, 100), "[DEFAULT]",
+        "D1, failure strain scale of the damage law (physics.md 4.5).");
+    add("damage_D2", &MineralProperties::damage_D2, "", left_open(0, 100), "[DEFAULT]",
+        "D2, failure strain exponent.");
+    add("fracture_energy", &MineralProperties::fracture_energy, "N/m", left_open(0, 1e6),
+        "[DEFAULT]", "G_f of the crack-band floor eps_f_min = G_f / (sigma_t h).");
+  }
+}
+
+void add_solver_keys(std::vector<Param>& t) {
+  t.push_back(choice<std::string>(
+      "solver.material", FIELD(simulation.solver.material),
+      {{"elastic", "elastic"}, {"utss_damage", "utss_damage"}}, Reload::restart, "[DEFAULT]",
+      "Constitutive model by name: elastic, or utss_damage (UTSS strength, damage; "
+      "physics.md 4)."));
+  t.push_back(quantity("solver.smoothing_length_ratio",
+                       FIELD(simulation.solver.smoothing_length_ratio), "",
+                       closed(limits::min_smoothing_length_ratio,
+                              limits::max_smoothing_length_ratio),
+                       Reload::restart, "[P]", "h/dx (the paper: h = dx = 0.4 mm)."));
+  t.push_back(quantity("solver.courant", FIELD(simulation.solver.courant), "",
+                       left_open(0, limits::max_courant),
+                       Reload::restart, "[P]", "C in dt = C h / (c + |v|) (physics.md 3.9)."));
+  t.push_back(quantity("solver.speed_allowance", FIELD(simulation.solver.speed_allowance), "m/s",
+                       closed(0, 1e4), Reload::restart, "[DEFAULT]",
+                       "Particle speed |v| budgeted into the fixed time step."));
+  t.push_back(quantity("solver.av_alpha", FIELD(simulation.solver.av_alpha), "", closed(0, 10),
+                       Reload::live, "[DEFAULT; L:S5]",
+                       "Monaghan linear artificial viscosity alpha_Pi (physics.md 3.6)."));
+  t.push_back(quantity("solver.av_beta", FIELD(simulation.solver.av_beta), "", closed(0, 20),
+                       Reload::live, "[DEFAULT; L:S5]",
+                       "Monaghan quadratic artificial viscosity beta_Pi."));
+  t.push_back(quantity("solver.av_eta2", FIELD(simulation.solver.av_eta2), "", left_open(0, 1),
+                       Reload::restart, "[L]", "eta^2 / h^2 in mu_ij of the viscosity."));
+  t.push_back(quantity("solver.smoothing", FIELD(simulation.solver.smoothing), "",
+                       closed(0, limits::max_smoothing),
+                       Reload::live, "[DEFAULT]",
+                       "Conservative smoothing alpha_cs, 0 = off; sensible 0.01-0.1 (physics.md "
+                       "3.8)."));
+  t.push_back(flag("solver.gradient_correction", FIELD(simulation.solver.gradient_correction),
+                   Reload::restart, "[DEFAULT: off = the paper; L: Randles and Libersky 1996]",
+                   "Normalise the velocity gradient by M_i^-1, M_i = sum_j V_j (x_j - x_i) (x) "
+                   "grad W: exact for linear fields at free edges; momentum and energy sums "
+                   "stay uncorrected (docs/discretisation.md)."));
+}
+
+void add_loading_keys(std::vector<Param>& t) {
+  t.push_back(choice<LoadingTest>(
+      "loading.test", FIELD(simulation.loading.test),
+      {{"none", LoadingTest::none},
+       {"brazilian", LoadingTest::brazilian},
+       {"ucs", LoadingTest::ucs}},
+      Reload::restart, "[P]",
+      "none (free body), brazilian (disc, sigma_t = 2 P / (pi D)), ucs (block, sigma_c = P / "
+      "W)."));
+  t.push_back(quantity("loading.strain_rate", FIELD(simulation.loading.strain_rate), "/s",
+                       left_open(0, 1e6), Reload::live, "[DEFAULT]",
+                       "Nominal strain rate after the ramp; platen speed v0 = rate L / 2 with "
+                       "both platens moving (physics.md 5.2-5.3). Live: v0 changes at once, t0 "
+                       "stays."));
+  t.push_back(quantity("loading.ramp_time", FIELD(simulation.loading.ramp_time), "s", closed(0, 10),
+                       Reload::restart, "[DEFAULT]",
+                       "t0 of the linear velocity ramp; 0 = max(0.1 reference_strain / "
+                       "strain_rate, ramp_transit_times L / c_max)."));
+  t.push_back(quantity("loading.ramp_transit_times",
+                       FIELD(simulation.loading.ramp_transit_times), "", closed(0, 100),
+                       Reload::restart, "[DEFAULT]",
+                       "Lower bound of the derived t0 in longitudinal wave transits L / c_max: a "
+                       "shorter ramp is an impact (rho c v into the sample); 0 = off."));
+  t.push_back(quantity("loading.reference_strain", FIELD(simulation.loading.reference_strain), "",
+                       left_open(0, 1), Reload::restart, "[DEFAULT]",
+                       "eps_ref ~ sigma_c,mix / E_mix, sets the derived ramp time."));
+  t.push_back(flag("loading.one_platen_moving", FIELD(simulation.loading.one_platen_moving),
+                   Reload::restart, "[DEFAULT]",
+                   "false: both platens move, rate = 2 v0 / L; true: one moves, rate = v0 / L."));
+  t.push_back(flag("loading.sticking_platens", FIELD(simulation.loading.sticking_platens),
+                   Reload::restart, "[DEFAULT]", "false: free-slip platens; true: sticking."));
+}
+
+void add_stop_keys(std::vector<Param>& t) {
+  t.push_back(quantity("stop.nominal_strain", FIELD(simulation.loading.stop_nominal_strain), "",
+                       closed(0, 1), Reload::live, "[DEFAULT: 3 eps_ref]",
+                       "Stop at this nominal strain 2 u / L; 0 = off."));
+  t.push_back(quantity("stop.post_peak_fraction", FIELD(simulation.loading.stop_post_peak_fraction),
+                       "", right_open(0, 1), Reload::live, "[DEFAULT]",
+                       "After the peak, stop when the average platen force falls below this "
+                       "fraction of the peak; 0 = off."));
+  t.push_back(quantity("stop.post_peak_strain_ratio",
+                       FIELD(simulation.loading.stop_post_peak_strain_ratio), "", closed(0, 1000),
+                       Reload::live, "[DEFAULT]",
+                       "Stop when the nominal strain reaches this multiple of the strain at the "
+                       "peak force (the 1 /s disc splits fully between 2 and 3 x); 0 = off."));
+  t.push_back(quantity("stop.end_time", FIELD(stop.end_time), "s", closed(0, 100), Reload::live,
+                       "[DEFAULT]", "Stop at this simulated time; 0 = off."));
+  t.push_back(integer("stop.max_steps", FIELD(stop.max_steps), closed(0, 1e12), Reload::live,
+                      "[DEFAULT]", "Stop after this many leap-frog steps; 0 = off."));
+}
+
+void add_output_keys(std::vector<Param>& t) {
+  Param fields = base("output.fields", ParamType::choice_list, Reload::live, "[DEFAULT]",
+                      "Fields drawn into frames/<field>_NNNNN.png (one image sequence each).");
+  for (const std::string_view n : render_field_names()) fields.choices.emplace_back(n);
+  fields.get = [](const ScenarioConfig& c) -> ParamValue {
+    std::vector<std::string> names;
+    for (const RenderField f : c.output.fields) names.emplace_back(render_field_name(f));
+    return names;
+  };
+  fields.set = [](ScenarioConfig& c, const ParamValue& v) {
+    c.output.fields.clear();
+    for (const std::string& n : std::get<std::vector<std::string>>(v))
+      c.output.fields.push_back(*render_field_from_name(n));
+  };
+  t.push_back(std::move(fields));
+  t.push_back(choice<FrameSchedule>(
+      "output.frame_every", FIELD(output.frame_every),
+      {{"strain", FrameSchedule::strain}, {"time", FrameSchedule::time}}, Reload::live, "[DEFAULT]",
+      "Space frames by nominal strain (comparable across rates) or by simulated time."));
+  t.push_back(quantity("output.frame_strain_interval", FIELD(output.frame_strain_interval), "",
+                       left_open(0, 1), Reload::live, "[DEFAULT]",
+                       "Nominal strain between frames (frame_every = strain)."));
+  t.push_back(quantity("output.frame_time_interval", FIELD(output.frame_time_interval), "s",
+                       left_open(0, 10), Reload::live, "[DEFAULT]",
+                       "Simulated time between frames (frame_every = time)."));
+  t.push_back(integer("output.image_width", FIELD(output.image_width), closed(16, 8192),
+                      Reload::restart, "[DEFAULT]", "Frame width in pixels, even (ffmpeg yuv420p).",
+                      2));
+  t.push_back(integer("output.image_height", FIELD(output.image_height), closed(16, 8192),
+                      Reload::restart, "[DEFAULT]", "Frame height in pixels, even.", 2));
+  t.push_back(flag("output.overlay", FIELD(output.overlay), Reload::live, "[DEFAULT]",
+                   "Draw the overlay (time, strain, force curve, colour bar) on every frame."));
+  t.push_back(integer("output.vtk_every", FIELD(output.vtk_every), closed(0, 1e6), Reload::live,
+                      "[DEFAULT]", "Write a VTK file every N frames for ParaView; 0 = off."));
+  t.push_back(flag("output.animation", FIELD(output.animation), Reload::live, "[DEFAULT]",
+                   "Encode each field's frames into a video at the end (needs ffmpeg): "
+                   "animation.mp4 and .gif of the first field, animation_<field>.mp4 of the "
+                   "others."));
+  t.push_back(quantity("output.animation_fps", FIELD(output.animation_fps), "", closed(1, 120),
+                       Reload::live, "[DEFAULT]", "Frames per second of the animations."));
+  t.push_back(integer("output.curve_rows_per_frame", FIELD(output.curve_rows_per_frame),
+                      closed(1, 10000), Reload::live, "[DEFAULT]",
+                      "Rows of curves.csv per frame, evenly spaced in steps; the last is at the "
+                      "frame's end."));
+  t.push_back(integer("output.checkpoint_every", FIELD(output.checkpoint_every), closed(0, 1e6),
+                      Reload::live, "[DEFAULT]",
+                      "Write checkpoint.bin every N frames; 0 = only at the end, on Ctrl-C and "
+                      "on errors."));
+  t.push_back(quantity("output.checkpoint_minutes", FIELD(output.checkpoint_minutes), "",
+                       closed(0, 1e6), Reload::live, "[DEFAULT]",
+                       "Also write a checkpoint when this many minutes of wall time passed "
+                       "since the last one; 0 = off."));
+}
+
+void add_probe_keys(std::vector<Param>& t) {
+  t.push_back(integer("probes.crack_particles", FIELD(probes.crack_particles), closed(1, 1e9),
+                      Reload::live, "[DEFAULT]",
+                      "The first crack is visible when a connected set of this many particles "
+                      "with D >= crack_damage exists."));
+  t.push_back(integer("probes.crack_check_every", FIELD(probes.crack_check_every), closed(1, 1e9),
+                      Reload::live, "[DEFAULT]",
+                      "Steps between crack checks (at steps divisible by it)."));
+  t.push_back(quantity("probes.crack_damage", FIELD(probes.crack_damage), "", left_open(0, 1),
+                       Reload::live, "[P: physics.md 4.6]",
+                       "Damage from which a particle counts as cracked."));
+  t.push_back(integer("probes.fragment_min_particles", FIELD(probes.fragment_min_particles),
+                      closed(1, 1e9), Reload::live, "[DEFAULT]",
+                      "Fragments in summary.json count from this many particles up."));
+}
+
+// Unit in which a field's colour range is written.
+std::string colour_unit(RenderField f) {
+  switch (f) {
+    case RenderField::sxx:
+    case RenderField::syy:
+    case RenderField::sxy:
+    case RenderField::pressure:
+      return "MPa";
+    case RenderField::velocity:
+      return "m/s";
+    default:
+      return "";
+  }
+}
+
+void add_colour_keys(std::vector<Param>& t) {
+  for (int i = 0; i < render_field_count; ++i) {
+    const auto field = static_cast<RenderField>(i);
+    if (!is_scalar_field(field)) continue;
+    const std::string name(render_field_name(field));
+    const std::string prefix = "colour." + name + ".";
+    t.push_back(flag(
+        prefix + "auto", [i](auto& c) -> auto& { return c.output.colour[i].automatic; },
+        Reload::live, "[DEFAULT]",
+        "Fit the colour range of " + name + " to each frame; false: use min, max."));
+    t.push_back(quantity(
+        prefix + "min", [i](auto& c) -> auto& { return c.output.colour[i].min; },
+        colour_unit(field), unbounded(), Reload::live, "[DEFAULT]",
+        "Value at the bottom of the colour map of " + name + " (auto = false)."));
+    t.push_back(quantity(
+        prefix + "max", [i](auto& c) -> auto& { return c.output.colour[i].max; },
+        colour_unit(field), unbounded(), Reload::live, "[DEFAULT]",
+        "Value at the top of the colour map of " + name + " (auto = false)."));
+  }
+}
+
+void add_run_keys(std::vector<Param>& t) {
+  t.push_back(integer("run.threads", FIELD(run.threads), closed(0, 1024), Reload::live, "[DEFAULT]",
+                      "OpenMP threads; 0 = the OpenMP default. Results do not depend on it."));
+}
+
+#undef FIELD
+
+std::vector<Param> build_schema() {
+  std::vector<Param> t;
+  add_scenario_keys(t);
+  add_lattice_keys(t);
+  add_sample_keys(t);
+  add_polycrystal_keys(t);
+  add_mineral_keys(t);
+  add_solver_keys(t);
+  add_loading_keys(t);
+  add_stop_keys(t);
+  add_output_keys(t);
+  add_colour_keys(t);
+  add_probe_keys(t);
+  add_run_keys(t);
+  return t;
+}
+
+std::string format_bound(const Param& p, double v) {
+  if (p.type == ParamType::integer) return std::to_string(static_cast<std::int64_t>(v));
+  return format_quantity(v, p.unit);
+}
+
+std::string interval_text(const Param& p) {
+  const Interval& r = p.range;
+  if (!r.min && !r.max) return "";
+  std::string s;
+  if (r.min) s += format_bound(p, *r.min) + (r.min_open ? " < " : " <= ");
+  s += "value";
+  if (r.max) s += (r.max_open ? " < " : " <= ") + format_bound(p, *r.max);
+  return s;
+}
+
+bool inside(const Interval& r, double v) {
+  if (r.min && (r.min_open ? !(v > *r.min) : !(v >= *r.min))) return false;
+  if (r.max && (r.max_open ? !(v < *r.max) : !(v <= *r.max))) return false;
+  return true;
+}
+
+std::string choice_error(const Param& p, const std::string& value) {
+  std::string message = "'" + value + "' is not one of " + join_text(p.choices, ", ");
+  if (const auto near = nearest_name(value, p.choices))
+    message += "; did you mean '" + *near + "'?";
+  return message;
+}
+
+}  // namespace
+
+std::string join_text(const std::vector<std::string>& items, const std::string& separator) {
+  std::string out;
+  for (const std::string& s : items) out += (out.empty() ? "" : separator) + s;
+  return out;
+}
+
+std::string_view reload_name(Reload r) { return r == Reload::live ? "live" : "restart"; }
+
+const std::vector<Param>& schema() {
+  static const std::vector<Param> table = build_schema();
+  return table;
+}
+
+const Param* find_param(std::string_view key) {
+  for (const Param& p : schema())
+    if (p.key == key) return &p;
+  return nullptr;
+}
+
+std::vector<std::string> all_key_names() {
+  std::vector<std::string> names = {"schema_version", "include"};
+  for (const Param& p : schema()) names.push_back(p.key);
+  return names;
+}
+
+std::string check_value(const Param& p, const ParamValue& value) {
+  switch (p.type) {
+    case ParamType::real: {
+      const double v = std::get<double>(value);
+      if (!std::isfinite(v)) return "must be a finite number";
+      if (!inside(p.range, v)) return "out of range; allowed " + interval_text(p);
+      return "";
+    }
+    case ParamType::integer: {
+      const auto v = std::get<std::int64_t>(value);
+      if (!inside(p.range, static_cast<double>(v)))
+        return "out of range; allowed " + interval_text(p);
+      if (v % p.multiple_of != 0)
+        return p.multiple_of == 2 ? "must be an even number"
+                                  : "must be a multiple of " + std::to_string(p.multiple_of);
+      return "";
+    }
+    case ParamType::boolean:
+      return "";
+    case ParamType::choice: {
+      const auto& v = std::get<std::string>(value);
+      if (std::find(p.choices.begin(), p.choices.end(), v) == p.choices.end())
+        return choice_error(p, v);
+      return "";
+    }
+    case ParamType::text: {
+      const auto& text = std::get<std::string>(value);
+      if (std::string problem = check_toml_text(text); !problem.empty()) return problem;
+      return p.check_text ? p.check_text(text) : "";
+    }
+    case ParamType::choice_list: {
+      const auto& items = std::get<std::vector<std::string>>(value);
+      if (items.empty()) return "must list at least one of " + join_text(p.choices, ", ");
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        if (std::find(p.choices.begin(), p.choices.end(), items[i]) == p.choices.end())
+          return choice_error(p, items[i]);
+        if (std::find(items.begin(), items.begin() + static_cast<long>(i), items[i]) !=
+            items.begin() + static_cast<long>(i))
+          return "'" + items[i] + "' is listed twice";
+      }
+      return "";
+    }
+  }
+  return "";
+}
+
+std::string describe_allowed(const Param& p) {
+  switch (p.type) {
+    case ParamType::real: {
+      std::string s = p.unit.empty() ? std::string("a number")
+                                     : dimension_name(p.dimension) + " (units " +
+                                           dimension_units(p.dimension) +
+                                           "; a plain number is in " + si_unit(p.dimension) + ")";
+      const std::string range = interval_text(p);
+      return range.empty() ? s : s + ", " + range;
+    }
+    case ParamType::integer: {
+      std::string s = p.multiple_of == 2 ? "an even integer" : "an integer";
+      const std::string range = interval_text(p);
+      return range.empty() ? s : s + ", " + range;
+    }
+    case ParamType::boolean:
+      return "true or false";
+    case ParamType::choice:
+      return "one of " + join_text(p.choices, ", ");
+    case ParamType::text:
+      return "a string";
+    case ParamType::choice_list:
+      return "an array of distinct names from " + join_text(p.choices, ", ");
+  }
+  return "";
+}
+
+std::string describe_range(const Param& p) {
+  switch (p.type) {
+    case ParamType::real:
+    case ParamType::integer: {
+      std::string range = interval_text(p);
+      if (range.empty()) range = "any";
+      return p.multiple_of == 2 ? "even, " + range : range;
+    }
+    case ParamType::boolean:
+      return "true, false";
+    case ParamType::choice:
+      return join_text(p.choices, ", ");
+    case ParamType::text:
+      return "text";
+    case ParamType::choice_list:
+      return "list of " + join_text(p.choices, ", ");
+  }
+  return "";
+}
+
+std::string format_toml_value(const Param& p, const ParamValue& value) {
+  switch (p.type) {
+    case ParamType::real: {
+      const double v = std::get<double>(value);
+      if (!p.unit.empty()) return toml_quote(format_quantity(v, p.unit));
+      std::string s = format_number(v);
+      if (s.find_first_of(".e") == std::string::npos) s += ".0";
+      return s;
+    }
+    case ParamType::integer:
+      return std::to_string(std::get<std::int64_t>(value));
+    case ParamType::boolean:
+      return std::get<bool>(value) ? "true" : "false";
+    case ParamType::choice:
+    case ParamType::text:
+      return toml_quote(std::get<std::string>(value));
+    case ParamType::choice_list: {
+      std::vector<std::string> quoted;
+      for (const std::string& s : std::get<std::vector<std::string>>(value))
+        quoted.push_back(toml_quote(s));
+      return std::string("[").append(join_text(quoted, ", ")).append("]");
+    }
+  }
+  return "";
+}
+
+std::string format_plain_value(const Param& p, const ParamValue& value) {
+  switch (p.type) {
+    case ParamType::real:
+      return format_quantity(std::get<double>(value), p.unit);
+    case ParamType::choice:
+    case ParamType::text:
+      return std::get<std::string>(value);
+    case ParamType::choice_list:
+      return join_text(std::get<std::vector<std::string>>(value), ", ");
+    default:
+      return format_toml_value(p, value);
+  }
+}
+
+std::string format_bare_value(const Param& p, const ParamValue& value) {
+  if (p.type == ParamType::real) return format_number_in(std::get<double>(value), p.unit);
+  if (p.type == ParamType::choice_list)
+    return join_text(std::get<std::vector<std::string>>(value), "-");
+  return format_plain_value(p, value);
+}
+
+std::optional<std::string> nearest_name(std::string_view name,
+                                        const std::vector<std::string>& candidates) {
+  // Optimal string alignment distance: insertions, deletions, substitutions and adjacent
+  // transpositions each cost 1.
+  auto distance = [](std::string_view a, std::string_view b) {
+    const std::size_t n = a.size(), m = b.size();
+    std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+    for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= n; ++i)
+      for (std::size_t j = 1; j <= m; ++j) {
+        const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+        if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+          d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    return d[n][m];
+  };
+  // Up to one edit per five characters (at least 1, at most 3) reads as a misspelling.
+  const std::size_t allowed = std::clamp<std::size_t>(name.size() / 5, 1, 3);
+  std::optional<std::string> best;
+  std::size_t best_distance = allowed + 1;
+  for (const std::string& c : candidates) {
+    const std::size_t d = distance(name, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace rockfrac::app

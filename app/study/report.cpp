@@ -1,0 +1,322 @@
+#include "app/study/report.h"
+
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "app/cli/requests.h"
+#include "app/study/report_figures.h"
+#include "app/sys/atomic_file.h"
+
+namespace rockfrac::app {
+namespace fs = std::filesystem;
+namespace {
+
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string join(const std::vector<std::string>& parts, const std::string& sep) {
+  std::string out;
+  for (std::size_t k = 0; k < parts.size(); ++k) out += (k ? sep : "") + parts[k];
+  return out;
+}
+
+// ---- checks ---------------------------------------------------------------------------------
+
+ReportCheck strengths_increase(const TestSeries& s) {
+  ReportCheck c{"2-" + s.test, s.test + ": the strength increases with the strain rate across "
+                "the default rates", "", s.dynamic.size() >= 2};
+  std::vector<std::string> values;
+  for (std::size_t k = 0; k < s.dynamic.size(); ++k) {
+    const RunResult& r = s.dynamic[k].summary;
+    values.push_back(fixed(r.strength * 1e-6, 2) + " MPa at " + rate_text(r.strain_rate));
+    if (k > 0 && !(r.strength > s.dynamic[k - 1].summary.strength)) c.holds = false;
+  }
+  c.measured = join(values, "; ");
+  return c;
+}
+
+std::vector<ReportCheck> disc_fragments(const TestSeries& s) {
+  std::vector<ReportCheck> checks;
+  if (s.dynamic.empty()) return checks;
+  const ReportRun& low = s.dynamic.front();
+  const ReportRun& high = s.dynamic.back();
+  ReportCheck split{"3a", "at the lowest default rate the disc splits along the loaded diameter "
+                    "into two main fragments", "", false};
+  split.holds = low.main_fragments == 2 && low.split_along_loaded_diameter;
+  split.measured = rate_text(low.summary.strain_rate) + ": " + std::to_string(low.main_fragments) +
+                   " main fragments (>= 10 % of the particles each), the two largest " +
+                   (low.split_along_loaded_diameter ? "on opposite sides" : "not on opposite sides") +
+                   " of the loaded diameter; " + std::to_string(low.summary.fragments) +
+                   " fragments of >= " + std::to_string(low.summary.fragment_min_particles) +
+                   " particles";
+  checks.push_back(split);
+  ReportCheck more{"3b", "at the highest rate the disc breaks into more fragments, with damaged "
+                   "zones at the platens", "", false};
+  more.holds = high.summary.fragments > low.summary.fragments &&
+               high.platen_zone_cracked > low.platen_zone_cracked &&
+               high.platen_zone_cracked > high.interior_cracked;
+  more.measured = "fragments " + std::to_string(high.summary.fragments) + " at " +
+                  rate_text(high.summary.strain_rate) + " vs " +
+                  std::to_string(low.summary.fragments) + " at " +
+                  rate_text(low.summary.strain_rate) + "; cracked within 5 mm of the platens " +
+                  fixed(100 * high.platen_zone_cracked, 1) + " % vs " +
+                  fixed(100 * low.platen_zone_cracked, 1) + " %, elsewhere " +
+                  fixed(100 * high.interior_cracked, 1) + " % vs " +
+                  fixed(100 * low.interior_cracked, 1) + " %";
+  checks.push_back(more);
+  return checks;
+}
+
+ReportCheck first_crack_earlier(const TestSeries& s) {
+  ReportCheck c{"4-" + s.test, s.test + ": the first visible crack comes at a lower fraction "
+                "of the peak load at the highest rate than at the lowest", "", false};
+  if (s.dynamic.size() < 2) return c;
+  auto describe = [](const RunResult& r) {
+    if (!r.has_first_crack) return rate_text(r.strain_rate) + ": no crack";
+    return rate_text(r.strain_rate) + ": " + fixed(r.first_crack_fraction, 3) + " of the peak" +
+           (r.first_crack_before_peak ? "" : " (after the peak)");
+  };
+  const RunResult& low = s.dynamic.front().summary;
+  const RunResult& high = s.dynamic.back().summary;
+  c.holds = low.first_crack_before_peak && high.first_crack_before_peak &&
+            high.first_crack_fraction < low.first_crack_fraction;
+  std::vector<std::string> all;
+  for (const ReportRun& r : s.dynamic) all.push_back(describe(r.summary));
+  c.measured = join(all, "; ");
+  return c;
+}
+
+// Every run's platen force mismatch (a member of ReportRun, a fraction of P_max) within 5 %.
+ReportCheck forces_agree(const TestSeries& s, const std::string& id, const std::string& statement,
+                         double ReportRun::*mismatch) {
+  ReportCheck c{id + "-" + s.test, s.test + statement, "", true};
+  std::vector<std::string> values;
+  for (const ReportRun* r : s.all_runs()) {
+    values.push_back(fixed(100 * r->*mismatch, 1) + " % at " + rate_text(r->summary.strain_rate));
+    if (!(r->*mismatch <= 0.05)) c.holds = false;
+  }
+  c.measured = join(values, "; ");
+  return c;
+}
+
+// Beyond issue 7: the damage onset (report_runs.h) instead of the D >= 0.99 crack.
+ReportCheck damage_onset_earlier(const TestSeries& s) {
+  ReportCheck c{"4b-" + s.test, s.test + " (extra): damage starts (50 particles with D > 0) at a "
+                "lower fraction of the peak load at the highest rate than at the lowest", "", false};
+  if (s.dynamic.size() < 2) return c;
+  const ReportRun& low = s.dynamic.front();
+  const ReportRun& high = s.dynamic.back();
+  c.holds = low.damage_onset_before_peak && high.damage_onset_before_peak &&
+            high.damage_onset_fraction < low.damage_onset_fraction;
+  std::vector<std::string> all;
+  for (const ReportRun& r : s.dynamic)
+    all.push_back(rate_text(r.summary.strain_rate) + ": " + fixed(r.damage_onset_fraction, 2));
+  c.measured = join(all, "; ");
+  return c;
+}
+
+ReportCheck reference_done(const TestSeries& s) {
+  ReportCheck c{"6-" + s.test, s.test + ": the quasi-static reference run completes and both DIF "
+                "normalisations are given", "", false};
+  if (!s.reference) {
+    c.measured = "no reference run (a rate at most a tenth of the next)";
+    return c;
+  }
+  const RunResult& r = s.reference->summary;
+  bool all_finite = std::isfinite(r.strength) && r.strength > 0;
+  for (const ReportRun& run : s.dynamic) {
+    const DifValues d = dif_of(s, run);
+    all_finite = all_finite && std::isfinite(d.strength_by_lowest) &&
+                 std::isfinite(d.strength_by_reference);
+  }
+  c.holds = r.status == "complete" && all_finite;
+  c.measured = rate_text(r.strain_rate) + ": " + r.status + " (stop: " + r.stop_reason + "), " +
+               std::to_string(r.steps) + " steps, strength " + fixed(r.strength * 1e-6, 2) +
+               " MPa; DIF at the highest rate " +
+               (s.dynamic.empty() ? std::string("-")
+                                  : fixed(dif_of(s, s.dynamic.back()).strength_by_lowest, 2) +
+                                        " (by the lowest rate), " +
+                                        fixed(dif_of(s, s.dynamic.back()).strength_by_reference, 2) +
+                                        " (by the reference)");
+  return c;
+}
+
+}  // namespace
+
+std::vector<ReportCheck> report_checks(const std::vector<TestSeries>& all) {
+  std::vector<ReportCheck> checks;
+  for (const TestSeries& s : all) checks.push_back(strengths_increase(s));
+  if (const TestSeries* disc = find_series(all, "brazilian"))
+    for (ReportCheck& c : disc_fragments(*disc)) checks.push_back(std::move(c));
+  for (const TestSeries& s : all) checks.push_back(first_crack_earlier(s));
+  for (const TestSeries& s : all) checks.push_back(damage_onset_earlier(s));
+  for (const TestSeries& s : all)
+    checks.push_back(forces_agree(s, "5", ": before the peak the upper and lower platen forces "
+                                  "agree within 5 % (max abs(P_top - P_bot) / P_max) at every rate",
+                                  &ReportRun::platen_force_mismatch));
+  // Beyond issue 7: the same on the rising branch only (up to 0.8 P_max).
+  for (const TestSeries& s : all)
+    checks.push_back(forces_agree(s, "5b", " (extra): on the rising branch (up to 0.8 P_max) the "
+                                  "platen forces agree within 5 % of P_max at every rate",
+                                  &ReportRun::rising_branch_mismatch));
+  for (const TestSeries& s : all) checks.push_back(reference_done(s));
+  return checks;
+}
+
+namespace {
+
+// One row per run with its table cells; `markdown` picks the shorter set.
+std::vector<std::vector<std::string>> strength_rows(const std::vector<TestSeries>& all, bool markdown) {
+  std::vector<std::vector<std::string>> rows;
+  for (const TestSeries& s : all)
+    for (const ReportRun* run : s.all_runs()) {
+      const RunResult& r = run->summary;
+      const DifValues d = dif_of(s, *run);
+      const bool reference = s.reference && run == &*s.reference;
+      const std::string crack =
+          r.has_first_crack ? fixed(r.first_crack_fraction, 3) + (r.first_crack_before_peak ? "" : " (after)")
+                            : "-";
+      if (markdown) {
+        rows.push_back({s.test, rate_text(r.strain_rate) + (reference ? " (ref.)" : ""),
+                        fixed(r.strength * 1e-6, 2), fixed(d.strength_by_lowest, 3),
+                        fixed(d.strength_by_reference, 3), fixed(r.mean_pressure_at_peak * 1e-6, 2),
+                        fixed(d.pressure_by_lowest, 3), fixed(d.pressure_by_reference, 3),
+                        fixed(r.nominal_strain_at_peak * 1e3, 3), crack,
+                        fixed(run->damage_onset_fraction, 2),
+                        std::to_string(r.fragments) + " (" + std::to_string(run->main_fragments) + ")",
+                        fixed(100 * run->platen_force_mismatch, 1) + " (" +
+                            fixed(100 * run->rising_branch_mismatch, 1) + ")",
+                        fixed(100 * run->platen_zone_cracked, 1), r.status + " / " + r.stop_reason,
+                        fixed(r.wall_seconds, 0)});
+        continue;
+      }
+      rows.push_back({s.test, r.scenario, fixed(r.strain_rate, 6), reference ? "true" : "false",
+                      r.status, r.stop_reason, fixed(r.peak_force, 1), fixed(r.strength * 1e-6, 4),
+                      fixed(d.strength_by_lowest, 4), fixed(d.strength_by_reference, 4),
+                      fixed(r.mean_pressure_at_peak * 1e-6, 4), fixed(d.pressure_by_lowest, 4),
+                      fixed(d.pressure_by_reference, 4), fixed(r.nominal_strain_at_peak, 7),
+                      fixed(r.strain_rate_at_peak, 4),
+                      r.has_first_crack ? fixed(r.first_crack_time * 1e6, 3) : "",
+                      r.has_first_crack ? fixed(r.first_crack_fraction, 4) : "",
+                      r.has_first_crack ? (r.first_crack_before_peak ? "true" : "false") : "",
+                      fixed(run->damage_onset_fraction, 4),
+                      std::to_string(r.fragments), std::to_string(run->main_fragments),
+                      r.fragment_sizes.empty() ? "0" : std::to_string(r.fragment_sizes.front()),
+                      fixed(run->platen_force_mismatch, 4), fixed(run->rising_branch_mismatch, 4),
+                      fixed(run->platen_zone_cracked, 4),
+                      fixed(run->interior_cracked, 4), std::to_string(r.particles),
+                      std::to_string(r.steps), fixed(r.wall_seconds, 1)});
+    }
+  return rows;
+}
+
+std::string markdown_table(const std::vector<std::string>& header,
+                           const std::vector<std::vector<std::string>>& rows) {
+  std::ostringstream s;
+  s << "| " << join(header, " | ") << " |\n|";
+  for (std::size_t k = 0; k < header.size(); ++k) s << "---|";
+  s << "\n";
+  for (const auto& row : rows) s << "| " << join(row, " | ") << " |\n";
+  return s.str();
+}
+
+}  // namespace
+
+std::string strengths_table_csv(const std::vector<TestSeries>& all) {
+  const std::vector<std::string> header = {
+      "test", "run", "strain_rate_per_s", "reference", "status", "stop_reason",
+      "peak_force_N_per_m", "strength_MPa", "dif_by_lowest", "dif_by_reference",
+      "mean_pressure_at_peak_MPa", "pressure_dif_by_lowest", "pressure_dif_by_reference",
+      "nominal_strain_at_peak", "strain_rate_at_peak_per_s", "first_crack_time_us",
+      "first_crack_fraction_of_peak", "first_crack_before_peak", "damage_onset_fraction_of_peak",
+      "fragments", "main_fragments", "largest_fragment", "platen_force_mismatch",
+      "rising_branch_mismatch", "platen_zone_cracked", "interior_cracked",
+      "particles", "steps", "wall_s"};
+  std::string out = join(header, ",") + "\n";
+  for (const auto& row : strength_rows(all, false)) out += join(row, ",") + "\n";
+  return out;
+}
+
+std::string strengths_table_markdown(const std::vector<TestSeries>& all) {
+  return markdown_table({"test", "strain rate", "strength [MPa]", "DIF (lowest)", "DIF (ref.)",
+                         "p at peak [MPa]", "p DIF (lowest)", "p DIF (ref.)", "strain at peak [1e-3]",
+                         "first crack [P/P_max]", "damage onset [P/P_max]", "fragments (main)",
+                         "P_top-P_bot [% P_max] (rising)",
+                         "cracked at platens [%]", "status / stop", "wall [s]"},
+                        strength_rows(all, true));
+}
+
+std::string fragments_csv(const std::vector<TestSeries>& all) {
+  std::string out = "test,run,strain_rate_per_s,rank,particles\n";
+  for (const TestSeries& s : all)
+    for (const ReportRun* run : s.all_runs()) {
+      const RunResult& r = run->summary;
+      for (std::size_t k = 0; k < r.fragment_sizes.size(); ++k)
+        out += s.test + "," + r.scenario + "," + fixed(r.strain_rate, 6) + "," +
+               std::to_string(k + 1) + "," + std::to_string(r.fragment_sizes[k]) + "\n";
+    }
+  return out;
+}
+
+std::string checks_markdown(const std::vector<ReportCheck>& checks) {
+  std::vector<std::vector<std::string>> rows;
+  for (const ReportCheck& c : checks)
+    rows.push_back({c.id, c.statement, c.measured, c.holds ? "holds" : "**does not hold**"});
+  return markdown_table({"#", "finding", "measured", ""}, rows);
+}
+
+int write_report(const ReportOptions& options, std::ostream& out, std::ostream& err) {
+  const fs::path out_dir = options.out_dir.empty() ? options.runs_dir / "report" : options.out_dir;
+  std::vector<TestSeries> series;
+  try {
+    series = load_report_runs(options.runs_dir);
+  } catch (const std::exception& e) {
+    err << "rockfrac report: " << e.what() << "\n";
+    return exit_usage;
+  }
+  fs::create_directories(out_dir);
+  std::vector<std::string> problems;
+  FigureInputs figures{&series, {}};
+  try {
+    if (!options.experiments_csv.empty())
+      figures.tensile_experiments = read_experiment_points(options.experiments_csv);
+  } catch (const std::exception& e) {
+    problems.push_back(std::string("experiments: ") + e.what() + " (fig14 goes without them)");
+  }
+  const std::vector<ReportCheck> checks = report_checks(series);
+  write_file_atomically(out_dir / "strengths.csv", strengths_table_csv(series));
+  write_file_atomically(out_dir / "strengths.md", strengths_table_markdown(series));
+  write_file_atomically(out_dir / "fragments.csv", fragments_csv(series));
+  write_file_atomically(out_dir / "checks.md", checks_markdown(checks));
+  const std::vector<std::string> pngs = write_figures(figures, out_dir, problems);
+
+  std::ostringstream index;
+  index << "# rockfrac report of " << options.runs_dir.string() << "\n\n"
+        << "Made by `rockfrac report`; docs/reproduction.md defines every column and check.\n\n"
+        << "## Strengths (paper Table 4)\n\n" << strengths_table_markdown(series)
+        << "\nDIF (lowest): over the lowest default rate, as the paper; DIF (ref.): over the "
+           "quasi-static reference. p: volume-mean pressure at the peak (physics.md 5.7).\n\n"
+        << "## Checks (issue 7)\n\n" << checks_markdown(checks) << "\n## Figures\n\n";
+  for (const std::string& png : pngs) index << "![" << png << "](" << png << ")\n\n";
+  if (!problems.empty()) {
+    index << "## Problems\n\n";
+    for (const std::string& p : problems) index << "- " << p << "\n";
+  }
+  write_file_atomically(out_dir / "README.md", index.str());
+
+  int holding = 0;
+  for (const ReportCheck& c : checks) holding += c.holds;
+  out << "rockfrac report: " << series.size() << " tests, " << pngs.size() << " figures, "
+      << holding << " of " << checks.size() << " checks hold; " << (out_dir / "README.md").string()
+      << "\n";
+  for (const std::string& p : problems) err << "rockfrac report: " << p << "\n";
+  return problems.empty() ? exit_ok : exit_run_failed;
+}
+
+}  // namespace rockfrac::app

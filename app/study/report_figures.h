@@ -1,0 +1,50 @@
+// The figures of `rockfrac report` (app/report.h): gnuplot scripts (pngcairo) over data
+// files the report writes, and frame tiles cut from the runs' damage frames. Each figure is
+// kept as its script and data, so a user can restyle it (`gnuplot figures/fig06_*.gp`).
+//
+//   fig06_brazilian_force_displacement.png  P_top, P_bot, P_avg against platen displacement per
+//                                           rate, markers at the frames of fig07 (paper Fig. 6)
+//   fig07_brazilian_fracture_process.png    damage frames from the first crack on (Fig. 7)
+//   fig09_brazilian_failure_patterns.png    final damage at the reference, low, middle, high rate (Fig. 9)
+//   fig10_ucs_stress_strain.png             as fig06 for the block, stress against strain (Fig. 10)
+//   fig11_ucs_fracture_process.png          (Fig. 11)
+//   fig12_ucs_all_curves.png                every average stress-strain curve together (Fig. 12)
+//   fig13_ucs_failure_patterns.png          (Fig. 13)
+//   fig14_dif.png                           DIF of strengths and mean pressure, normalised by the
+//                                           lowest default rate and by the reference (Fig. 14)
+//   fragments.png                           fragment sizes by rank per run
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/study/report_runs.h"
+
+namespace rockfrac::app {
+
+// Frames per fracture-process row (fig07, fig11).
+inline constexpr int sequence_length = 5;
+
+// One experimental point of data/experiments/ (DIF against strain rate).
+struct ExperimentPoint {
+  double strain_rate = 0.0;  // [1/s]
+  double dif = 0.0;          // dynamic / static strength, as the source gives it
+  std::string source;
+};
+// The rows of a CSV of data/experiments/ with strain_rate_per_s and dif columns. Throws
+// std::runtime_error naming the file when it cannot be read or lacks a column.
+std::vector<ExperimentPoint> read_experiment_points(const std::filesystem::path& csv);
+
+struct FigureInputs {
+  const std::vector<TestSeries>* series = nullptr;
+  std::vector<ExperimentPoint> tensile_experiments;
+};
+
+// Writes data/, tiles/ and figures/*.gp under out_dir and runs gnuplot on every script.
+// Returns the PNGs made; a figure gnuplot could not make is reported in `problems` (the
+// report goes on without it).
+std::vector<std::string> write_figures(const FigureInputs& in, const std::filesystem::path& out_dir,
+                                       std::vector<std::string>& problems);
+
+}  // namespace rockfrac::app

@@ -1,0 +1,47 @@
+// `rockfrac sweep SWEEP [--out DIR] [--jobs N]`: every run of a sweep plan (app/sweep.h) as a
+// child `rockfrac run` process, then the strengths table of all of them.
+//
+// Run r goes to DIR/<r.name>/ with its resolved configuration in scenario.toml (so a run can
+// be repeated or resumed on its own) and the child's output in log.txt. Up to --jobs runs go
+// at once; with more than one job each run is single-threaded (run.threads = 1 in its
+// scenario.toml), because the runs already fill the cores and OpenMP threads of concurrent
+// runs would only compete. Running the sweep again skips runs whose summary.json is complete
+// for the same configuration and resumes runs that left a checkpoint.
+//
+// Ctrl-C (SIGINT/SIGTERM) is forwarded to the running children, which checkpoint and stop;
+// the sweep then writes the table of what is done and exits 130.
+//
+// DIR/strengths.csv and DIR/strengths.md have one row per run: run, the varied keys, the
+// strain rate, peak force, strength, time of the peak, first crack time and its fraction of
+// the peak force, mean pressure at the peak, fragment count, status and stop reason.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "app/cli/requests.h"
+#include "app/run/run_summary.h"
+
+namespace rockfrac::app {
+
+struct SweepEnvironment {
+  std::filesystem::path executable;  // the rockfrac binary the runs are started with
+  std::ostream* out = nullptr;
+  std::ostream* err = nullptr;
+};
+
+int run_sweep(const SweepRequest& request, const SweepEnvironment& env);
+
+// One row of the strengths table.
+struct StrengthRow {
+  std::string run;
+  std::vector<std::pair<std::string, std::string>> varied;  // key, plain value
+  bool has_result = false;                                  // a summary.json was read
+  RunResult result;
+};
+std::string strengths_csv(const std::vector<StrengthRow>& rows);
+std::string strengths_markdown(const std::vector<StrengthRow>& rows);
+
+}  // namespace rockfrac::app

@@ -1,0 +1,123 @@
+#include "app/sys/process.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <ctime>
+#include <thread>
+
+extern char** environ;
+
+namespace rockfrac::app {
+
+InterruptSignals::InterruptSignals() {
+  sigemptyset(&blocked_);
+  sigaddset(&blocked_, SIGINT);
+  sigaddset(&blocked_, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &blocked_, &previous_);
+}
+
+InterruptSignals::~InterruptSignals() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+
+int InterruptSignals::take() {
+  int count = 0;
+  const timespec zero{0, 0};
+  while (count < 2 && sigtimedwait(&blocked_, nullptr, &zero) > 0) ++count;
+  return count;
+}
+
+bool InterruptSignals::wait(double seconds) {
+  timespec timeout;
+  timeout.tv_sec = static_cast<time_t>(seconds);
+  timeout.tv_nsec = static_cast<long>((seconds - std::floor(seconds)) * 1e9);
+  return sigtimedwait(&blocked_, nullptr, &timeout) > 0;
+}
+
+pid_t start_process(const std::vector<std::string>& argv, const std::filesystem::path& log,
+                    bool own_group, std::string& error) {
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  if (!log.empty()) {
+    posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(),
+                                     O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
+  }
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none, defaults;
+  sigemptyset(&none);
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  sigaddset(&defaults, SIGTERM);
+  sigaddset(&defaults, SIGPIPE);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+  short flags = POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF;
+  if (own_group) {
+    posix_spawnattr_setpgroup(&attributes, 0);
+    flags |= POSIX_SPAWN_SETPGROUP;
+  }
+  posix_spawnattr_setflags(&attributes, flags);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = -1;
+  const int status = posix_spawnp(&pid, args[0], &files, &attributes, args.data(), environ);
+  posix_spawnattr_destroy(&attributes);
+  posix_spawn_file_actions_destroy(&files);
+  if (status != 0) {
+    error = "cannot start " + argv[0] + ": " + std::strerror(status);
+    return -1;
+  }
+  return pid;
+}
+
+namespace {
+
+int exit_code_of(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+
+// wait_process, asking `stop` every 20 ms (short against an encoder's seconds, long
+// against the cost of a waitpid).
+int wait_process_unless(pid_t pid, const std::function<bool()>& stop) {
+  for (;;) {
+    int status = 0;
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) return exit_code_of(status);
+    if (done < 0 && errno != EINTR) return -1;
+    if (stop()) {
+      kill(-pid, SIGKILL);  // its process group (run_process starts one): helpers die too
+      wait_process(pid);
+      return process_stopped;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+}  // namespace
+
+int wait_process(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return exit_code_of(status);
+}
+
+int run_process(const std::vector<std::string>& argv, const std::filesystem::path& log,
+                std::string& error, const std::function<bool()>& stop) {
+  const pid_t pid = start_process(argv, log, static_cast<bool>(stop), error);
+  if (pid < 0) return -1;
+  return stop ? wait_process_unless(pid, stop) : wait_process(pid);
+}
+
+}  // namespace rockfrac::app

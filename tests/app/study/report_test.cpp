@@ -1,0 +1,142 @@
+// The pieces of `rockfrac report` that need no run: experimental points, interpolation of
+// the curves, the frames of a fracture sequence, the DIFs and the checks of issue 7.
+#include "app/study/report.h"
+
+#include <gtest/gtest.h>
+
+#include "app/study/report_figures.h"
+#include "tests/app/support/test_support.h"
+
+namespace rockfrac::app {
+namespace {
+
+namespace fs = std::filesystem;
+using test::ScratchDir;
+
+TEST(ReportExperiments, ReadsTheShippedTensileDifs) {
+  const auto points =
+      read_experiment_points(test::source_dir() / "data/experiments/granite_dynamic_tensile.csv");
+  ASSERT_EQ(points.size(), 7u);
+  EXPECT_DOUBLE_EQ(points.front().strain_rate, 6.7);
+  EXPECT_DOUBLE_EQ(points.front().dif, 2.13);
+  EXPECT_NE(points.front().source.find("Saksala"), std::string::npos);
+}
+
+TEST(ReportExperiments, ErrorsNameTheFileTheLineAndTheColumn) {
+  ScratchDir dir;
+  const fs::path no_dif = dir.write("a.csv", "source,strain_rate_per_s\nx,1\n");
+  try {
+    read_experiment_points(no_dif);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("a.csv: no column 'dif'"), std::string::npos) << e.what();
+  }
+  const fs::path bad = dir.write("b.csv", "source,strain_rate_per_s,dif\n\"x, y\",1,2\nz,fast,2\n");
+  try {
+    read_experiment_points(bad);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("b.csv:3: strain_rate_per_s and dif must be numbers"),
+              std::string::npos) << e.what();
+  }
+}
+
+CurveRow row(double t, double top, double bottom) {
+  CurveRow r;
+  r.time = t;
+  r.force_top = top;
+  r.force_bottom = bottom;
+  r.force_average = 0.5 * (top + bottom);
+  return r;
+}
+
+TEST(ReportCurves, ForceAtInterpolatesAndHoldsTheEnds) {
+  const std::vector<CurveRow> c = {row(0, 0, 0), row(1, 10, 10), row(3, 30, 10)};
+  EXPECT_DOUBLE_EQ(force_at(c, -1.0), 0.0);
+  EXPECT_DOUBLE_EQ(force_at(c, 0.5), 5.0);
+  EXPECT_DOUBLE_EQ(force_at(c, 2.0), 15.0);
+  EXPECT_DOUBLE_EQ(force_at(c, 9.0), 20.0);
+}
+
+// 20 frames at 1 us; a crack at 5.5 us starts the sequence at frame 6 and it ends at 19.
+ReportRun run_with_frames(double rate, double strength) {
+  ReportRun run;
+  run.summary.test = "brazilian";
+  run.summary.scenario = "disc";
+  run.summary.strain_rate = rate;
+  run.summary.strength = strength;
+  run.summary.mean_pressure_at_peak = 0.5 * strength;
+  run.summary.peak_force = 1.0;
+  run.summary.status = "complete";
+  run.summary.has_first_crack = true;
+  run.summary.first_crack_before_peak = true;
+  run.summary.first_crack_time = 5.5e-6;
+  run.summary.first_crack_fraction = 0.9;
+  for (int k = 0; k < 20; ++k) run.damage_frames.push_back({"f.png", k, k * 1e-6});
+  return run;
+}
+
+TEST(ReportFrames, TheSequenceRunsFromTheFirstCrackToTheLastFrame) {
+  const std::vector<RunFrame> seq = sequence_frames(run_with_frames(1, 1), 5);
+  ASSERT_EQ(seq.size(), 5u);
+  EXPECT_EQ(seq.front().index, 6);
+  EXPECT_EQ(seq.back().index, 19);
+  for (std::size_t k = 1; k < seq.size(); ++k) EXPECT_GT(seq[k].index, seq[k - 1].index);
+}
+
+TestSeries study(std::vector<double> strengths) {
+  TestSeries s;
+  s.test = "brazilian";
+  s.reference = run_with_frames(0.1, 2.0);
+  double rate = 1.0;
+  for (double strength : strengths) {
+    s.dynamic.push_back(run_with_frames(rate, strength));
+    rate *= 10;
+  }
+  return s;
+}
+
+const ReportCheck& check(const std::vector<ReportCheck>& checks, const std::string& id) {
+  for (const ReportCheck& c : checks)
+    if (c.id == id) return c;
+  throw std::runtime_error("no check " + id);
+}
+
+TEST(ReportDif, BothNormalisations) {
+  const TestSeries s = study({4.0, 6.0});
+  const DifValues d = dif_of(s, s.dynamic[1]);
+  EXPECT_DOUBLE_EQ(d.strength_by_lowest, 1.5);
+  EXPECT_DOUBLE_EQ(d.strength_by_reference, 3.0);
+  EXPECT_DOUBLE_EQ(d.pressure_by_lowest, 1.5);
+  EXPECT_DOUBLE_EQ(d.pressure_by_reference, 3.0);
+}
+
+TEST(ReportChecks, EachFindingCanFail) {
+  TestSeries rising = study({4.0, 5.0, 6.0});
+  rising.dynamic.back().summary.first_crack_fraction = 0.6;
+  rising.dynamic.back().summary.fragments = 9;
+  rising.dynamic.back().platen_zone_cracked = 0.3;
+  rising.dynamic.back().interior_cracked = 0.1;
+  rising.dynamic.front().main_fragments = 2;
+  rising.dynamic.front().split_along_loaded_diameter = true;
+  rising.dynamic.front().summary.fragments = 2;
+  const auto good = report_checks({rising});
+  for (const char* id : {"2-brazilian", "3a", "3b", "4-brazilian", "5-brazilian", "6-brazilian"})
+    EXPECT_TRUE(check(good, id).holds) << id << ": " << check(good, id).measured;
+
+  TestSeries bad = rising;
+  bad.dynamic[1].summary.strength = 3.0;                     // not increasing
+  bad.dynamic.front().split_along_loaded_diameter = false;   // no split
+  bad.dynamic.back().summary.first_crack_before_peak = false;  // crack after the peak
+  bad.dynamic.back().summary.fragments = 2;                  // no more fragments
+  bad.dynamic[1].platen_force_mismatch = 0.06;               // above 5 %
+  bad.reference->summary.status = "interrupted";
+  const auto failing = report_checks({bad});
+  for (const char* id : {"2-brazilian", "3a", "3b", "4-brazilian", "5-brazilian", "6-brazilian"})
+    EXPECT_FALSE(check(failing, id).holds) << id << ": " << check(failing, id).measured;
+  EXPECT_NE(check(failing, "5-brazilian").measured.find("6.0 % at 10 /s"), std::string::npos)
+      << check(failing, "5-brazilian").measured;
+}
+
+}  // namespace
+}  // namespace rockfrac::app
