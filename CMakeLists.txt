@@ -25,7 +25,6 @@ include(cmake/RockfracSettings.cmake)
 
 find_package(PkgConfig REQUIRED)
 find_package(OpenMP REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(engine)
 add_subdirectory(render)

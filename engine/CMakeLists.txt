@@ -11,8 +11,7 @@ add_library(rockfrac_engine STATIC
   analysis.cpp
 )
 target_link_libraries(rockfrac_engine
-  PUBLIC rockfrac_settings OpenMP::OpenMP_CXX
-  PRIVATE Eigen3::Eigen)
+  PUBLIC rockfrac_settings OpenMP::OpenMP_CXX)
 
 add_subdirectory(materials)
 add_subdirectory(specimen)

@@ -7,7 +7,6 @@
 #
 # Why each package is here:
 #   g++ cmake make pkg-config   the toolchain (C++20, CMake >= 3.25)
-#   libeigen3-dev               small dense linear algebra (engine, tests)
 #   libcgal-dev                 Voronoi tessellation of the grain seeds (one source file)
 #   libosmesa6-dev              offscreen OpenGL (llvmpipe) for the frame renderer
 #   libimgui-dev                Dear ImGui for the headless overlay (backend compiled from third_party/)
@@ -26,7 +25,7 @@ set -euo pipefail
 
 packages=(
   g++ cmake make pkg-config
-  libeigen3-dev libcgal-dev libosmesa6-dev libimgui-dev libpng-dev zlib1g-dev
+  libcgal-dev libosmesa6-dev libimgui-dev libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev libtomlplusplus-dev nlohmann-json3-dev
   ffmpeg gnuplot-nox fonts-dejavu-core ccache
   libcpp-httplib-dev chromium
