@@ -273,20 +273,22 @@ void add_mineral_keys(std::vector<Param>& t) {
         "Density rho.");
     add("youngs_modulus", &MineralProperties::youngs_modulus, "GPa", left_open(0, 1e12),
         "[L:" + source + " -> D]", "Young's modulus E from the aggregate K, G (physics.md 2.7).");
-    add("poisson_ratio", &MineralProperties::poisson_ratio, "", open(-1, 0.5),
-        "[L:" + source + " -> D]", "Poisson's ratio nu from the aggregate K, G.");
+    add("poisson_ratio", &MineralProperties::poisson_ratio, "",
+        open(limits::min_poisson_ratio, limits::max_poisson_ratio), "[L:" + source + " -> D]",
+        "Poisson's ratio nu from the aggregate K, G.");
     add("compressive_strength", &MineralProperties::compressive_strength, "MPa", left_open(0, 1e10),
         "[DEFAULT]", "Mean uniaxial compressive strength sigma_c.");
     add("tensile_strength", &MineralProperties::tensile_strength, "MPa", left_open(0, 1e10),
         "[DEFAULT]", "Mean tensile strength sigma_t (< sigma_c; alpha = sigma_t/sigma_c).");
-    add("utss_b", &MineralProperties::utss_b, "", closed(0, 1), "[DEFAULT; P: 0.5..1 for rock]",
+    add("utss_b", &MineralProperties::utss_b, "", closed(0, limits::max_utss_b),
+        "[DEFAULT; P: 0.5..1 for rock]",
         "UTSS intermediate principal stress parameter b (physics.md 4.2).");
     add("weibull_m", &MineralProperties::weibull_m, "", closed(limits::min_weibull_m, 1e6), "[P]",
         "Weibull homogeneity index m of the particle strengths.");
     add("fractured_B", &MineralProperties::fractured_B, "", left_open(0, 100), "[DEFAULT]",
         "B_f, scale of the fractured strength surface (physics.md 4.4).");
-    add("fractured_M", &MineralProperties::fractured_M, "", open(0, 1), "[DEFAULT]",
-        "M_f, pressure exponent of the fractured surface.");
+    add("fractured_M", &MineralProperties::fractured_M, "", open(0, limits::max_fractured_M),
+        "[DEFAULT]", "M_f, pressure exponent of the fractured surface.");
     add("damage_D1", &MineralProperties::damage_D1, "", left_open(0, 100), "[DEFAULT]",
         "D1, failure strain scale of the damage law (physics.md 4.5).");
     add("damage_D2", &MineralProperties::damage_D2, "", left_open(0, 100), "[DEFAULT]",

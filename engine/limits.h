@@ -39,6 +39,19 @@ inline constexpr double max_seed_points = 1e5;
 inline constexpr std::int64_t max_seed_distance_checks = 2'000'000'000;
 inline constexpr int max_consecutive_rejections = 10'000'000;
 
+// Poisson's ratio nu of a mineral, min_poisson_ratio < nu < max_poisson_ratio (open): the
+// bulk modulus K = E / (3 (1 - 2 nu)) and the shear modulus G = E / (2 (1 + nu)) are then
+// positive and finite, so the elastic energy is positive definite (sound speed of model.cpp).
+inline constexpr double min_poisson_ratio = -1.0;
+inline constexpr double max_poisson_ratio = 0.5;
+
+// UTSS intermediate principal stress weight b, 0 <= b <= max_utss_b (Yu's twin shear
+// criterion is defined on [0, 1]; physics.md 4.2). The pressure exponent M_f of the
+// fractured surface, 0 < M_f < max_fractured_M (open): M_f >= 1 would make the fractured
+// strength grow at least linearly with pressure (physics.md 4.4).
+inline constexpr double max_utss_b = 1.0;
+inline constexpr double max_fractured_M = 1.0;
+
 // |sum of the target mineral fractions - 1| allowed (physics.md 2.5).
 inline constexpr double fraction_sum_tolerance = 1e-9;
 

@@ -44,8 +44,11 @@ void validate(const SimulationConfig& c, const Specimen& specimen) {
     require(mineral.density > 0.0, "minerals." + mineral.name + ".density must be > 0");
     require(mineral.youngs_modulus > 0.0,
             "minerals." + mineral.name + ".youngs_modulus must be > 0");
-    require(mineral.poisson_ratio > -1.0 && mineral.poisson_ratio < 0.5,
-            "minerals." + mineral.name + ".poisson_ratio must lie in (-1, 0.5)");
+    require(mineral.poisson_ratio > limits::min_poisson_ratio &&
+                mineral.poisson_ratio < limits::max_poisson_ratio,
+            "minerals." + mineral.name + ".poisson_ratio must lie in (" +
+                format_number(limits::min_poisson_ratio) + ", " +
+                format_number(limits::max_poisson_ratio) + ")");
   }
   for (int k : specimen.mineral)
     require(k >= 0 && k < static_cast<int>(c.minerals.size()),

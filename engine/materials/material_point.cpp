@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "engine/format.h"
+#include "engine/limits.h"
 #include "engine/material.h"
 #include "engine/materials/utss.h"
 #include "engine/state.h"
@@ -67,8 +69,10 @@ void validate(const MaterialPointConfig& c) {
     if (!ok) throw std::invalid_argument("material point: " + what);
   };
   require(c.mineral.youngs_modulus > 0.0, "youngs_modulus must be > 0");
-  require(c.mineral.poisson_ratio > -1.0 && c.mineral.poisson_ratio < 0.5,
-          "poisson_ratio must lie in (-1, 0.5)");
+  require(c.mineral.poisson_ratio > limits::min_poisson_ratio &&
+              c.mineral.poisson_ratio < limits::max_poisson_ratio,
+          "poisson_ratio must lie in (" + format_number(limits::min_poisson_ratio) + ", " +
+              format_number(limits::max_poisson_ratio) + ")");
   require(c.initial_damage >= 0.0 && c.initial_damage <= 1.0, "initial_damage must lie in [0, 1]");
   if (is_table_path(c.path)) {
     require(!c.table.empty(), "a table path needs at least one row");

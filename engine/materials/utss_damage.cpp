@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/limits.h"
 #include "engine/material.h"
 #include "engine/materials/utss.h"
 #include "engine/state.h"
@@ -35,9 +36,10 @@ MineralLaw mineral_law(const MineralProperties& k) {
   require(k.tensile_strength > 0.0, who + "tensile_strength must be > 0");
   require(k.compressive_strength >= k.tensile_strength,
           who + "compressive_strength must be >= tensile_strength (alpha <= 1)");
-  require(k.utss_b >= 0.0 && k.utss_b <= 1.0, who + "utss_b must lie in [0, 1]");
+  require(k.utss_b >= 0.0 && k.utss_b <= limits::max_utss_b, who + "utss_b must lie in [0, 1]");
   require(k.fractured_B > 0.0, who + "fractured_B must be > 0");
-  require(k.fractured_M > 0.0 && k.fractured_M < 1.0, who + "fractured_M must lie in (0, 1)");
+  require(k.fractured_M > 0.0 && k.fractured_M < limits::max_fractured_M,
+          who + "fractured_M must lie in (0, 1)");
   require(k.damage_D1 > 0.0, who + "damage_D1 must be > 0");
   require(k.damage_D2 > 0.0, who + "damage_D2 must be > 0");
   require(k.fracture_energy > 0.0, who + "fracture_energy must be > 0");
