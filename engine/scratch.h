@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/neighbours.h"
+#include "engine/stage_list.h"
 
 namespace rockfrac {
 
@@ -54,11 +55,12 @@ struct PlatenForces {
   double force_y[2] = {0, 0};
 };
 
-// Stages of step(), for the wall-clock profile in Scratch::stage_seconds.
-enum class Stage {
-  predict, ghosts, neighbours, pair_sums, platen_forces, stress_rate, correct, material,
-  smoothing, drift, time_step, count
-};
+// Stages of step(), in the order it calls them (stage_list.h), for the wall-clock profile in
+// Scratch::stage_seconds.
+#define ROCKFRAC_STAGE_ENUMERATOR(id, name, call) id,
+enum class Stage { ROCKFRAC_STAGES(ROCKFRAC_STAGE_ENUMERATOR) count };
+#undef ROCKFRAC_STAGE_ENUMERATOR
+// "predict", "pair sums", ...: the names of stage_list.h.
 const char* stage_name(Stage stage);
 
 struct Scratch {

@@ -271,6 +271,21 @@ void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
     sum_pairs<false>(m, s, w);
 }
 
+void sum_platen_forces(const Model& m, const State& s, Scratch& w) {
+  PlatenForces& f = w.platen_forces;
+  f.time = s.time;
+  f.closure = (m.platens.start_y[0] - s.platen_y[0]) + (s.platen_y[1] - m.platens.start_y[1]);
+  for (int wall = 0; wall < 2; ++wall) {
+    double fx = 0, fy = 0;
+    if (m.platens.enabled)
+      for (int i = 0; i < m.particle_count; ++i) {  // fixed order: thread-independent sum
+        fx += w.wall_fx[wall][i];
+        fy += w.wall_fy[wall][i];
+      }
+    f.force_x[wall] = fx;
+    f.force_y[wall] = fy;
+  }
+}
 
 void compute_stress_rate(const Model& m, State& s, const Scratch& w) {
   const int n = m.particle_count;
@@ -306,11 +321,11 @@ void correct_to_half_step(const Model& m, State& s) {
     if (!ok) bad = std::min(bad, i);
   }
   if (bad < n)
-    throw StepError("correct", bad, s.step, s.time,
-                    "non-finite or non-positive value (vx=" + std::to_string(s.vx[bad]) +
-                        ", vy=" + std::to_string(s.vy[bad]) + ", rho=" +
-                        std::to_string(s.rho[bad]) + ", sxx=" + std::to_string(s.sxx[bad]) +
-                        ", syy=" + std::to_string(s.syy[bad]) + ")");
+    throw StepError(
+        stage_name(Stage::correct), bad, s.step, s.time,
+        "non-finite or non-positive value (vx=" + std::to_string(s.vx[bad]) +
+            ", vy=" + std::to_string(s.vy[bad]) + ", rho=" + std::to_string(s.rho[bad]) +
+            ", sxx=" + std::to_string(s.sxx[bad]) + ", syy=" + std::to_string(s.syy[bad]) + ")");
 }
 
 void update_strength_and_damage(const Model& m, State& s, Scratch& w) {
@@ -393,22 +408,6 @@ void drift_and_move_platens(const Model& m, State& s) {
   }
 }
 
-void sum_platen_forces(const Model& m, const State& s, Scratch& w) {
-  PlatenForces& f = w.platen_forces;
-  f.time = s.time;
-  f.closure = (m.platens.start_y[0] - s.platen_y[0]) + (s.platen_y[1] - m.platens.start_y[1]);
-  for (int wall = 0; wall < 2; ++wall) {
-    double fx = 0, fy = 0;
-    if (m.platens.enabled)
-      for (int i = 0; i < m.particle_count; ++i) {  // fixed order: thread-independent sum
-        fx += w.wall_fx[wall][i];
-        fy += w.wall_fy[wall][i];
-      }
-    f.force_x[wall] = fx;
-    f.force_y[wall] = fy;
-  }
-}
-
 void check_time_step(const Model& m, const State& s, Scratch& w) {
   const int n = m.particle_count;
   double fastest = 0.0;
@@ -425,10 +424,10 @@ void check_time_step(const Model& m, const State& s, Scratch& w) {
       break;
     }
   throw StepError(
-      "time step", culprit, s.step, s.time,
-      "CFL condition violated: dt = " + std::to_string(m.dt) + " s > C h / (c + |v|) = " +
-          std::to_string(allowed) + " s; particle speed |v| = " +
-          std::to_string(fastest - m.sound_speed[culprit]) +
+      stage_name(Stage::time_step), culprit, s.step, s.time,
+      "CFL condition violated: dt = " + std::to_string(m.dt) +
+          " s > C h / (c + |v|) = " + std::to_string(allowed) +
+          " s; particle speed |v| = " + std::to_string(fastest - m.sound_speed[culprit]) +
           " m/s exceeds the solver.speed_allowance budgeted into dt (raise it)");
 }
 

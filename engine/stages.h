@@ -1,4 +1,4 @@
-// The stages of step(), in order (physics.md section 6). Each works over particle index
+// The stages of step() (docs/engine.md §6). Each works over particle index
 // ranges with gather-style loops: every particle sums its own row in a fixed order, so
 // results are bitwise identical for any number of OpenMP threads. Exposed for tests that
 // drive single stages (e.g. prescribed-kinematics checks of the stress rate).
@@ -10,45 +10,52 @@
 
 namespace rockfrac::stages {
 
-// 0. Q* = Q^{n-1/2} + dt/2 R^{n-1} (Q* = Q^0 at n = 0); the material projects sigma* with
-//    damage frozen; fills the real part of scratch.pair.
+// Numbered by their position in engine/stage_list.h, the order in which step() calls them.
+
+// 0. predict: Q* = Q^{n-1/2} + dt/2 R^{n-1} (Q* = Q^0 at n = 0); the material projects sigma*
+//    with damage frozen; fills the real part of scratch.pair.
 void predict_to_full_step(const Model& m, const State& s, Scratch& w);
 
-// 1. Decide whether the candidate rows must be rebuilt; if so, choose the mirror ghosts (every
-//    particle within 2h + skin of a platen plane). Fill the active ghosts (physics.md 5.4).
+// 1. ghosts: decide whether the candidate rows must be rebuilt; if so, choose the mirror ghosts
+//    (every particle within 2h + skin of a platen plane). Fill the active ghosts (docs/engine.md
+//    §5.4).
 void make_wall_ghosts(const Model& m, const State& s, Scratch& w);
 
-// 2. Neighbour rows of every real particle over real particles and ghosts: rebuild the
-//    candidates with the cell list when due, then keep those within 2h.
+// 2. neighbours: neighbour rows of every real particle over real particles and ghosts: rebuild
+//    the candidates with the cell list when due, then keep those within 2h.
 void find_pair_neighbours(const Model& m, Scratch& w);
 
-// 3. Pair sums: continuity (3.2), velocity gradient (3.4), momentum with artificial
-//    viscosity (3.3, 3.6), energy (3.7), platen reaction (5.5). Writes R^n into the state's
-//    rate fields (except the stress rate) and L into scratch.
+// 3. pair sums: continuity (3.2), velocity gradient (3.4), momentum with artificial viscosity
+//    (3.3, 3.6), energy (3.7), platen reaction (5.5) of docs/engine.md. Writes R^n into the
+//    state's rate fields (except the stress rate) and L into scratch.
 void sum_pair_interactions(const Model& m, State& s, Scratch& w);
 
-// 4. Plane-stress hypoelastic stress rate with Jaumann terms (3.5); completes R^n.
-void compute_stress_rate(const Model& m, State& s, const Scratch& w);
-
-// 5. Q^{n+1/2} = Q^{n-1/2} + dt R^n (Q^{1/2} = Q^0 + dt/2 R^0 at n = 0). Throws StepError on
-//    a non-finite value.
-void correct_to_half_step(const Model& m, State& s);
-
-// 6. Strength check, return mapping and damage (material model, section 4). Adds the plastic
-//    work sigma_new : C^-1 (sigma_trial - sigma_new) / rho to the dissipation field.
-void update_strength_and_damage(const Model& m, State& s, Scratch& w);
-
-// 7. Conservative smoothing of vx, vy, rho, e over real pairs, Jacobi (3.8).
-void smooth_conservatively(const Model& m, State& s, Scratch& w);
-
-// 8. x^{n+1} = x^n + dt v^{n+1/2}; platens move with their midpoint speed; particles past
-//    a platen are put back 0.05 dx inside with the platen's velocity.
-void drift_and_move_platens(const Model& m, State& s);
-
-// 9. Sum the per-particle platen reactions of stage 3 into scratch.platen_forces.
+// 4. platen forces: sum the per-particle platen reactions of stage 3 into
+//    scratch.platen_forces, in particle order.
 void sum_platen_forces(const Model& m, const State& s, Scratch& w);
 
-// 10. The fixed dt must satisfy dt <= C h / max_i(c_i + |v_i|) (3.9); throws StepError.
+// 5. stress rate: plane-stress hypoelastic stress rate with Jaumann terms (docs/engine.md §3.5);
+//    completes R^n.
+void compute_stress_rate(const Model& m, State& s, const Scratch& w);
+
+// 6. correct: Q^{n+1/2} = Q^{n-1/2} + dt R^n (Q^{1/2} = Q^0 + dt/2 R^0 at n = 0). Throws
+//    StepError on a non-finite value.
+void correct_to_half_step(const Model& m, State& s);
+
+// 7. material: strength check, return mapping and damage (docs/materials.md §1). Adds the
+//    plastic work sigma_new : C^-1 (sigma_trial - sigma_new) / rho to the dissipation field.
+void update_strength_and_damage(const Model& m, State& s, Scratch& w);
+
+// 8. smoothing: conservative smoothing of vx, vy, rho, e over real pairs, Jacobi
+//    (docs/engine.md §3.8).
+void smooth_conservatively(const Model& m, State& s, Scratch& w);
+
+// 9. drift: x^{n+1} = x^n + dt v^{n+1/2}; platens move with their midpoint speed; particles
+//    past a platen are put back 0.05 dx inside with the platen's velocity.
+void drift_and_move_platens(const Model& m, State& s);
+
+// 10. time step: the fixed dt must satisfy dt <= C h / max_i(c_i + |v_i|) (docs/engine.md
+//     §3.9); throws StepError.
 void check_time_step(const Model& m, const State& s, Scratch& w);
 
 }  // namespace rockfrac::stages

@@ -1,15 +1,17 @@
 #include "engine/step.h"
 
 #include <chrono>
+#include <iterator>
 
 #include "engine/stages.h"
 
 namespace rockfrac {
 
 const char* stage_name(Stage stage) {
-  static const char* const names[] = {"predict",  "ghosts",    "neighbours", "pair sums",
-                                      "platen forces", "stress rate", "correct", "material",
-                                      "smoothing", "drift",     "time step"};
+#define ROCKFRAC_STAGE_NAME(id, name, call) name,
+  static const char* const names[] = {ROCKFRAC_STAGES(ROCKFRAC_STAGE_NAME)};
+#undef ROCKFRAC_STAGE_NAME
+  static_assert(std::size(names) == static_cast<std::size_t>(Stage::count));
   return names[static_cast<int>(stage)];
 }
 
@@ -49,23 +51,14 @@ StepError::StepError(std::string stage_name, int particle_index, std::int64_t st
       step(step_index),
       time(at_time) {}
 
+// The stages of engine/stage_list.h in its order, each timed into w.stage_seconds: predict
+// Q to t_n, ghosts, neighbours on x^n; the rates R^n (pair sums, platen forces, stress rate);
+// Q to t_{n+1/2}, material, smoothing; drift x to t_{n+1}; the CFL check of the fixed dt.
 void step(const Model& m, State& s, Scratch& w) {
   using namespace stages;
-  // predict Q to t_n, add the platen ghosts, find neighbours on x^n
-  timed(w, Stage::predict, [&] { predict_to_full_step(m, s, w); });
-  timed(w, Stage::ghosts, [&] { make_wall_ghosts(m, s, w); });
-  timed(w, Stage::neighbours, [&] { find_pair_neighbours(m, w); });
-  // rates R^n: pair sums (continuity, momentum, energy, platen reaction), stress rate
-  timed(w, Stage::pair_sums, [&] { sum_pair_interactions(m, s, w); });
-  timed(w, Stage::platen_forces, [&] { sum_platen_forces(m, s, w); });
-  timed(w, Stage::stress_rate, [&] { compute_stress_rate(m, s, w); });
-  // Q to t_{n+1/2}, then strength, damage and conservative smoothing
-  timed(w, Stage::correct, [&] { correct_to_half_step(m, s); });
-  timed(w, Stage::material, [&] { update_strength_and_damage(m, s, w); });
-  timed(w, Stage::smoothing, [&] { smooth_conservatively(m, s, w); });
-  // x to t_{n+1}, platens move; the fixed dt must still satisfy the CFL condition
-  timed(w, Stage::drift, [&] { drift_and_move_platens(m, s); });
-  timed(w, Stage::time_step, [&] { check_time_step(m, s, w); });
+#define ROCKFRAC_RUN_STAGE(id, name, call) timed(w, Stage::id, [&] { call; });
+  ROCKFRAC_STAGES(ROCKFRAC_RUN_STAGE)
+#undef ROCKFRAC_RUN_STAGE
   s.time += m.dt;
   ++s.step;
 }
