@@ -37,6 +37,7 @@ add_library(rockfrac_app_lib STATIC
   live_server.cpp
   live_page.cpp
   sweep_runner.cpp
+  study/strengths_table.cpp
   report_runs.cpp
   report_figures.cpp
   report.cpp

@@ -8,6 +8,7 @@
 #include "app/atomic_file.h"
 #include "app/cli.h"
 #include "app/report_figures.h"
+#include "app/study/strengths_table.h"
 
 namespace rockfrac::app {
 namespace fs = std::filesystem;
@@ -169,89 +170,6 @@ std::vector<ReportCheck> report_checks(const std::vector<TestSeries>& all) {
   return checks;
 }
 
-namespace {
-
-// One row per run with its table cells; `markdown` picks the shorter set.
-std::vector<std::vector<std::string>> strength_rows(const std::vector<TestSeries>& all, bool markdown) {
-  std::vector<std::vector<std::string>> rows;
-  for (const TestSeries& s : all)
-    for (const ReportRun* run : s.all_runs()) {
-      const RunResult& r = run->summary;
-      const DifValues d = dif_of(s, *run);
-      const bool reference = s.reference && run == &*s.reference;
-      const std::string crack =
-          r.has_first_crack ? fixed(r.first_crack_fraction, 3) + (r.first_crack_before_peak ? "" : " (after)")
-                            : "-";
-      if (markdown) {
-        rows.push_back({s.test, rate_text(r.strain_rate) + (reference ? " (ref.)" : ""),
-                        fixed(r.strength * 1e-6, 2), fixed(d.strength_by_lowest, 3),
-                        fixed(d.strength_by_reference, 3), fixed(r.mean_pressure_at_peak * 1e-6, 2),
-                        fixed(d.pressure_by_lowest, 3), fixed(d.pressure_by_reference, 3),
-                        fixed(r.nominal_strain_at_peak * 1e3, 3), crack,
-                        fixed(run->damage_onset_fraction, 2),
-                        std::to_string(r.fragments) + " (" + std::to_string(run->main_fragments) + ")",
-                        fixed(100 * run->platen_force_mismatch, 1) + " (" +
-                            fixed(100 * run->rising_branch_mismatch, 1) + ")",
-                        fixed(100 * run->platen_zone_cracked, 1), r.status + " / " + r.stop_reason,
-                        fixed(r.wall_seconds, 0)});
-        continue;
-      }
-      rows.push_back({s.test, r.scenario, fixed(r.strain_rate, 6), reference ? "true" : "false",
-                      r.status, r.stop_reason, fixed(r.peak_force, 1), fixed(r.strength * 1e-6, 4),
-                      fixed(d.strength_by_lowest, 4), fixed(d.strength_by_reference, 4),
-                      fixed(r.mean_pressure_at_peak * 1e-6, 4), fixed(d.pressure_by_lowest, 4),
-                      fixed(d.pressure_by_reference, 4), fixed(r.nominal_strain_at_peak, 7),
-                      fixed(r.strain_rate_at_peak, 4),
-                      r.has_first_crack ? fixed(r.first_crack_time * 1e6, 3) : "",
-                      r.has_first_crack ? fixed(r.first_crack_fraction, 4) : "",
-                      r.has_first_crack ? (r.first_crack_before_peak ? "true" : "false") : "",
-                      fixed(run->damage_onset_fraction, 4),
-                      std::to_string(r.fragments), std::to_string(run->main_fragments),
-                      r.fragment_sizes.empty() ? "0" : std::to_string(r.fragment_sizes.front()),
-                      fixed(run->platen_force_mismatch, 4), fixed(run->rising_branch_mismatch, 4),
-                      fixed(run->platen_zone_cracked, 4),
-                      fixed(run->interior_cracked, 4), std::to_string(r.particles),
-                      std::to_string(r.steps), fixed(r.wall_seconds, 1)});
-    }
-  return rows;
-}
-
-std::string markdown_table(const std::vector<std::string>& header,
-                           const std::vector<std::vector<std::string>>& rows) {
-  std::ostringstream s;
-  s << "| " << join(header, " | ") << " |\n|";
-  for (std::size_t k = 0; k < header.size(); ++k) s << "---|";
-  s << "\n";
-  for (const auto& row : rows) s << "| " << join(row, " | ") << " |\n";
-  return s.str();
-}
-
-}  // namespace
-
-std::string strengths_table_csv(const std::vector<TestSeries>& all) {
-  const std::vector<std::string> header = {
-      "test", "run", "strain_rate_per_s", "reference", "status", "stop_reason",
-      "peak_force_N_per_m", "strength_MPa", "dif_by_lowest", "dif_by_reference",
-      "mean_pressure_at_peak_MPa", "pressure_dif_by_lowest", "pressure_dif_by_reference",
-      "nominal_strain_at_peak", "strain_rate_at_peak_per_s", "first_crack_time_us",
-      "first_crack_fraction_of_peak", "first_crack_before_peak", "damage_onset_fraction_of_peak",
-      "fragments", "main_fragments", "largest_fragment", "platen_force_mismatch",
-      "rising_branch_mismatch", "platen_zone_cracked", "interior_cracked",
-      "particles", "steps", "wall_s"};
-  std::string out = join(header, ",") + "\n";
-  for (const auto& row : strength_rows(all, false)) out += join(row, ",") + "\n";
-  return out;
-}
-
-std::string strengths_table_markdown(const std::vector<TestSeries>& all) {
-  return markdown_table({"test", "strain rate", "strength [MPa]", "DIF (lowest)", "DIF (ref.)",
-                         "p at peak [MPa]", "p DIF (lowest)", "p DIF (ref.)", "strain at peak [1e-3]",
-                         "first crack [P/P_max]", "damage onset [P/P_max]", "fragments (main)",
-                         "P_top-P_bot [% P_max] (rising)",
-                         "cracked at platens [%]", "status / stop", "wall [s]"},
-                        strength_rows(all, true));
-}
-
 std::string fragments_csv(const std::vector<TestSeries>& all) {
   std::string out = "test,run,strain_rate_per_s,rank,particles\n";
   for (const TestSeries& s : all)
@@ -290,8 +208,9 @@ int write_report(const ReportOptions& options, std::ostream& out, std::ostream& 
     problems.push_back(std::string("experiments: ") + e.what() + " (fig14 goes without them)");
   }
   const std::vector<ReportCheck> checks = report_checks(series);
-  write_file_atomically(out_dir / "strengths.csv", strengths_table_csv(series));
-  write_file_atomically(out_dir / "strengths.md", strengths_table_markdown(series));
+  const std::vector<StrengthRow> strengths = study_strength_rows(series);
+  write_file_atomically(out_dir / "strengths.csv", strengths_csv(strengths));
+  write_file_atomically(out_dir / "strengths.md", strengths_markdown(strengths));
   write_file_atomically(out_dir / "fragments.csv", fragments_csv(series));
   write_file_atomically(out_dir / "checks.md", checks_markdown(checks));
   const std::vector<std::string> pngs = write_figures(figures, out_dir, problems);
@@ -299,7 +218,7 @@ int write_report(const ReportOptions& options, std::ostream& out, std::ostream& 
   std::ostringstream index;
   index << "# rockfrac report of " << options.runs_dir.string() << "\n\n"
         << "Made by `rockfrac report`; docs/reproduction.md defines every column and check.\n\n"
-        << "## Strengths (paper Table 4)\n\n" << strengths_table_markdown(series)
+        << "## Strengths (paper Table 4)\n\n" << strengths_markdown(strengths)
         << "\nDIF (lowest): over the lowest default rate, as the paper; DIF (ref.): over the "
            "quasi-static reference. p: volume-mean pressure at the peak (physics.md 5.7).\n\n"
         << "## Checks (issue 7)\n\n" << checks_markdown(checks) << "\n## Figures\n\n";

@@ -3,8 +3,8 @@
 //
 // In the output folder:
 //   README.md       index: the strengths table, the checks and every figure
-//   strengths.csv   one row per run (paper Table 4 and more: DIFs, first crack, fragments,
-//   strengths.md    platen force agreement, platen zone damage, wall time)
+//   strengths.csv   one row per run (app/study/strengths_table.h: paper Table 4 and more: DIFs,
+//   strengths.md    first crack, fragments, platen force agreement, platen zone damage, wall time)
 //   fragments.csv   the size of every fragment of every run
 //   checks.md       the findings issue 7 asks to hold, measured (report_checks below)
 //   fig*.png        app/report_figures.h, with their gnuplot scripts in figures/ and data in data/
@@ -29,8 +29,6 @@ struct ReportOptions {
 // listed and make it exit_run_failed after everything else is written.
 int write_report(const ReportOptions& options, std::ostream& out, std::ostream& err);
 
-std::string strengths_table_csv(const std::vector<TestSeries>& series);
-std::string strengths_table_markdown(const std::vector<TestSeries>& series);
 std::string fragments_csv(const std::vector<TestSeries>& series);
 
 // A finding of the paper (physics.md 5.6) as issue 7 states it, measured on the runs.

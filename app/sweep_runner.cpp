@@ -10,7 +10,6 @@
 #include "app/atomic_file.h"
 #include "app/process.h"
 #include "app/scenario.h"
-#include "engine/format.h"
 
 namespace rockfrac::app {
 
@@ -26,11 +25,6 @@ struct PlannedRun {
   pid_t pid = -1;
   int exit_code = -1;
 };
-
-std::string cell(double v) { return std::isfinite(v) ? format_number(v) : ""; }
-std::string cell_in(double v, double unit) {
-  return std::isfinite(v) ? format_significant(v / unit, 4) : "-";
-}
 
 // Whether dir holds the complete result of this configuration (the thread count aside:
 // results do not depend on it, and --jobs sets it).
@@ -127,86 +121,6 @@ class Scheduler {
 };
 
 }  // namespace
-
-namespace {
-
-// The result cells of a row, formatted by `number` (a value and its display unit).
-template <class Format>
-std::vector<std::string> result_cells(const RunResult& r, Format number) {
-  return {number(r.strain_rate, 1.0),
-          number(r.peak_force, 1e3),
-          number(r.strength, 1e6),
-          number(r.time_of_peak, 1e-6),
-          number(r.first_crack_time, 1e-6),
-          number(r.first_crack_fraction, 1.0),
-          number(r.mean_pressure_at_peak, 1e6),
-          std::to_string(r.fragments)};
-}
-
-std::string joined(const std::vector<std::string>& cells, const std::string& separator) {
-  std::string line;
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (i) line.append(separator);
-    line.append(cells[i]);
-  }
-  return line;
-}
-
-}  // namespace
-
-std::string strengths_csv(const std::vector<StrengthRow>& rows) {
-  std::vector<std::string> header = {"run"};
-  if (!rows.empty())
-    for (const auto& [key, value] : rows.front().varied) header.push_back(key);
-  for (const char* name : {"strain_rate_per_s", "peak_force_N_per_m", "strength_Pa",
-                           "time_of_peak_s", "first_crack_time_s", "first_crack_fraction_of_peak",
-                           "mean_pressure_at_peak_Pa", "fragments", "status", "stop_reason"})
-    header.emplace_back(name);
-  std::string text = joined(header, ",") + "\n";
-  for (const StrengthRow& row : rows) {
-    std::vector<std::string> cells = {row.run};
-    for (const auto& [key, value] : row.varied) cells.push_back("\"" + value + "\"");
-    if (row.has_result) {
-      // SI values as in summary.json, whatever the display unit
-      for (std::string& c : result_cells(row.result, [](double v, double) { return cell(v); }))
-        cells.push_back(std::move(c));
-      cells.push_back(row.result.status);
-      cells.push_back(row.result.stop_reason);
-    } else {
-      cells.resize(cells.size() + 8);
-      cells.push_back("missing");
-      cells.emplace_back();
-    }
-    text += joined(cells, ",") + "\n";
-  }
-  return text;
-}
-
-std::string strengths_markdown(const std::vector<StrengthRow>& rows) {
-  std::vector<std::string> header = {"run"};
-  if (!rows.empty())
-    for (const auto& [key, value] : rows.front().varied) header.push_back(key);
-  for (const char* name : {"strain rate [1/s]", "peak force [kN/m]", "strength [MPa]",
-                           "time of peak [us]", "first crack [us]", "crack / peak force",
-                           "mean pressure at peak [MPa]", "fragments", "status"})
-    header.emplace_back(name);
-  std::string text = "| " + joined(header, " | ") + " |\n|";
-  for (std::size_t i = 0; i < header.size(); ++i) text.append("---|");
-  text.append("\n");
-  for (const StrengthRow& row : rows) {
-    std::vector<std::string> cells = {row.run};
-    for (const auto& [key, value] : row.varied) cells.push_back(value);
-    if (row.has_result) {
-      for (std::string& c : result_cells(row.result, cell_in)) cells.push_back(std::move(c));
-      cells.push_back(row.result.status + " (" + row.result.stop_reason + ")");
-    } else {
-      cells.resize(cells.size() + 8, "-");
-      cells.push_back("missing");
-    }
-    text += "| " + joined(cells, " | ") + " |\n";
-  }
-  return text;
-}
 
 int run_sweep(const SweepRequest& request, const SweepEnvironment& env) {
   InterruptSignals signals;  // the sweep has no threads; children get an empty mask

@@ -11,9 +11,10 @@
 // Ctrl-C (SIGINT/SIGTERM) is forwarded to the running children, which checkpoint and stop;
 // the sweep then writes the table of what is done and exits 130.
 //
-// DIR/strengths.csv and DIR/strengths.md have one row per run: run, the varied keys, the
-// strain rate, peak force, strength, time of the peak, first crack time and its fraction of
-// the peak force, mean pressure at the peak, fragment count, status and stop reason.
+// DIR/strengths.csv and DIR/strengths.md have one row per run (app/study/strengths_table.h:
+// run, the varied keys, the strain rate, peak force, strength, time of the peak, first crack
+// time and its fraction of the peak force, mean pressure at the peak, fragment count, status
+// and stop reason).
 #pragma once
 
 #include <filesystem>
@@ -23,6 +24,7 @@
 
 #include "app/cli.h"
 #include "app/run_summary.h"
+#include "app/study/strengths_table.h"
 
 namespace rockfrac::app {
 
@@ -33,15 +35,5 @@ struct SweepEnvironment {
 };
 
 int run_sweep(const SweepRequest& request, const SweepEnvironment& env);
-
-// One row of the strengths table.
-struct StrengthRow {
-  std::string run;
-  std::vector<std::pair<std::string, std::string>> varied;  // key, plain value
-  bool has_result = false;                                  // a summary.json was read
-  RunResult result;
-};
-std::string strengths_csv(const std::vector<StrengthRow>& rows);
-std::string strengths_markdown(const std::vector<StrengthRow>& rows);
 
 }  // namespace rockfrac::app

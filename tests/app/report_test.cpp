@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "app/report_figures.h"
+#include "app/study/strengths_table.h"
 #include "test_support.h"
 
 namespace rockfrac::app {
@@ -109,6 +110,27 @@ TEST(ReportDif, BothNormalisations) {
   EXPECT_DOUBLE_EQ(d.strength_by_reference, 3.0);
   EXPECT_DOUBLE_EQ(d.pressure_by_lowest, 1.5);
   EXPECT_DOUBLE_EQ(d.pressure_by_reference, 3.0);
+}
+
+// The study's strengths table: the sweep's columns (SI) with the study's among them.
+TEST(ReportStrengths, TheStudyTableHasTheSweepColumnsAndItsOwn) {
+  const TestSeries s = study({4.0, 6.0});
+  const std::vector<StrengthRow> rows = study_strength_rows({s});
+  ASSERT_EQ(rows.size(), 3u);
+  const std::string csv = strengths_csv(rows);
+  EXPECT_EQ(csv.substr(0, csv.find(",fragments,")),
+            "test,run,strain_rate_per_s,reference,peak_force_N_per_m,strength_Pa,time_of_peak_s,"
+            "first_crack_time_s,dif_by_lowest,dif_by_reference,first_crack_fraction_of_peak,"
+            "mean_pressure_at_peak_Pa,pressure_dif_by_lowest,pressure_dif_by_reference");
+  // the reference first; DIF 1 at the lowest dynamic rate; an SI strength of 6 Pa
+  EXPECT_NE(csv.find("\nbrazilian,disc,0.1,true,1,2,0,5.5e-6,0.5000,1.0000,0.9,1,"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find("\nbrazilian,disc,10,false,1,6,0,5.5e-6,1.5000,3.0000,0.9,3,"),
+            std::string::npos)
+      << csv;
+  const std::string md = strengths_markdown(rows);
+  EXPECT_NE(md.find("| brazilian | disc | 1 | no | 0.001 | 4e-06 |"), std::string::npos) << md;
 }
 
 TEST(ReportChecks, EachFindingCanFail) {
