@@ -43,6 +43,7 @@ add_library(rockfrac_app_lib STATIC
   study/sweep_runner.cpp
   study/report_runs.cpp
   study/report_figures.cpp
+  study/strengths_table.cpp
   study/report.cpp
   # app/cli/: the command line and the commands behind it (main.cpp is the executable's)
   cli/cli.cpp
