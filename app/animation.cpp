@@ -4,7 +4,7 @@
 
 #include "app/atomic_file.h"
 #include "app/process.h"
-#include "engine/format.h"
+#include "common/format.h"
 
 namespace rockfrac::app {
 

@@ -116,7 +116,7 @@ const std::string& single_operand(const Command& c, const Args& args) {
   if (args.positionals.size() != 1)
     throw UsageError{
         "expected one " + c.operands + ", got " + std::to_string(args.positionals.size()) +
-        (args.positionals.empty() ? "" : " (" + join_text(args.positionals, " ") + ")")};
+        (args.positionals.empty() ? "" : " (" + join(args.positionals, " ") + ")")};
   return args.positionals.front();
 }
 

@@ -18,7 +18,7 @@
 #include "app/resources.h"
 #include "app/run_loop.h"
 #include "app/sweep_runner.h"
-#include "engine/format.h"
+#include "common/format.h"
 #include "engine/specimen/specimen_io.h"
 #include "engine/step.h"
 #include "render/figures.h"

@@ -1,6 +1,6 @@
 #include "app/curves.h"
 
-#include "engine/format.h"
+#include "common/format.h"
 #include "engine/probes.h"
 
 namespace rockfrac::app {

@@ -6,7 +6,7 @@
 #include "app/atomic_file.h"
 #include "app/commands.h"
 #include "app/scenario.h"
-#include "engine/format.h"
+#include "common/format.h"
 #include "engine/materials/material_point.h"
 
 namespace rockfrac::app {

@@ -4,15 +4,11 @@
 #include <cstdio>
 #include <ostream>
 
+#include "common/format.h"
+
 namespace rockfrac::app {
 
 namespace {
-
-std::string fixed(double v, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
-}
 
 // Value with an SI prefix and 4 significant digits: "123.4 us", "9.812 MPa".
 std::string prefixed(double v, const char* unit) {
@@ -48,9 +44,9 @@ ProgressLine::ProgressLine(std::ostream& out, bool terminal, std::string name)
 std::string ProgressLine::text(const ProgressSample& p) const {
   std::string line = name_ + "  t = " + prefixed(p.time, "s");
   if (p.expected_end > 0)
-    line += " (" + fixed(100.0 * std::min(1.0, p.time / p.expected_end), 0) + "%)";
+    line += " (" + format_fixed(100.0 * std::min(1.0, p.time / p.expected_end), 0) + "%)";
   line += "  frame " + std::to_string(p.frame);
-  if (p.steps_per_second > 0) line += "  " + fixed(p.steps_per_second, 0) + " steps/s";
+  if (p.steps_per_second > 0) line += "  " + format_fixed(p.steps_per_second, 0) + " steps/s";
   if (p.eta_seconds >= 0)
     line += (p.may_end_earlier ? "  ETA <= " : "  ETA ") + format_duration(p.eta_seconds);
   if (p.peak_stress > 0) line += "  peak " + prefixed(p.peak_stress, "Pa");

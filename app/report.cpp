@@ -1,7 +1,6 @@
 #include "app/report.h"
 
 #include <cmath>
-#include <iomanip>
 #include <ostream>
 #include <sstream>
 
@@ -9,22 +8,15 @@
 #include "app/cli.h"
 #include "app/report_figures.h"
 #include "app/study/strengths_table.h"
+#include "common/format.h"
 
 namespace rockfrac::app {
 namespace fs = std::filesystem;
 namespace {
 
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "-";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
-
-std::string join(const std::vector<std::string>& parts, const std::string& sep) {
-  std::string out;
-  for (std::size_t k = 0; k < parts.size(); ++k) out += (k ? sep : "") + parts[k];
-  return out;
+// v with `decimals` decimals; "-" when unknown (NaN).
+std::string fixed(double v, int decimals) {
+  return std::isfinite(v) ? format_fixed(v, decimals) : "-";
 }
 
 // ---- checks ---------------------------------------------------------------------------------

@@ -215,7 +215,7 @@ class Loader {
         for (const fs::path& f : stack_) chain.push_back(f.filename().string());
         chain.push_back(target.filename().string());
         error({label, name.position, "include",
-               "include cycle: " + join_text(chain, " -> ") + " (" + target_label +
+               "include cycle: " + join(chain, " -> ") + " (" + target_label +
                    " is already being loaded)",
                notes});
         continue;
@@ -547,7 +547,7 @@ std::string unknown_key_message(std::string_view key) {
     const std::vector<std::string> minerals = mineral_names();
     if (std::find(minerals.begin(), minerals.end(), mineral) == minerals.end()) {
       std::string m = message + ": '" + mineral + "' is not a mineral of the table (" +
-                      join_text(minerals, ", ") + ")";
+                      join(minerals, ", ") + ")";
       if (const auto near = nearest_name(mineral, minerals)) m += "; did you mean '" + *near + "'?";
       return m;
     }
@@ -566,8 +566,8 @@ std::string unknown_key_message(std::string_view key) {
       sections.push_back(section);
   }
   if (!siblings.empty())
-    return message + "; the keys of [" + parent + "] are " + join_text(siblings, ", ");
-  return message + "; the sections are " + join_text(sections, ", ") + " (docs/scenarios.md)";
+    return message + "; the keys of [" + parent + "] are " + join(siblings, ", ");
+  return message + "; the sections are " + join(sections, ", ") + " (docs/scenarios.md)";
 }
 
 std::string toml_value_text(const TomlValue& v) {
@@ -583,7 +583,7 @@ std::string toml_value_text(const TomlValue& v) {
     case TomlValue::Kind::array: {
       std::vector<std::string> items;
       for (const TomlValue& item : v.items) items.push_back(toml_value_text(item));
-      return "[" + join_text(items, ", ") + "]";
+      return "[" + join(items, ", ") + "]";
     }
     case TomlValue::Kind::table:
       return "{...}";

@@ -250,57 +250,6 @@ double to_double(const DecimalText& d, std::string_view original) {
 }
 
 // Shortest digits of v: v = digits * 10^exponent (digits without leading/trailing zeros).
-struct ShortestDigits {
-  bool negative = false;
-  std::string digits;
-  int exponent = 0;
-};
-
-ShortestDigits shortest_digits(double v) {
-  std::array<char, 64> buf{};
-  const auto [end, ec] =
-      std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::scientific);
-  (void)ec;
-  std::string_view s(buf.data(), static_cast<std::size_t>(end - buf.data()));
-  ShortestDigits out;
-  if (!s.empty() && s[0] == '-') {
-    out.negative = true;
-    s.remove_prefix(1);
-  }
-  const std::size_t e = s.find('e');
-  const std::string_view mantissa = s.substr(0, e);
-  for (char c : mantissa)
-    if (c != '.') out.digits += c;
-  const int sci = std::atoi(std::string(s.substr(e + 1)).c_str());
-  out.exponent = sci - static_cast<int>(out.digits.size()) + 1;
-  while (out.digits.size() > 1 && out.digits.back() == '0') {
-    out.digits.pop_back();
-    ++out.exponent;
-  }
-  if (out.digits == "0") out.exponent = 0;
-  return out;
-}
-
-// digits * 10^exponent in plain notation when its magnitude is 1e-4 .. 1e6 (exclusive),
-// else scientific ("2e-5", "6.9e10").
-std::string write_decimal(const ShortestDigits& d, int exponent) {
-  const int n = static_cast<int>(d.digits.size());
-  const int sci = exponent + n - 1;
-  std::string out = d.negative ? "-" : "";
-  if (d.digits == "0") return "0";
-  if (sci < -4 || sci > 5) {
-    out += d.digits[0];
-    if (n > 1) out.append(".").append(d.digits, 1);
-    return out + "e" + std::to_string(sci);
-  }
-  if (exponent >= 0) return out + d.digits + std::string(static_cast<std::size_t>(exponent), '0');
-  const int point = n + exponent;  // digits before the decimal point
-  if (point > 0)
-    return out + d.digits.substr(0, static_cast<std::size_t>(point)) + "." +
-           d.digits.substr(static_cast<std::size_t>(point));
-  return out + "0." + std::string(static_cast<std::size_t>(-point), '0') + d.digits;
-}
-
 }  // namespace
 
 std::string dimension_name(Dimension d) {
@@ -347,17 +296,12 @@ double parse_quantity_as(std::string_view text, Dimension expected) {
 }
 
 std::string format_number_in(double value_si, std::string_view unit) {
-  if (std::isnan(value_si)) return "nan";
-  if (std::isinf(value_si)) return value_si > 0 ? "inf" : "-inf";
-  const ShortestDigits d = shortest_digits(value_si);
-  return write_decimal(d, d.exponent - parse_unit(unit).decimal_exponent);
+  return format_number_scaled(value_si, parse_unit(unit).decimal_exponent);
 }
 
 std::string format_quantity(double value_si, std::string_view unit) {
   const std::string number = format_number_in(value_si, unit);
   return unit.empty() ? number : number + " " + std::string(unit);
 }
-
-std::string format_number(double value) { return format_number_in(value, ""); }
 
 }  // namespace rockfrac::app

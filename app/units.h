@@ -11,6 +11,8 @@
 #include <string>
 #include <string_view>
 
+#include "common/format.h"
+
 namespace rockfrac::app {
 
 // Physical dimension as exponents of length, mass and time (L^l M^m T^t).
@@ -76,7 +78,7 @@ std::string format_quantity(double value_si, std::string_view unit);
 // Just the number of format_quantity() (no unit), e.g. 0.4 for (4e-4, "mm").
 std::string format_number_in(double value_si, std::string_view unit);
 
-// Shortest decimal text of a double that parses back to it: "0.0004", "6.9e10", "2e-5".
-std::string format_number(double value);
+// format_number (the shortest text of a double that reads back to it: "0.0004", "6.9e10",
+// "2e-5") is common/format.h's, included here for the callers of format_quantity.
 
 }  // namespace rockfrac::app

@@ -2,7 +2,7 @@
 
 #include <ostream>
 
-#include "engine/format.h"
+#include "common/format.h"
 
 namespace rockfrac::app {
 
@@ -14,7 +14,7 @@ void data_array(std::ostream& out, const char* type, const std::string& name,
   out << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < values.size(); ++i) {
     if constexpr (std::is_floating_point_v<T>)
-      out << format_number(values[i]);
+      out << format_c_shortest(values[i]);
     else
       out << values[i];
     out << ((i + 1) % 8 == 0 || i + 1 == values.size() ? "\n" : " ");
@@ -32,13 +32,13 @@ void write_vtu(std::ostream& out, const Model& m, const State& s) {
       << "    <FieldData>\n"
       << "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
          "format=\"ascii\">"
-      << format_number(s.time) << "</DataArray>\n"
+      << format_c_shortest(s.time) << "</DataArray>\n"
       << "    </FieldData>\n"
       << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n"
       << "      <Points>\n"
       << "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i)
-    out << format_number(s.x[i]) << " " << format_number(s.y[i]) << " 0\n";
+    out << format_c_shortest(s.x[i]) << " " << format_c_shortest(s.y[i]) << " 0\n";
   out << "        </DataArray>\n      </Points>\n      <Cells>\n";
   std::vector<std::int64_t> connectivity(n), offsets(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -60,7 +60,7 @@ std::string pvd_index(const std::vector<VtkEntry>& files) {
   std::string text =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n  <Collection>\n";
   for (const VtkEntry& e : files)
-    text += "    <DataSet timestep=\"" + format_number(e.time) + "\" part=\"0\" file=\"" + e.file +
+    text += "    <DataSet timestep=\"" + format_c_shortest(e.time) + "\" part=\"0\" file=\"" + e.file +
             "\"/>\n";
   return text + "  </Collection>\n</VTKFile>\n";
 }

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/format.h"
+#include "common/format.h"
 #include "engine/limits.h"
 #include "engine/scratch.h"
 #include "engine/state.h"

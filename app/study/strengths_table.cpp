@@ -2,8 +2,7 @@
 
 #include <cmath>
 
-#include "app/units.h"
-#include "engine/format.h"
+#include "common/format.h"
 
 namespace rockfrac::app {
 namespace {
@@ -18,15 +17,9 @@ std::string decimals(double v, int n) { return std::isfinite(v) ? format_fixed(v
 std::string shown(double v, double unit) {
   return std::isfinite(v) ? format_significant(v / unit, 4) : "-";
 }
-// Markdown: v with `n` decimals; "-" when unknown.
+// Markdown: v with `n` decimals; "-" when unknown (the report's fixed()).
 std::string shown_fixed(double v, int n) { return std::isfinite(v) ? format_fixed(v, n) : "-"; }
 std::string yes_no(bool b, const char* yes, const char* no) { return b ? yes : no; }
-
-std::string join(const std::vector<std::string>& parts, const std::string& separator) {
-  std::string text;
-  for (std::size_t k = 0; k < parts.size(); ++k) text += (k ? separator : "") + parts[k];
-  return text;
-}
 
 const RunResult& res(const StrengthRow& row) { return row.result; }
 const StudyRow& study(const StrengthRow& row) { return *row.study; }

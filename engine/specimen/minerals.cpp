@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/format.h"
+#include "common/format.h"
 #include "engine/limits.h"
 #include "engine/specimen/random.h"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <ostream>
 
-#include "engine/format.h"
+#include "common/format.h"
 
 namespace rockfrac {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/format.h"
+#include "common/format.h"
 #include "engine/limits.h"
 
 namespace rockfrac {
