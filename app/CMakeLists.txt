@@ -33,6 +33,7 @@ add_library(rockfrac_app_lib STATIC
   hot_reload.cpp
   run_folder.cpp
   run_loop.cpp
+  run/frame_files.cpp
   live_view.cpp
   live_server.cpp
   live_page.cpp

@@ -10,6 +10,7 @@
 
 #include "app/atomic_file.h"
 #include "app/process.h"
+#include "app/run/frame_files.h"
 #include "render/png_io.h"
 
 namespace rockfrac::app {
@@ -145,10 +146,8 @@ fs::path write_tile(const ReportRun& run, const RunFrame& frame, const fs::path&
                      {static_cast<std::uint8_t>(sum[0] / n), static_cast<std::uint8_t>(sum[1] / n),
                       static_cast<std::uint8_t>(sum[2] / n)});
     }
-  std::ostringstream name;
-  name << run.summary.scenario << "_damage_" << std::setw(5) << std::setfill('0') << frame.index
-       << ".png";
-  const fs::path file = tiles / name.str();
+  const fs::path file =
+      tiles / numbered_file_name(run.summary.scenario + "_damage", frame.index, ".png");
   render::write_png(file.string(), tile);
   return file;
 }

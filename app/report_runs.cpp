@@ -10,6 +10,7 @@
 #include "app/checkpoint.h"
 #include "app/frame_schedule.h"
 #include "app/frame_views.h"
+#include "app/run/frame_files.h"
 #include "app/scenario.h"
 #include "engine/analysis.h"
 #include "engine/specimen/specimen.h"
@@ -47,7 +48,8 @@ std::vector<RunFrame> damage_frames(const fs::path& dir, const RunResult& r,
     if (name.rfind("damage_", 0) != 0 || entry.path().extension() != ".png") continue;
     RunFrame f;
     f.png = entry.path();
-    f.index = std::stoi(name.substr(7, name.size() - 11));
+    f.index = static_cast<int>(numbered_file_frame(name));
+    if (f.index < 0) continue;  // not damage_NNNNN.png
     f.time = static_cast<double>(std::min<std::int64_t>(f.index * per_frame, r.steps)) * r.dt;
     frames.push_back(f);
   }

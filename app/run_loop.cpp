@@ -66,23 +66,7 @@ std::string describe_changes(const std::vector<ConfigChange>& changes) {
 
 std::string short_number(double v) { return format_significant(v, 4); }
 
-// Frame number of a file named <field>_NNNNN.png, or -1.
-std::int64_t frame_number(const fs::path& file) {
-  const std::string name = file.filename().string();
-  const auto underscore = name.rfind('_');
-  if (underscore == std::string::npos || file.extension() != ".png") return -1;
-  const std::string digits = name.substr(underscore + 1, name.size() - underscore - 5);
-  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
-  return std::stoll(digits);
-}
-
 }  // namespace
-
-fs::path frame_path(const fs::path& run_dir, std::string_view field, std::int64_t frame) {
-  char number[32];
-  std::snprintf(number, sizeof number, "_%05lld.png", static_cast<long long>(frame));
-  return run_dir / "frames" / (std::string(field) + number);
-}
 
 struct RunLoop::Impl {
   Impl(const RunRequest& r, LoopIo loop_io)
@@ -333,11 +317,11 @@ struct RunLoop::Impl {
     for (const char* folder : {"frames", "vtk"})
       for (const fs::directory_entry& e : fs::directory_iterator(dir / folder, ec)) {
         const fs::path name = e.path().filename();
-        const std::int64_t n = frame_number(fs::path(name).replace_extension(".png"));
+        const std::int64_t n = numbered_file_frame(name.string());
         if (n >= first) fs::remove(e.path(), ec);
       }
     std::erase_if(vtk_files, [&](const VtkEntry& e) {
-      return frame_number(fs::path(e.file).replace_extension(".png")) >= first;
+      return numbered_file_frame(fs::path(e.file).filename().string()) >= first;
     });
   }
 
@@ -470,8 +454,7 @@ struct RunLoop::Impl {
     const int every = config.output.vtk_every;
     if (every <= 0 || next_frame % every != 0) return;
     prepare_output_folder(dir / "vtk");
-    char name[32];
-    std::snprintf(name, sizeof name, "vtk/state_%05lld.vtu", static_cast<long long>(next_frame));
+    const std::string name = "vtk/" + numbered_file_name("state", next_frame, ".vtu");
     write_file_atomically(dir / name, [&](std::ostream& out) { write_vtu(out, *model, state); });
     std::erase_if(vtk_files, [&](const VtkEntry& e) { return e.file == name; });
     vtk_files.push_back({state.time, name});

@@ -38,6 +38,7 @@
 
 #include "app/cli.h"
 #include "app/curves.h"
+#include "app/run/frame_files.h"
 #include "app/run_tracker.h"
 #include "engine/model.h"
 #include "engine/state.h"
@@ -142,9 +143,5 @@ class RunLoop {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// The frame file of a field: DIR/frames/<field>_NNNNN.png.
-std::filesystem::path frame_path(const std::filesystem::path& run_dir, std::string_view field,
-                                 std::int64_t frame);
 
 }  // namespace rockfrac::app

@@ -11,6 +11,7 @@
 #include "app/curves.h"
 #include "app/frame_schedule.h"
 #include "app/progress.h"
+#include "app/run/frame_files.h"
 #include "app/sweep_runner.h"
 #include "app/vtk_output.h"
 #include "test_support.h"
@@ -197,6 +198,20 @@ TEST(Strengths, OneRowPerRunWithMissingResultsMarked) {
       md.find("| r1 | 10 /s | 10 | 0 | 9.5 | 0 | - | 0 | 0 | 0 | complete (post_peak_fraction) |"),
       std::string::npos)
       << md;
+}
+
+// One name for the frames, the VTK files and the report's tiles, and one reader of it.
+TEST(FrameFiles, OneNameAndItsNumber) {
+  EXPECT_EQ(numbered_file_name("damage", 12, ".png"), "damage_00012.png");
+  EXPECT_EQ(numbered_file_name("state", 123456, ".vtu"), "state_123456.vtu");
+  EXPECT_EQ(frame_path("run", "minerals", 3),
+            std::filesystem::path("run/frames/minerals_00003.png"));
+  EXPECT_EQ(numbered_file_frame("damage_00012.png"), 12);
+  EXPECT_EQ(numbered_file_frame("disc_4_damage_00007.png"), 7);
+  EXPECT_EQ(numbered_file_frame("state_00003.vtu"), 3);
+  EXPECT_EQ(numbered_file_frame(".damage_00012.png.tmp1"), -1);  // a temporary file
+  EXPECT_EQ(numbered_file_frame("damage_.png"), -1);
+  EXPECT_EQ(numbered_file_frame("curves.csv"), -1);
 }
 
 TEST(Vtk, PvdIndexListsEveryFileWithItsTime) {
