@@ -5,22 +5,18 @@
 #include <ostream>
 
 #include "common/format.h"
+#include "render/format.h"
 
 namespace rockfrac::app {
 
 namespace {
 
-// Value with an SI prefix and 4 significant digits: "123.4 us", "9.812 MPa".
+// Value with an SI prefix (ASCII: "u" for micro) and 4 significant digits: "123.4 us",
+// "9.812 MPa"; the prefix as the labels choose it (render/format.h si_scale).
 std::string prefixed(double v, const char* unit) {
-  static const char* const prefixes[] = {"n", "u", "m", "", "k", "M", "G"};
-  const double a = std::fabs(v);
-  int k = 3;
-  while (k > 0 && a < std::pow(1000.0, k - 3)) --k;
-  while (k < 6 && a >= std::pow(1000.0, k - 2)) ++k;
-  if (a == 0.0) k = 3;
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.4g %s%s", v / std::pow(1000.0, k - 3), prefixes[k], unit);
-  return buffer;
+  const render::SiScale scale = render::si_scale(std::fabs(v), unit);
+  const std::string letter = scale.letter ? std::string(1, scale.letter) : "";
+  return format_significant(v / scale.factor, 4) + " " + letter + unit;
 }
 
 }  // namespace

@@ -58,21 +58,6 @@ constexpr std::array<BaseUnit, 7> base_units = {{
     {"Hz", dim::rate, 0},
 }};
 
-struct Prefix {
-  char symbol;
-  int decimal_exponent;
-};
-
-constexpr std::array<Prefix, 7> prefixes = {{
-    {'G', 9},
-    {'M', 6},
-    {'k', 3},
-    {'c', -2},
-    {'m', -3},
-    {'u', -6},
-    {'n', -9},
-}};
-
 const BaseUnit* find_base(std::string_view symbol) {
   for (const auto& b : base_units)
     if (b.symbol == symbol) return &b;
@@ -84,8 +69,8 @@ Unit resolve_symbol(std::string_view symbol) {
   if (const BaseUnit* b = find_base(symbol)) return {b->dimension, b->decimal_exponent};
   if (symbol.size() > 1) {
     if (const BaseUnit* b = find_base(symbol.substr(1))) {
-      for (const auto& p : prefixes)
-        if (p.symbol == symbol[0]) return {b->dimension, b->decimal_exponent + p.decimal_exponent};
+      for (const SiPrefix& p : si_prefixes)
+        if (p.letter == symbol[0]) return {b->dimension, b->decimal_exponent + p.decimal_exponent};
     }
   }
   throw UnitError{"unknown unit '" + std::string(symbol) + "'"};

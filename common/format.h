@@ -9,6 +9,8 @@
 //   format_c_shortest(v)       the shortest text in std::to_chars' notation: "1e-05", "9500000"
 //                              (only the VTK files, written so before format_number was one)
 //   join(parts, separator)
+// and the SI prefixes (si_prefixes) that the unit parser (app/units.h), the labels
+// (render/format.h) and the progress line (app/progress.h) share.
 #pragma once
 
 #include <array>
@@ -96,8 +98,8 @@ inline std::string format_number_scaled(double v, int decimal_exponent) {
 // else scientific without '+' or leading zeros: "0.003", "0.0004", "6.9e10", "2e-5".
 inline std::string format_number(double v) { return format_number_scaled(v, 0); }
 
-// v rounded to `digits` significant digits as printf "%.*g" writes it,
-// e.g. format_significant(0.6 + 0.3 + 0.2, 12) = "1.1", format_significant(3.48e15, 3) = "3.48e+15".
+// v rounded to `digits` significant digits as printf "%.*g" writes it, e.g.
+// format_significant(0.6 + 0.3 + 0.2, 12) = "1.1", format_significant(3.48e15, 3) = "3.48e+15".
 inline std::string format_significant(double v, int digits) {
   return format_detail::to_chars_text(v, std::chars_format::general, digits);
 }
@@ -122,5 +124,33 @@ inline std::string join(const std::vector<std::string>& parts, std::string_view 
   }
   return text;
 }
+
+// ---- SI prefixes ------------------------------------------------------------------------------
+
+// One SI prefix: its letter in unit text ('u' for micro, which the unit parser also reads
+// as "µ"; '\0' for none), the symbol labels show (UTF-8 "µ"), its power of ten and that
+// power as a double (the literal, not a computed pow).
+struct SiPrefix {
+  char letter;
+  const char* symbol;
+  int decimal_exponent;
+  double factor;
+};
+
+// The prefixes rockfrac reads and writes, by increasing power, with the empty prefix among
+// them; centi only for reading ("cm"): labels and the progress line use the powers of 1000
+// (is_thousands_prefix).
+inline constexpr std::array<SiPrefix, 8> si_prefixes = {{
+    {'n', "n", -9, 1e-9},
+    {'u', "\u00b5", -6, 1e-6},
+    {'m', "m", -3, 1e-3},
+    {'c', "c", -2, 1e-2},
+    {'\0', "", 0, 1.0},
+    {'k', "k", 3, 1e3},
+    {'M', "M", 6, 1e6},
+    {'G', "G", 9, 1e9},
+}};
+
+inline constexpr bool is_thousands_prefix(const SiPrefix& p) { return p.decimal_exponent % 3 == 0; }
 
 }  // namespace rockfrac

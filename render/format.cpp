@@ -1,28 +1,22 @@
 #include "render/format.h"
 
-#include <array>
 #include <cmath>
-#include <cstdio>
+
+#include "common/format.h"
 
 namespace rockfrac::render {
 
 SiScale si_scale(double max_abs, std::string_view unit) {
-  static constexpr std::array<SiScale, 7> kScales = {{
-      {1e-9, "n"}, {1e-6, "\u00b5"}, {1e-3, "m"}, {1.0, ""}, {1e3, "k"}, {1e6, "M"}, {1e9, "G"},
-  }};
   if (unit.empty() || !(max_abs > 0.0) || !std::isfinite(max_abs)) return {};
-  SiScale chosen = kScales.front();
-  for (const SiScale& scale : kScales) {
-    if (max_abs >= scale.factor * (1.0 - 1e-12)) chosen = scale;
-  }
-  return chosen;
+  const SiPrefix* chosen = &si_prefixes.front();  // nano for anything smaller
+  for (const SiPrefix& p : si_prefixes)
+    if (is_thousands_prefix(p) && max_abs >= p.factor * (1.0 - 1e-12)) chosen = &p;
+  return {chosen->factor, chosen->symbol, chosen->letter};
 }
 
 std::string format_scaled(double value, const SiScale& scale, std::string_view unit,
                           int significant) {
-  char number[64];
-  std::snprintf(number, sizeof number, "%.*g", significant, value / scale.factor);
-  std::string text = number;
+  std::string text = format_significant(value / scale.factor, significant);
   if (!unit.empty()) {
     text += ' ';
     text += scale.prefix;

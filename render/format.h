@@ -7,9 +7,11 @@
 namespace rockfrac::render {
 
 // A power of 1000 and its prefix, chosen so that the magnitude shown is in [1, 1000).
+// The prefixes are those of common/format.h (si_prefixes).
 struct SiScale {
   double factor = 1.0;      // shown value = value / factor
   const char* prefix = "";  // "n", "µ" (UTF-8), "m", "", "k", "M", "G"
+  char letter = '\0';       // the same in ASCII ('u' for micro); '\0' for none
 };
 // The scale for values up to max_abs; an empty unit gets no prefix (factor 1).
 SiScale si_scale(double max_abs, std::string_view unit);
