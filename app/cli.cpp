@@ -7,6 +7,7 @@
 
 #include "app/resources.h"
 #include "app/scenario_summary.h"
+#include "common/options.h"
 
 #ifndef ROCKFRAC_VERSION
 #define ROCKFRAC_VERSION "unknown"
@@ -18,31 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct OptionSpec {
-  std::string name;   // "--out"
-  std::string value;  // "DIR"; empty for a flag
-  std::string help;
-};
-
-struct Args {
-  std::vector<std::string> positionals;
-  std::map<std::string, std::vector<std::string>> options;
-
-  bool has(const std::string& name) const { return options.count(name) != 0; }
-  std::optional<std::string> value(const std::string& name) const {
-    const auto it = options.find(name);
-    if (it == options.end()) return std::nullopt;
-    return it->second.back();
-  }
-  std::vector<std::string> values(const std::string& name) const {
-    const auto it = options.find(name);
-    return it == options.end() ? std::vector<std::string>{} : it->second;
-  }
-};
-
-struct UsageError {
-  std::string message;
-};
+using Args = ParsedArgs;  // common/options.h
 
 struct Context {
   const CommandHooks& hooks;
@@ -64,52 +41,12 @@ const OptionSpec set_option{"--set", "KEY=VALUE",
 const OptionSpec help_option{"--help", "", "show this help"};
 
 void print_help(const Command& c, std::ostream& out) {
-  out << "usage: rockfrac " << c.name << (c.operands.empty() ? "" : " " + c.operands)
-      << (c.options.empty() ? "" : " [options]") << "\n\n"
-      << c.summary << "\n";
-  if (c.options.empty()) return;
-  out << "\noptions:\n";
-  for (const OptionSpec& o : c.options) {
-    std::string head = o.name + (o.value.empty() ? "" : " " + o.value);
-    head.resize(std::max<std::size_t>(head.size() + 2, 22), ' ');
-    out << "  " << head << o.help << "\n";
-  }
+  print_command_help(out, c.name, c.operands, c.summary, c.options);
 }
 
-// Splits argv into positionals and options of `c` (--name VALUE or --name=VALUE).
+// Splits argv into operands and options of `c` (common/options.h).
 Args parse_args(const Command& c, const std::vector<std::string>& argv) {
-  Args args;
-  for (std::size_t i = 0; i < argv.size(); ++i) {
-    const std::string& a = argv[i] == "-h" ? std::string("--help") : argv[i];
-    if (a.size() < 2 || a.rfind("--", 0) != 0) {
-      if (a.size() > 1 && a[0] == '-' && a != "-")
-        throw UsageError{"unknown option '" + a + "' (options are spelled --name)"};
-      args.positionals.push_back(a);
-      continue;
-    }
-    const auto eq = a.find('=');
-    const std::string name = a.substr(0, eq);
-    const auto spec = std::find_if(c.options.begin(), c.options.end(),
-                                   [&](const OptionSpec& o) { return o.name == name; });
-    if (spec == c.options.end()) {
-      std::vector<std::string> names;
-      for (const OptionSpec& o : c.options) names.push_back(o.name);
-      std::string message = "unknown option '" + name + "'";
-      if (const auto near = nearest_name(name, names)) message += "; did you mean '" + *near + "'?";
-      throw UsageError{message};
-    }
-    if (spec->value.empty()) {
-      if (eq != std::string::npos) throw UsageError{name + " takes no value"};
-      args.options[name].push_back("");
-    } else if (eq != std::string::npos) {
-      args.options[name].push_back(a.substr(eq + 1));
-    } else if (i + 1 < argv.size()) {
-      args.options[name].push_back(argv[++i]);
-    } else {
-      throw UsageError{name + " needs a value: " + name + " " + spec->value};
-    }
-  }
-  return args;
+  return parse_options(c.options, argv, nearest_name);
 }
 
 const std::string& single_operand(const Command& c, const Args& args) {
@@ -124,16 +61,6 @@ std::vector<Override> overrides_of(const Args& args) {
   std::vector<Override> overrides;
   for (const std::string& s : args.values("--set")) overrides.push_back(parse_override(s));
   return overrides;
-}
-
-std::int64_t positive_integer(const Args& args, const std::string& name, std::int64_t fallback) {
-  const auto text = args.value(name);
-  if (!text) return fallback;
-  std::int64_t v = 0;
-  const auto [end, ec] = std::from_chars(text->data(), text->data() + text->size(), v);
-  if (ec != std::errc() || end != text->data() + text->size() || v < 1)
-    throw UsageError{name + " " + *text + ": expected a positive integer"};
-  return v;
 }
 
 const OptionSpec serve_option{"--serve", "[HOST:]PORT",
@@ -229,7 +156,7 @@ int specimen_command(const Command& c, const Args& args, Context& ctx) {
 int sweep_command(const Command& c, const Args& args, Context& ctx) {
   SweepRequest request;
   request.plan = load_sweep(single_operand(c, args), overrides_of(args));
-  request.jobs = static_cast<int>(positive_integer(args, "--jobs", 1));
+  request.jobs = static_cast<int>(positive_integer_option(args, "--jobs", 1));
   request.out_dir = out_dir(args, request.plan.name);
   request.serve = serve_address_of(args);
   if (args.has("--list")) {
@@ -245,7 +172,7 @@ int sweep_command(const Command& c, const Args& args, Context& ctx) {
 int bench_command(const Command& c, const Args& args, Context& ctx) {
   BenchRequest request;
   request.scenario = load_within_memory(single_operand(c, args), overrides_of(args));
-  request.steps = positive_integer(args, "--steps", request.steps);
+  request.steps = positive_integer_option(args, "--steps", request.steps);
   return hand_over(ctx.hooks.bench, request, ctx, c.name,
                    "scenario '" + request.scenario.config.scenario.name +
                        "' is valid, but the benchmark driver is missing");

@@ -5,107 +5,81 @@
 
 #include "app/atomic_file.h"
 #include "app/commands.h"
+#include "app/config_schema.h"
 #include "app/scenario.h"
-#include "common/format.h"
+#include "common/options.h"
 #include "engine/materials/material_point.h"
 
 namespace rockfrac::app {
 
 namespace {
 
-constexpr const char* usage = R"(usage: rockfrac material-point [options]
-
-Drive one material point of a constitutive model along a plane-stress strain path (no
-neighbours; engine/materials/material_point.h) and print one CSV row per increment.
-
-options:
-  --mineral NAME        feldspar, quartz or biotite (default feldspar)
-  --scenario FILE       take the minerals (and --set overrides) from a scenario file
-  --set KEY=VALUE       override a scenario key (with or without --scenario)
-  --material NAME       registered material (default utss_damage)
-  --path NAME           uniaxial_tension, uniaxial_compression (default), biaxial_compression,
-                        pure_shear, strain_increments, total_strains
-  --final-strain X      leading strain component at the end of a standard path (default 0.01)
-  --increments N        equal increments of a standard path (default 2000)
-  --table FILE          rows "exx eyy exy" for the strain_increments / total_strains paths
-  --initial-damage X    D at the start, in [0, 1] (default 0)
-  --strength-scale W    Weibull w of the particle (default 1)
-  --smoothing-length H  h in metres (crack band; default 0.4e-3 = the paper's h)
-  --out FILE            write the CSV to FILE (atomically) instead of stdout
-  --help                show this help
-
-columns: increment, exx, eyy, exy, sxx_Pa, syy_Pa, sxy_Pa, pressure_Pa, sqrt_j2_Pa, damage,
-plastic_strain, dissipation_increment_J_per_m3, dissipation_J_per_m3 (docs/materials.md).
-)";
-
-struct Problem {
-  std::string message;
-};
-
-double real_value(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) throw Problem{option + " " + text + ": expected a number"};
-  return v;
+const std::vector<OptionSpec>& material_point_options() {
+  static const std::vector<OptionSpec> options = {
+      {"--mineral", "NAME", "feldspar, quartz or biotite (default feldspar)"},
+      {"--scenario", "FILE", "take the minerals (and --set overrides) from a scenario file"},
+      {"--set", "KEY=VALUE", "override a scenario key (with or without --scenario)"},
+      {"--material", "NAME", "registered material (default utss_damage)"},
+      {"--path", "NAME",
+       "uniaxial_tension, uniaxial_compression (default), biaxial_compression, pure_shear, "
+       "strain_increments, total_strains"},
+      {"--final-strain", "X",
+       "leading strain component at the end of a standard path (default 0.01)"},
+      {"--increments", "N", "equal increments of a standard path (default 2000)"},
+      {"--table", "FILE", "rows \"exx eyy exy\" for the strain_increments / total_strains paths"},
+      {"--initial-damage", "X", "D at the start, in [0, 1] (default 0)"},
+      {"--strength-scale", "W", "Weibull w of the particle (default 1)"},
+      {"--smoothing-length", "H", "h in metres (crack band; default 0.4e-3 = the paper's h)"},
+      {"--out", "FILE", "write the CSV to FILE (atomically) instead of stdout"},
+      {"--help", "", "show this help"},
+  };
+  return options;
 }
 
-int integer_value(const std::string& option, const std::string& text) {
-  const double v = real_value(option, text);
-  if (v != static_cast<int>(v) || v < 1)
-    throw Problem{option + " " + text + ": expected a positive integer"};
-  return static_cast<int>(v);
+void print_usage(std::ostream& out) {
+  print_command_help(
+      out, "material-point", "",
+      "Drive one material point of a constitutive model along a plane-stress strain path (no\n"
+      "neighbours; engine/materials/material_point.h) and print one CSV row per increment.",
+      material_point_options(),
+      "columns: increment, exx, eyy, exy, sxx_Pa, syy_Pa, sxy_Pa, pressure_Pa, sqrt_j2_Pa, "
+      "damage,\nplastic_strain, dissipation_increment_J_per_m3, dissipation_J_per_m3 "
+      "(docs/materials.md).\n");
+}
+
+// The driver's configuration from the parsed options.
+MaterialPointConfig config_of(const ParsedArgs& args) {
+  MaterialPointConfig config;
+  if (const auto v = args.value("--material")) config.material = *v;
+  if (const auto v = args.value("--path")) config.path = parse_material_point_path(*v);
+  config.final_strain = real_option(args, "--final-strain", config.final_strain);
+  if (args.has("--increments"))
+    config.increments = static_cast<int>(positive_integer_option(args, "--increments", 1));
+  config.initial_damage = real_option(args, "--initial-damage", config.initial_damage);
+  config.strength_scale = real_option(args, "--strength-scale", config.strength_scale);
+  config.smoothing_length = real_option(args, "--smoothing-length", config.smoothing_length);
+  return config;
 }
 
 }  // namespace
 
 int material_point_command(int argc, char** argv, std::ostream& out, std::ostream& err) {
-  const std::vector<std::string> args(argv + std::min(argc, 1), argv + argc);
-  MaterialPointConfig config;
-  std::string mineral = "feldspar", out_file, table_file, scenario_file;
-  std::vector<Override> overrides;
+  const std::vector<std::string> argv_words(argv + std::min(argc, 1), argv + argc);
   try {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      if (a == "--help" || a == "-h") {
-        out << usage;
-        return exit_ok;
-      }
-      if (i + 1 >= args.size())
-        throw Problem{a.rfind("--", 0) == 0 ? a + " needs a value"
-                                            : "unexpected argument '" + a + "'"};
-      const std::string& v = args[++i];
-      if (a == "--mineral")
-        mineral = v;
-      else if (a == "--scenario")
-        scenario_file = v;
-      else if (a == "--set")
-        overrides.push_back(parse_override(v));
-      else if (a == "--material")
-        config.material = v;
-      else if (a == "--path")
-        config.path = parse_material_point_path(v);
-      else if (a == "--final-strain")
-        config.final_strain = real_value(a, v);
-      else if (a == "--increments")
-        config.increments = integer_value(a, v);
-      else if (a == "--table")
-        table_file = v;
-      else if (a == "--initial-damage")
-        config.initial_damage = real_value(a, v);
-      else if (a == "--strength-scale")
-        config.strength_scale = real_value(a, v);
-      else if (a == "--smoothing-length")
-        config.smoothing_length = real_value(a, v);
-      else if (a == "--out")
-        out_file = v;
-      else
-        throw Problem{"unknown option '" + a + "'"};
+    const ParsedArgs args = parse_options(material_point_options(), argv_words, nearest_name);
+    if (args.has("--help")) {
+      print_usage(out);
+      return exit_ok;
     }
+    if (!args.positionals.empty())
+      throw UsageError{"unexpected argument '" + args.positionals.front() + "'"};
+    MaterialPointConfig config = config_of(args);
+    const std::string mineral = args.value("--mineral").value_or("feldspar");
+    const std::string out_file = args.value("--out").value_or("");
+    const std::string table_file = args.value("--table").value_or("");
+    const std::string scenario_file = args.value("--scenario").value_or("");
+    std::vector<Override> overrides;
+    for (const std::string& o : args.values("--set")) overrides.push_back(parse_override(o));
     ScenarioConfig scenario;
     if (!scenario_file.empty()) {
       scenario = load_scenario(scenario_file, overrides).config;
@@ -117,11 +91,11 @@ int material_point_command(int argc, char** argv, std::ostream& out, std::ostrea
     const auto found = std::find_if(minerals.begin(), minerals.end(),
                                     [&](const MineralProperties& m) { return m.name == mineral; });
     if (found == minerals.end())
-      throw Problem{"--mineral " + mineral + ": not a mineral of the table"};
+      throw UsageError{"--mineral " + mineral + ": not a mineral of the table"};
     config.mineral = *found;
     if (!table_file.empty()) {
       std::ifstream in(table_file);
-      if (!in) throw Problem{"--table " + table_file + ": cannot read the file"};
+      if (!in) throw UsageError{"--table " + table_file + ": cannot read the file"};
       config.table = read_strain_table(in);
     }
     const MaterialPointResult result = run_material_point(config);
@@ -133,7 +107,7 @@ int material_point_command(int argc, char** argv, std::ostream& out, std::ostrea
       err << "rockfrac material-point: " << result.rows.size() << " rows in " << out_file << "\n";
     }
     return exit_ok;
-  } catch (const Problem& p) {
+  } catch (const UsageError& p) {
     err << "rockfrac material-point: " << p.message << " (see rockfrac material-point --help)\n";
     return exit_usage;
   } catch (const ConfigError& e) {

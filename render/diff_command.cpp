@@ -2,26 +2,40 @@
 
 #include <cstdio>
 #include <exception>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "common/options.h"
 #include "render/image_diff.h"
 #include "render/png_io.h"
 
 namespace rockfrac::render {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: rockfrac diff A.png B.png [--tolerance N] [--max-fraction F] [--diff-image OUT.png]\n"
-    "\n"
-    "Compares two PNG images of the same size pixel by pixel (RGB, 8 bits per channel).\n"
-    "  --tolerance N       a pixel differs when a channel differs by more than N levels\n"
-    "                      (0 to 255, default 0)\n"
-    "  --max-fraction F    the images match when at most the fraction F of pixels differ\n"
-    "                      (0 to 1, default 0)\n"
-    "  --diff-image OUT    write a picture of the differences (differing pixels in red)\n"
-    "Exit status: 0 match, 1 differ, 2 bad input (missing file, not a PNG, size mismatch).\n";
+const std::vector<OptionSpec>& diff_options() {
+  static const std::vector<OptionSpec> options = {
+      {"--tolerance", "N",
+       "a pixel differs when a channel differs by more than N levels (0 to 255, default 0)"},
+      {"--max-fraction", "F",
+       "the images match when at most the fraction F of pixels differ (0 to 1, default 0)"},
+      {"--diff-image", "OUT", "write a picture of the differences (differing pixels in red)"},
+      {"--help", "", "show this help"},
+  };
+  return options;
+}
+
+std::string usage() {
+  std::ostringstream text;
+  print_command_help(text, "diff", "A.png B.png",
+                     "Compares two PNG images of the same size pixel by pixel (RGB, 8 bits per "
+                     "channel).",
+                     diff_options(),
+                     "Exit status: 0 match, 1 differ, 2 bad input (missing file, not a PNG, size "
+                     "mismatch).\n");
+  return text.str();
+}
 
 struct DiffArguments {
   std::string first, second, diff_image;
@@ -29,52 +43,22 @@ struct DiffArguments {
   bool help = false;
 };
 
-double parse_number(const std::string& option, const std::string& text, double lo, double hi) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !(value >= lo && value <= hi)) {
-    char range[64];
-    std::snprintf(range, sizeof range, "from %g to %g", lo, hi);
-    throw std::invalid_argument(option + " expects a number " + range + ", got '" + text + "'");
-  }
-  return value;
-}
-
-DiffArguments parse_arguments(const std::vector<std::string>& args) {
+DiffArguments parse_arguments(const std::vector<std::string>& argv) {
+  const ParsedArgs args = parse_options(diff_options(), argv);
   DiffArguments parsed;
-  std::vector<std::string> files;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    const bool takes_value = arg == "--tolerance" || arg == "--max-fraction" ||
-                             arg == "--diff-image";
-    if (takes_value && i + 1 >= args.size()) throw std::invalid_argument(arg + " needs a value");
-    if (arg == "--help" || arg == "-h") {
-      parsed.help = true;
-    } else if (arg == "--tolerance") {
-      const double n = parse_number(arg, args[++i], 0, 255);
-      if (n != static_cast<int>(n)) throw std::invalid_argument("--tolerance expects an integer");
-      parsed.tolerance.channel_tolerance = static_cast<int>(n);
-    } else if (arg == "--max-fraction") {
-      parsed.tolerance.max_fraction = parse_number(arg, args[++i], 0, 1);
-    } else if (arg == "--diff-image") {
-      parsed.diff_image = args[++i];
-    } else if (arg.starts_with("--")) {
-      throw std::invalid_argument("unknown option " + arg);
-    } else {
-      files.push_back(arg);
-    }
-  }
+  parsed.help = args.has("--help");
   if (parsed.help) return parsed;
-  if (files.size() != 2) {
-    throw std::invalid_argument("expected two images, got " + std::to_string(files.size()));
-  }
-  parsed.first = files[0];
-  parsed.second = files[1];
+  const double levels = real_option(args, "--tolerance", 0, std::pair(0.0, 255.0));
+  if (levels != static_cast<int>(levels))
+    throw UsageError{"--tolerance " + *args.value("--tolerance") + ": expected an integer"};
+  parsed.tolerance.channel_tolerance = static_cast<int>(levels);
+  parsed.tolerance.max_fraction =
+      real_option(args, "--max-fraction", parsed.tolerance.max_fraction, std::pair(0.0, 1.0));
+  parsed.diff_image = args.value("--diff-image").value_or("");
+  if (args.positionals.size() != 2)
+    throw UsageError{"expected two images, got " + std::to_string(args.positionals.size())};
+  parsed.first = args.positionals[0];
+  parsed.second = args.positionals[1];
   return parsed;
 }
 
@@ -103,12 +87,15 @@ int diff_command(int argc, char** argv) {
   try {
     const DiffArguments parsed = parse_arguments(args);
     if (parsed.help) {
-      std::fputs(kUsage, stdout);
+      std::fputs(usage().c_str(), stdout);
       return 0;
     }
     return run_diff(parsed);
+  } catch (const UsageError& error) {
+    std::fprintf(stderr, "rockfrac diff: %s\n%s", error.message.c_str(), usage().c_str());
+    return 2;
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "rockfrac diff: %s\n%s", error.what(), kUsage);
+    std::fprintf(stderr, "rockfrac diff: %s\n%s", error.what(), usage().c_str());
     return 2;
   }
 }

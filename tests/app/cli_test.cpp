@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/config_schema.h"
+#include "common/options.h"
 #include "test_support.h"
 
 namespace rockfrac::app {
@@ -422,6 +424,41 @@ TEST(Cli, BenchAndSpecimenPassTheirRequests) {
   EXPECT_EQ(bench.steps, 200);  // the default
   EXPECT_EQ(run_rockfrac({"specimen", scenario}, hooks).code, exit_run_failed);
   EXPECT_EQ(specimen.out_dir, fs::path("runs") / "rectangle_fast");
+}
+
+// The one parser of every command (common/options.h): values, flags, repeats, numbers.
+TEST(Options, OneParserForEveryCommand) {
+  const std::vector<OptionSpec> specs = {{"--out", "DIR", ""}, {"--watch", "", ""},
+                                         {"--set", "KEY=VALUE", ""}, {"--tolerance", "N", ""}};
+  const ParsedArgs args = parse_options(specs, {"a.toml", "--out=x", "--set", "a=1", "--set", "b=2",
+                                                "--watch", "--tolerance", "300"});
+  EXPECT_EQ(args.positionals, std::vector<std::string>{"a.toml"});
+  EXPECT_EQ(args.value("--out"), "x");
+  EXPECT_EQ(args.values("--set"), (std::vector<std::string>{"a=1", "b=2"}));
+  EXPECT_TRUE(args.has("--watch"));
+  auto message = [&](auto f) {
+    try {
+      f();
+    } catch (const UsageError& e) {
+      return e.message;
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message([&] { real_option(args, "--tolerance", 0, std::pair(0.0, 255.0)); }),
+            "--tolerance 300: expected a number from 0 to 255");
+  EXPECT_EQ(real_option(args, "--tolerance", 0), 300.0);
+  auto count = [&](const std::string& text) {
+    return [&specs, text] {
+      positive_integer_option(parse_options(specs, {"--out", text}), "--out", 1);
+    };
+  };
+  EXPECT_EQ(message(count("zero")), "--out zero: expected a number");
+  EXPECT_EQ(message(count("2.5")), "--out 2.5: expected a positive integer");
+  EXPECT_EQ(message(count("0")), "--out 0: expected a positive integer");
+  EXPECT_EQ(message([&] { parse_options(specs, {"--out"}); }), "--out needs a value: --out DIR");
+  EXPECT_EQ(message([&] { parse_options(specs, {"--watch=1"}); }), "--watch takes no value");
+  EXPECT_EQ(message([&] { parse_options(specs, {"--wacth"}, nearest_name); }),
+            "unknown option '--wacth'; did you mean '--watch'?");
 }
 
 TEST(Cli, DiffAndMaterialPointHooksGetTheirArguments) {
