@@ -24,6 +24,7 @@ add_library(rockfrac_app_lib STATIC
   config/sweep.cpp
   # app/run/: the game loop of one run and everything it writes
   run/frame_schedule.cpp
+  run/frame_files.cpp
   run/curves.cpp
   run/run_tracker.cpp
   run/checkpoint.cpp

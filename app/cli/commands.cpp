@@ -18,7 +18,7 @@
 #include "app/sys/atomic_file.h"
 #include "app/sys/process.h"
 #include "app/sys/resources.h"
-#include "engine/format.h"
+#include "common/format.h"
 #include "engine/specimen/specimen_io.h"
 #include "engine/step.h"
 #include "render/figures.h"

@@ -4,27 +4,19 @@
 #include <cstdio>
 #include <ostream>
 
+#include "common/format.h"
+#include "render/format.h"
+
 namespace rockfrac::app {
 
 namespace {
 
-std::string fixed(double v, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
-}
-
-// Value with an SI prefix and 4 significant digits: "123.4 us", "9.812 MPa".
+// Value with an SI prefix (ASCII: "u" for micro) and 4 significant digits: "123.4 us",
+// "9.812 MPa"; the prefix as the labels choose it (render/format.h si_scale).
 std::string prefixed(double v, const char* unit) {
-  static const char* const prefixes[] = {"n", "u", "m", "", "k", "M", "G"};
-  const double a = std::fabs(v);
-  int k = 3;
-  while (k > 0 && a < std::pow(1000.0, k - 3)) --k;
-  while (k < 6 && a >= std::pow(1000.0, k - 2)) ++k;
-  if (a == 0.0) k = 3;
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.4g %s%s", v / std::pow(1000.0, k - 3), prefixes[k], unit);
-  return buffer;
+  const render::SiScale scale = render::si_scale(std::fabs(v), unit);
+  const std::string letter = scale.letter ? std::string(1, scale.letter) : "";
+  return format_significant(v / scale.factor, 4) + " " + letter + unit;
 }
 
 }  // namespace
@@ -48,9 +40,9 @@ ProgressLine::ProgressLine(std::ostream& out, bool terminal, std::string name)
 std::string ProgressLine::text(const ProgressSample& p) const {
   std::string line = name_ + "  t = " + prefixed(p.time, "s");
   if (p.expected_end > 0)
-    line += " (" + fixed(100.0 * std::min(1.0, p.time / p.expected_end), 0) + "%)";
+    line += " (" + format_fixed(100.0 * std::min(1.0, p.time / p.expected_end), 0) + "%)";
   line += "  frame " + std::to_string(p.frame);
-  if (p.steps_per_second > 0) line += "  " + fixed(p.steps_per_second, 0) + " steps/s";
+  if (p.steps_per_second > 0) line += "  " + format_fixed(p.steps_per_second, 0) + " steps/s";
   if (p.eta_seconds >= 0)
     line += (p.may_end_earlier ? "  ETA <= " : "  ETA ") + format_duration(p.eta_seconds);
   if (p.peak_stress > 0) line += "  peak " + prefixed(p.peak_stress, "Pa");
