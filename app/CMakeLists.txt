@@ -22,6 +22,8 @@ add_library(rockfrac_app_lib STATIC
   config/scenario.cpp
   config/scenario_summary.cpp
   config/sweep.cpp
+  config/memory_estimate.cpp
+  config/nominal_strain.cpp
   # app/run/: the game loop of one run and everything it writes
   run/frame_schedule.cpp
   run/curves.cpp

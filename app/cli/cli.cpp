@@ -5,8 +5,8 @@
 #include <map>
 #include <ostream>
 
+#include "app/config/memory_estimate.h"
 #include "app/config/scenario_summary.h"
-#include "app/sys/resources.h"
 
 #ifndef ROCKFRAC_VERSION
 #define ROCKFRAC_VERSION "unknown"

@@ -10,6 +10,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "app/config/memory_estimate.h"
 #include "app/live/live_server.h"
 #include "app/live/live_view.h"
 #include "app/run/run_loop.h"
@@ -17,7 +18,6 @@
 #include "app/study/sweep_runner.h"
 #include "app/sys/atomic_file.h"
 #include "app/sys/process.h"
-#include "app/sys/resources.h"
 #include "engine/format.h"
 #include "engine/specimen/specimen_io.h"
 #include "engine/step.h"

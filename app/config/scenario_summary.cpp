@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "app/run/frame_schedule.h"
-#include "app/sys/resources.h"
+#include "app/config/memory_estimate.h"
+#include "app/config/nominal_strain.h"
 #include "engine/specimen/lattice.h"
 
 namespace rockfrac::app {

@@ -19,11 +19,6 @@ std::int64_t steps_per_frame(const ScenarioConfig& c, const Model& m) {
   return steps_per_frame(c, m.dt);
 }
 
-double time_at_nominal_strain(double strain, double rate, double t0) {
-  if (strain <= 0.5 * rate * t0) return std::sqrt(2.0 * strain * t0 / rate);
-  return strain / rate + 0.5 * t0;
-}
-
 double expected_end_time(const ScenarioConfig& c, const Model& m) {
   double end = INFINITY;
   const LoadingConfig& l = c.simulation.loading;

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "app/config/memory_estimate.h"
 #include "app/run/animation.h"
 #include "app/run/checkpoint.h"
 #include "app/run/frame_schedule.h"
@@ -24,7 +25,6 @@
 #include "app/run/run_summary.h"
 #include "app/run/vtk_output.h"
 #include "app/sys/atomic_file.h"
-#include "app/sys/resources.h"
 #include "engine/analysis.h"
 #include "engine/format.h"
 #include "engine/probes.h"

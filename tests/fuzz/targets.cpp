@@ -10,10 +10,10 @@
 #include <memory>
 #include <sstream>
 
+#include "app/config/memory_estimate.h"
 #include "app/config/scenario.h"
 #include "app/config/sweep.h"
 #include "app/run/checkpoint.h"
-#include "app/sys/resources.h"
 #include "engine/model.h"
 #include "engine/scratch.h"
 #include "engine/specimen/specimen.h"

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "app/cli/cli.h"
+#include "app/config/memory_estimate.h"
 #include "app/sys/process.h"
 #include "engine/specimen/lattice.h"
 #include "engine/specimen/seeds.h"
