@@ -20,6 +20,7 @@ add_library(rockfrac_app_lib STATIC
   config/config_constraints.cpp
   config/schema_docs.cpp
   config/scenario.cpp
+  config/scenario_values.cpp
   config/scenario_summary.cpp
   config/sweep.cpp
   config/memory_estimate.cpp
@@ -37,6 +38,11 @@ add_library(rockfrac_app_lib STATIC
   run/hot_reload.cpp
   run/run_folder.cpp
   run/run_loop.cpp
+  run/run_loop_start.cpp
+  run/run_loop_steps.cpp
+  run/run_loop_outputs.cpp
+  run/run_loop_reload.cpp
+  run/run_loop_finish.cpp
   # app/live/: live.json, live.png and the --serve web view
   live/live_view.cpp
   live/live_server.cpp

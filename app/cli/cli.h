@@ -23,7 +23,7 @@ struct CommandHooks {
   std::function<int(const SpecimenRequest&)> specimen;  // specimen generation and images
   std::function<int(const SweepRequest&)> sweep;
   std::function<int(const BenchRequest&)> bench;
-  std::function<int(const ReportRequest&)> report;  // app/report.h
+  std::function<int(const ReportRequest&)> report;  // app/study/report.h
   // Commands that parse their own arguments: argv[0] is the command name ("diff").
   std::function<int(int, char**)> diff;            // rockfrac::render::diff_command
   std::function<int(int, char**)> material_point;  // the damage model's material-point driver

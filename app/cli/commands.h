@@ -1,7 +1,7 @@
-// The work behind the subcommands of app/cli.h, wired into CommandHooks by main.cpp:
-//   run             app/run_loop.h (the game loop)
+// The work behind the subcommands of app/cli/cli.h, wired into CommandHooks by main.cpp:
+//   run             app/run/run_loop.h (the game loop)
 //   specimen        grains, particles, mineral fractions (Table 2) and mineral maps (Fig. 4)
-//   sweep           app/sweep_runner.h
+//   sweep           app/study/sweep_runner.h
 //   bench           solver throughput and the per-stage profile
 //   material-point  engine/materials/material_point.h on the command line
 #pragma once

@@ -1,5 +1,5 @@
 // rockfrac: the command-line entry point. Everything but the wiring lives in
-// rockfrac_app_lib (app/cli.h, app/commands.h) so that tests run the same code in-process.
+// rockfrac_app_lib (app/cli/cli.h, app/cli/commands.h) so that tests run the same code in-process.
 #include <signal.h>
 #include <unistd.h>
 
@@ -24,7 +24,7 @@ void exec_with_passive_openmp_wait(char** argv) {
   execv("/proc/self/exe", argv);  // returns only on failure: then go on as we are
 }
 
-// `run` and `sweep` poll SIGINT and SIGTERM (app/process.h InterruptSignals). They are
+// `run` and `sweep` poll SIGINT and SIGTERM (app/sys/process.h InterruptSignals). They are
 // blocked from the first instruction, before the re-exec above (the mask survives execv)
 // and the reading of the scenario, so that a Ctrl-C in the first milliseconds is handled
 // like any later one (exit 130 after the first frame) instead of killing the process by the

@@ -24,7 +24,7 @@ inline constexpr int exit_usage = 2;          // bad arguments or invalid config
 inline constexpr int exit_not_available = 3;  // the command is not wired into this build
 inline constexpr int exit_interrupted = 130;  // stopped by SIGINT/SIGTERM (128 + SIGINT)
 
-// --serve [HOST:]PORT: where the live web view listens (app/live_server.h).
+// --serve [HOST:]PORT: where the live web view listens (app/live/live_server.h).
 struct ServeAddress {
   std::string host = "127.0.0.1";  // loopback unless a host is named
   int port = 0;                    // 0: any free port (the URL is printed and in live.json)

@@ -9,7 +9,7 @@
 //   [loading]
 //   strain_rate = "10 /s"                    # quantities as "<number> <unit>" or plain SI
 //
-// Every key is checked against the table of app/config_schema.h. Errors are collected
+// Every key is checked against the table of app/config/config_schema.h. Errors are collected
 // (all of them, not only the first) and thrown as one ConfigError; each names the file,
 // line and column, the key, the value and what is allowed.
 #pragma once
@@ -96,6 +96,11 @@ std::optional<std::vector<TomlEntry>> read_toml_file(const std::filesystem::path
 // Append a diagnostic unless `entries` hold schema_version = scenario_schema_version.
 void check_schema_version(const std::vector<TomlEntry>& entries, const std::string& label,
                           const std::vector<std::string>& notes, std::vector<Diagnostic>& errors);
+// The parent and the last part of a dotted key: "loading.strain_rate" -> "loading" and
+// "strain_rate"; "" and the key itself for a key without a dot.
+std::string parent_of(std::string_view key);
+std::string leaf_of(std::string_view key);
+
 // True when `key` names a table of scenario keys ("loading", "minerals.quartz"), which a
 // file may leave empty (`[loading]` with no keys, `loading = {}`).
 bool is_section_name(std::string_view key);
@@ -107,7 +112,7 @@ std::string source_location(const std::string& file, SourcePosition position);
 std::vector<Diagnostic> constraint_diagnostics(const ScenarioConfig& config,
                                                const std::map<std::string, ValueOrigin>& origins,
                                                const std::string& fallback_file);
-// The same for any list of violations (the memory check of app/resources.h).
+// The same for any list of violations (the memory check of app/sys/resources.h).
 std::vector<Diagnostic> violation_diagnostics(const std::vector<ConstraintViolation>& violations,
                                               const std::map<std::string, ValueOrigin>& origins,
                                               const std::string& fallback_file);

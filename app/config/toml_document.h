@@ -1,5 +1,5 @@
 // A TOML document read into flat entries: every leaf value with its dotted key and its
-// position in the file. The only interface to toml++ (app/toml_document.cpp is the one
+// position in the file. The only interface to toml++ (app/config/toml_document.cpp is the one
 // translation unit that includes it), so the scenario and sweep loaders work on plain data.
 #pragma once
 

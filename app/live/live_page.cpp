@@ -1,4 +1,4 @@
-// The pages of the live view (app/live_server.h): one HTML string each, with its style and
+// The pages of the live view (app/live/live_server.h): one HTML string each, with its style and
 // script inline, so the browser fetches nothing but rockfrac's own routes. The run page
 // polls /live.json every 500 ms, appends /curves.json?from=N and swaps a field's image when
 // a newer frame is on disk. Element ids (step, frame, reload, ...) are what the headless

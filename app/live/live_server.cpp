@@ -1,4 +1,4 @@
-// The live web server (app/live_server.h) on cpp-httplib.
+// The live web server (app/live/live_server.h) on cpp-httplib.
 #include "app/live/live_server.h"
 
 #include <httplib.h>

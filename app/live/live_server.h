@@ -6,7 +6,7 @@
 // served from this file's strings, nothing is fetched from elsewhere; image routes read
 // only frames/<field>_NNNNN.png of a field the run renders (or a sweep run's live.png).
 //
-// The server threads read what the loop publishes (app/live_view.h LiveChannel) and files
+// The server threads read what the loop publishes (app/live/live_view.h LiveChannel) and files
 // the PNG writer has renamed into place; they run at a lower priority (nice + 10) so that
 // 50 polling clients cost the solver little (docs/performance.md "Live view").
 //
@@ -58,7 +58,7 @@ class LiveServer {
   std::unique_ptr<Impl> impl_;
 };
 
-// The pages, inline HTML with their script and style (app/live_page.cpp).
+// The pages, inline HTML with their script and style (app/live/live_page.cpp).
 const std::string& run_page_html();
 const std::string& sweep_page_html();
 

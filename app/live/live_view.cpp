@@ -1,4 +1,4 @@
-// The run panel, live.json / live.png and the hand-over to the server (app/live_view.h).
+// The run panel, live.json / live.png and the hand-over to the server (app/live/live_view.h).
 #include "app/live/live_view.h"
 
 #include <unistd.h>

@@ -5,7 +5,7 @@
 // frame on disk. Both files in the run folder are replaced atomically at every frame.
 //
 // With --serve the same panel and the platen-force curve go to a LiveChannel, which the
-// web server's threads read (app/live_server.h). The main thread only swaps a pointer and
+// web server's threads read (app/live/live_server.h). The main thread only swaps a pointer and
 // appends the frame's new curve points under the channel's mutex; a slow or vanished client
 // holds no lock and never waits the solver or the PNG writer.
 //

@@ -21,7 +21,7 @@ struct AnimationResult {
 
 // `fields` in output order; frames are frames/<field>_NNNNN.png in `run_dir`. ffmpeg's
 // output goes to run_dir/ffmpeg.log. `interrupted` is asked every 20 ms while ffmpeg runs
-// (app/process.h run_process); once it says true, ffmpeg is killed, its temporary removed
+// (app/sys/process.h run_process); once it says true, ffmpeg is killed, its temporary removed
 // and no further animation started (those already renamed stay: they are complete).
 // Never throws: problems are reported in the note.
 AnimationResult make_animations(const std::filesystem::path& run_dir,

@@ -308,7 +308,7 @@ std::string read_checkpoint_bytes(const fs::path& file) {
   if (!fs::is_regular_file(file, ec)) fail_field("the file", "not a regular file");
   const std::uintmax_t size = fs::file_size(file, ec);
   if (ec) fail_field("the file", ec.message());
-  const std::optional<double> available = available_memory_bytes();  // app/resources.h
+  const std::optional<double> available = available_memory_bytes();  // app/sys/resources.h
   if (available && static_cast<double>(size) > *available / 2)
     fail_field("the file", std::to_string(size) + " bytes; reading it needs twice that, and " +
                                memory_text(*available) + " of memory are available");

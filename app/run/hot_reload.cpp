@@ -1,4 +1,4 @@
-// FileWatcher: mtime and size polling of the scenario files (app/run_loop.h).
+// FileWatcher: mtime and size polling of the scenario files (app/run/run_loop.h).
 #include <system_error>
 
 #include "app/run/run_loop.h"

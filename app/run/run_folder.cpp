@@ -58,7 +58,7 @@ bool belongs_in(const std::string& folder, const fs::path& entry) {
   if (is_temporary_file(entry)) return true;
   if (folder == "frames") return is_numbered(name, ".png");
   if (folder == "vtk") return starts_ends(name, "state_", ".vtu") && is_numbered(name, ".vtu");
-  // previous/: what archive_outputs moves there (app/run_loop.cpp)
+  // previous/: what archive_outputs moves there (app/run/run_loop_reload.cpp)
   for (const char* archived : {"frames", "vtk", "curves.csv", "states.pvd", "checkpoint.bin"})
     if (name == archived) return true;
   return false;

@@ -3,7 +3,7 @@
 //
 // The run outputs have fixed names and kinds: the files curves.csv, summary.json,
 // checkpoint.bin, states.pvd, ffmpeg.log, animation.mp4, animation.gif,
-// animation_<field>.mp4, live.json and live.png (the live view, app/live_view.h); the folders frames/ (<field>_NNNNN.png), vtk/ (state_NNNNN.vtu) and
+// animation_<field>.mp4, live.json and live.png (the live view, app/live/live_view.h); the folders frames/ (<field>_NNNNN.png), vtk/ (state_NNNNN.vtu) and
 // previous/ (the outputs a --watch restart replaced); temporaries "<name>.tmp-<pid>" of the
 // atomic writers. Every other name in the folder is the user's and is never touched.
 //

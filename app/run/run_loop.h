@@ -1,8 +1,8 @@
 // The game loop of `rockfrac run` (architecture.md "The app: a game loop", style-anchors.md
 // R8/R9; docs/usage.md describes what the user sees).
 //
-// One frame = a whole number of fixed leap-frog steps (app/frame_schedule.h), each followed
-// by the probes (app/run_tracker.h); then the curve rows of the frame are appended, every
+// One frame = a whole number of fixed leap-frog steps (app/run/frame_schedule.h), each followed
+// by the probes (app/run/run_tracker.h); then the curve rows of the frame are appended, every
 // field of output.fields is rendered and handed to the PNG writer thread, VTK and
 // checkpoints are written when due, and the progress line is redrawn. Batch and watched runs
 // take the same path; what a frame shows never depends on the wall clock.
@@ -22,7 +22,7 @@
 // outputs without a step. A StepError (non-finite value, CFL violation) ends the run after
 // a last frame of the broken state and a checkpoint of the frame's start; exit 1.
 //
-// The run folder (app/run_folder.h): summary.json is written first (status "running"), so
+// The run folder (app/run/run_folder.h): summary.json is written first (status "running"), so
 // that a crash leaves one; after a failed write (a full disk) no new checkpoint is made,
 // the summary says what failed (in place over the running one if need be) and the last
 // line lists only the outputs on disk; exit 1.
@@ -52,7 +52,7 @@ struct ScenarioEdit {
   std::vector<Diagnostic> diagnostics;  // the same, each with file, line and key
 };
 
-// The outcome of the last edit the loop saw (--watch), for observers (app/live_view.h).
+// The outcome of the last edit the loop saw (--watch), for observers (app/live/live_view.h).
 struct ReloadResult {
   int sequence = 0;         // 1, 2, ... per edit seen; 0: none yet
   std::int64_t frame = -1;  // the frame the edit was seen before (it shows in this frame)

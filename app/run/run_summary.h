@@ -65,7 +65,7 @@ struct SummaryWrite {
   std::string error;      // why the atomic write (and the in-place one) failed; names no file
 };
 
-// Writes summary.json atomically (app/atomic_file.h). When that fails (a full disk, a file
+// Writes summary.json atomically (app/sys/atomic_file.h). When that fails (a full disk, a file
 // size limit) and a summary.json is there, writes over it in place without changing its
 // length, padded with spaces: indented if that fits, else compact, else not at all (the
 // old one stays whole). A "running" summary gets summary_reserve_bytes of spaces.

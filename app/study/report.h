@@ -7,7 +7,7 @@
 //   strengths.md    platen force agreement, platen zone damage, wall time)
 //   fragments.csv   the size of every fragment of every run
 //   checks.md       the findings issue 7 asks to hold, measured (report_checks below)
-//   fig*.png        app/report_figures.h, with their gnuplot scripts in figures/ and data in data/
+//   fig*.png        app/study/report_figures.h, with their gnuplot scripts in figures/ and data in data/
 #pragma once
 
 #include <filesystem>
@@ -25,7 +25,7 @@ struct ReportOptions {
   std::filesystem::path experiments_csv;   // data/experiments/granite_dynamic_tensile.csv
 };
 
-// Writes the report; returns an exit code (app/cli.h). Problems with single figures are
+// Writes the report; returns an exit code (app/cli/cli.h). Problems with single figures are
 // listed and make it exit_run_failed after everything else is written.
 int write_report(const ReportOptions& options, std::ostream& out, std::ostream& err);
 

@@ -1,4 +1,4 @@
-// The figures of `rockfrac report` (app/report.h): gnuplot scripts (pngcairo) over data
+// The figures of `rockfrac report` (app/study/report.h): gnuplot scripts (pngcairo) over data
 // files the report writes, and frame tiles cut from the runs' damage frames. Each figure is
 // kept as its script and data, so a user can restyle it (`gnuplot figures/fig06_*.gp`).
 //

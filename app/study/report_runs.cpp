@@ -35,7 +35,7 @@ std::vector<fs::path> run_folders(const fs::path& dir) {
 }
 
 // frames/damage_NNNNN.png with the time at each frame's end: frame k ends after
-// min(k * steps_per_frame, steps) steps of the fixed dt (app/frame_schedule.h).
+// min(k * steps_per_frame, steps) steps of the fixed dt (app/run/frame_schedule.h).
 std::vector<RunFrame> damage_frames(const fs::path& dir, const RunResult& r,
                                     const ScenarioConfig& config) {
   const std::int64_t per_frame = steps_per_frame(config, r.dt);

@@ -1,4 +1,4 @@
-// The runs behind `rockfrac report` (app/report.h) and the measures the report derives from
+// The runs behind `rockfrac report` (app/study/report.h) and the measures the report derives from
 // each: loaded from a run folder's summary.json and checkpoint.bin (its curve rows and its
 // final State), nothing recomputed by the solver.
 //

@@ -1,4 +1,4 @@
-// `rockfrac sweep SWEEP [--out DIR] [--jobs N]`: every run of a sweep plan (app/sweep.h) as a
+// `rockfrac sweep SWEEP [--out DIR] [--jobs N]`: every run of a sweep plan (app/config/sweep.h) as a
 // child `rockfrac run` process, then the strengths table of all of them.
 //
 // Run r goes to DIR/<r.name>/ with its resolved configuration in scenario.toml (so a run can

@@ -1,5 +1,5 @@
 // What the live view's observer costs the game loop's thread (issue 16; docs/performance.md
-// "Live view"): the scenario run in-process (app/run_loop.h) with LoopIo::on_frame timed,
+// "Live view"): the scenario run in-process (app/run/run_loop.h) with LoopIo::on_frame timed,
 // once writing live.json / live.png only (every run does) and once also publishing to the
 // LiveChannel a --serve server reads, alternately. The observer is the only work --serve
 // adds to the solver's thread; the server's own threads are measured by rockfrac_bench_serve.

@@ -117,7 +117,7 @@ std::string with_png_crcs_fixed(std::string png) {
 }
 
 // checkpoint.bin: "rockfrac run checkpoint 3\n", the payload size (uint64) and its crc32
-// (uint32), host order (app/checkpoint.cpp), then the payload. Rewrites the size and the crc
+// (uint32), host order (app/run/checkpoint.cpp), then the payload. Rewrites the size and the crc
 // to match what follows; inputs too short for a header are left as they are.
 std::string with_checkpoint_header_fixed(std::string bytes) {
   const std::size_t magic = bytes.find('\n');

@@ -1,6 +1,6 @@
 // Issue 7's acceptance on the outputs of scripts/reproduce.sh (ROCKFRAC_REPRODUCTION_DIR):
 // the report exists with every figure and table, and each finding of report_checks
-// (app/report.h) holds. A finding that does not hold fails here with the numbers it was
+// (app/study/report.h) holds. A finding that does not hold fails here with the numbers it was
 // decided on; docs/reproduction.md discusses them.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The live view (issue 16, app/live_view.h, app/live_server.h): live.json and live.png in
+// The live view (issue 16, app/live/live_view.h, app/live/live_server.h): live.json and live.png in
 // the run folder, the --serve routes through an HTTP client, the same state hash and frames
 // with and without --serve, and the page in a real browser (headless Chromium).
 #include <arpa/inet.h>
@@ -299,7 +299,7 @@ void replace_in_file(const fs::path& file, const std::string& from, const std::s
 }
 
 // A restart edit begins a new curve: /curves.json moves to the next generation and starts
-// again from the new run's first rows; the page resets on the generation (app/live_page.cpp).
+// again from the new run's first rows; the page resets on the generation (app/live/live_page.cpp).
 TEST(LiveServer, RestartEditBeginsANewCurveGeneration) {
   const auto run = std::make_unique<ServedRun>();
   ASSERT_GT(run->port, 0) << read_text(run->dir.path() / "child_stderr.txt");

@@ -1,4 +1,4 @@
-// checkpoint.bin as bytes (app/checkpoint.h): the format 3 header and its crc32 catch every
+// checkpoint.bin as bytes (app/run/checkpoint.h): the format 3 header and its crc32 catch every
 // flipped byte and every truncation, and each field is checked before use, so a corrupt file
 // is refused with CheckpointError naming the field, never resumed (issue 13).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// A run writes only into what it owns (app/run_folder.h): a file named `frames` or a folder
+// A run writes only into what it owns (app/run/run_folder.h): a file named `frames` or a folder
 // named `summary.json` in a fresh output folder used to be deleted without a word; now the
 // run is refused (exit 2) naming the path, and the entry is untouched. The outputs of an
 // earlier run are still replaced, and the user's own files next to them are kept.

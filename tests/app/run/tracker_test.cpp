@@ -1,4 +1,4 @@
-// The run tracker's stop criteria (app/run_tracker.h) on a short real run.
+// The run tracker's stop criteria (app/run/run_tracker.h) on a short real run.
 #include <gtest/gtest.h>
 
 #include "app/run/run_tracker.h"

@@ -57,7 +57,7 @@ struct CliResult {
 };
 
 // Runs `rockfrac <args...>` in-process; `wire` makes the hooks, printing to the same streams
-// as the command line (app/commands.h standard_hooks, or test doubles).
+// as the command line (app/cli/commands.h standard_hooks, or test doubles).
 inline CliResult run_rockfrac(
     const std::vector<std::string>& args,
     const std::function<CommandHooks(std::ostream&, std::ostream&)>& wire) {
