@@ -20,8 +20,11 @@ add_library(rockfrac_app_lib STATIC
   config/config_constraints.cpp
   config/schema_docs.cpp
   config/scenario.cpp
+  config/scenario_values.cpp
   config/scenario_summary.cpp
   config/sweep.cpp
+  config/memory_estimate.cpp
+  config/nominal_strain.cpp
   # app/run/: the game loop of one run and everything it writes
   run/frame_schedule.cpp
   run/frame_files.cpp
@@ -36,6 +39,11 @@ add_library(rockfrac_app_lib STATIC
   run/hot_reload.cpp
   run/run_folder.cpp
   run/run_loop.cpp
+  run/run_loop_start.cpp
+  run/run_loop_steps.cpp
+  run/run_loop_outputs.cpp
+  run/run_loop_reload.cpp
+  run/run_loop_finish.cpp
   # app/live/: live.json, live.png and the --serve web view
   live/live_view.cpp
   live/live_server.cpp
@@ -50,6 +58,7 @@ add_library(rockfrac_app_lib STATIC
   cli/cli.cpp
   cli/commands.cpp
   cli/material_point_command.cpp
+  cli/diff_command.cpp
 )
 target_link_libraries(rockfrac_app_lib
   PUBLIC rockfrac_settings rockfrac_engine rockfrac_render

@@ -29,7 +29,6 @@ configure_file(embedded_shaders.h.in
 add_library(rockfrac_render STATIC
   colormap.cpp
   colormap_tables.cpp
-  diff_command.cpp
   figures.cpp
   format.cpp
   frame_writer.cpp

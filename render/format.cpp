@@ -1,10 +1,22 @@
 #include "render/format.h"
 
+#include <charconv>
 #include <cmath>
 
-#include "common/format.h"
-
 namespace rockfrac::render {
+
+namespace {
+
+// `digits` significant digits as printf "%.*g" (engine/format.h's format_significant, which
+// render/ may not include).
+std::string significant_digits(double v, int digits) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general,
+                                    digits);
+  return std::string(buffer, result.ptr);
+}
+
+}  // namespace
 
 SiScale si_scale(double max_abs, std::string_view unit) {
   if (unit.empty() || !(max_abs > 0.0) || !std::isfinite(max_abs)) return {};
@@ -16,7 +28,7 @@ SiScale si_scale(double max_abs, std::string_view unit) {
 
 std::string format_scaled(double value, const SiScale& scale, std::string_view unit,
                           int significant) {
-  std::string text = format_significant(value / scale.factor, significant);
+  std::string text = significant_digits(value / scale.factor, significant);
   if (!unit.empty()) {
     text += ' ';
     text += scale.prefix;

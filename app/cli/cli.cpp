@@ -5,9 +5,10 @@
 #include <map>
 #include <ostream>
 
+#include "app/config/memory_estimate.h"
 #include "app/config/scenario_summary.h"
 #include "app/sys/resources.h"
-#include "common/options.h"
+#include "app/cli/options.h"
 
 #ifndef ROCKFRAC_VERSION
 #define ROCKFRAC_VERSION "unknown"
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Args = ParsedArgs;  // common/options.h
+using Args = ParsedArgs;  // app/cli/options.h
 
 struct Context {
   const CommandHooks& hooks;
@@ -44,7 +45,7 @@ void print_help(const Command& c, std::ostream& out) {
   print_command_help(out, c.name, c.operands, c.summary, c.options);
 }
 
-// Splits argv into operands and options of `c` (common/options.h).
+// Splits argv into operands and options of `c` (app/cli/options.h).
 Args parse_args(const Command& c, const std::vector<std::string>& argv) {
   return parse_options(c.options, argv, nearest_name);
 }

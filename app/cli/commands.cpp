@@ -10,6 +10,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "app/config/memory_estimate.h"
 #include "app/live/live_server.h"
 #include "app/live/live_view.h"
 #include "app/run/run_loop.h"
@@ -18,7 +19,7 @@
 #include "app/sys/atomic_file.h"
 #include "app/sys/process.h"
 #include "app/sys/resources.h"
-#include "common/format.h"
+#include "engine/format.h"
 #include "engine/specimen/specimen_io.h"
 #include "engine/step.h"
 #include "render/figures.h"

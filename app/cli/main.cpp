@@ -1,5 +1,5 @@
 // rockfrac: the command-line entry point. Everything but the wiring lives in
-// rockfrac_app_lib (app/cli.h, app/commands.h) so that tests run the same code in-process.
+// rockfrac_app_lib (app/cli/cli.h, app/cli/commands.h) so that tests run the same code in-process.
 #include <signal.h>
 #include <unistd.h>
 
@@ -10,7 +10,7 @@
 
 #include "app/cli/cli.h"
 #include "app/cli/commands.h"
-#include "render/diff_command.h"
+#include "app/cli/diff_command.h"
 
 namespace {
 
@@ -24,7 +24,7 @@ void exec_with_passive_openmp_wait(char** argv) {
   execv("/proc/self/exe", argv);  // returns only on failure: then go on as we are
 }
 
-// `run` and `sweep` poll SIGINT and SIGTERM (app/process.h InterruptSignals). They are
+// `run` and `sweep` poll SIGINT and SIGTERM (app/sys/process.h InterruptSignals). They are
 // blocked from the first instruction, before the re-exec above (the mask survives execv)
 // and the reading of the scenario, so that a Ctrl-C in the first milliseconds is handled
 // like any later one (exit 130 after the first frame) instead of killing the process by the
@@ -48,6 +48,6 @@ int main(int argc, char** argv) {
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   rockfrac::app::CommandHooks hooks = rockfrac::app::standard_hooks(
       std::cout, std::cerr, ec ? std::filesystem::path(argv[0]) : self);
-  hooks.diff = [](int argc, char** argv) { return rockfrac::render::diff_command(argc, argv); };
+  hooks.diff = [](int argc, char** argv) { return rockfrac::app::diff_command(argc, argv); };
   return rockfrac::app::run_cli(argc, argv, hooks, std::cout, std::cerr);
 }

@@ -7,7 +7,7 @@
 #include "app/config/config_schema.h"
 #include "app/config/scenario.h"
 #include "app/sys/atomic_file.h"
-#include "common/options.h"
+#include "app/cli/options.h"
 #include "engine/format.h"
 #include "engine/materials/material_point.h"
 

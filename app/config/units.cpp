@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <system_error>
 
+#include "render/format.h"  // si_prefixes, the one SI prefix table
+
 namespace rockfrac::app {
 
 namespace {
@@ -69,7 +71,7 @@ Unit resolve_symbol(std::string_view symbol) {
   if (const BaseUnit* b = find_base(symbol)) return {b->dimension, b->decimal_exponent};
   if (symbol.size() > 1) {
     if (const BaseUnit* b = find_base(symbol.substr(1))) {
-      for (const SiPrefix& p : si_prefixes)
+      for (const render::SiPrefix& p : render::si_prefixes)
         if (p.letter == symbol[0]) return {b->dimension, b->decimal_exponent + p.decimal_exponent};
     }
   }

@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "common/format.h"
+#include "engine/format.h"
 
 namespace rockfrac::app {
 
@@ -79,6 +79,6 @@ std::string format_quantity(double value_si, std::string_view unit);
 std::string format_number_in(double value_si, std::string_view unit);
 
 // format_number (the shortest text of a double that reads back to it: "0.0004", "6.9e10",
-// "2e-5") is common/format.h's, included here for the callers of format_quantity.
+// "2e-5") is engine/format.h's, included here for the callers of format_quantity.
 
 }  // namespace rockfrac::app

@@ -4,7 +4,7 @@
 
 #include "app/sys/atomic_file.h"
 #include "app/sys/process.h"
-#include "common/format.h"
+#include "engine/format.h"
 
 namespace rockfrac::app {
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <ostream>
 
-#include "common/format.h"
+#include "engine/format.h"
 #include "render/format.h"
 
 namespace rockfrac::app {

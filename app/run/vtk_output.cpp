@@ -2,7 +2,7 @@
 
 #include <ostream>
 
-#include "common/format.h"
+#include "engine/format.h"
 
 namespace rockfrac::app {
 

@@ -8,7 +8,7 @@
 #include "app/study/report_figures.h"
 #include "app/sys/atomic_file.h"
 #include "app/study/strengths_table.h"
-#include "common/format.h"
+#include "engine/format.h"
 
 namespace rockfrac::app {
 namespace fs = std::filesystem;

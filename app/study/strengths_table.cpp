@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "app/config/units.h"
-#include "common/format.h"
+#include "engine/format.h"
 
 namespace rockfrac::app {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <ostream>
 
-#include "common/format.h"
+#include "engine/format.h"
 
 namespace rockfrac {
 

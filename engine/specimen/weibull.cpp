@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "common/format.h"
+#include "engine/format.h"
 #include "engine/limits.h"
 
 namespace rockfrac {

@@ -17,7 +17,7 @@ target_link_libraries(rockfrac_render_snapshot PRIVATE rockfrac_settings rockfra
 
 rockfrac_add_test(render_cpu_test
   SOURCES colormap_test.cpp format_test.cpp splat_test.cpp image_diff_test.cpp png_io_test.cpp
-          frame_writer_test.cpp diff_command_test.cpp
+          frame_writer_test.cpp
   LIBS rockfrac_render ZLIB::ZLIB)
 
 rockfrac_add_test(render_image_test

@@ -9,9 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/cli/options.h"
 #include "app/config/config_schema.h"
-#include "common/options.h"
-#include "test_support.h"
 #include "tests/app/support/test_support.h"
 
 namespace rockfrac::app {
@@ -427,7 +426,7 @@ TEST(Cli, BenchAndSpecimenPassTheirRequests) {
   EXPECT_EQ(specimen.out_dir, fs::path("runs") / "rectangle_fast");
 }
 
-// The one parser of every command (common/options.h): values, flags, repeats, numbers.
+// The one parser of every command (app/cli/options.h): values, flags, repeats, numbers.
 TEST(Options, OneParserForEveryCommand) {
   const std::vector<OptionSpec> specs = {{"--out", "DIR", ""}, {"--watch", "", ""},
                                          {"--set", "KEY=VALUE", ""}, {"--tolerance", "N", ""}};

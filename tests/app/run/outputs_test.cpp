@@ -14,7 +14,6 @@
 #include "app/run/vtk_output.h"
 #include "app/study/sweep_runner.h"
 #include "app/sys/atomic_file.h"
-#include "test_support.h"
 #include "tests/app/support/test_support.h"
 
 namespace rockfrac::app {

@@ -1,7 +1,7 @@
 // `rockfrac diff A.png B.png [--tolerance N] [--max-fraction F] [--diff-image OUT.png]`
 #pragma once
 
-namespace rockfrac::render {
+namespace rockfrac::app {
 
 // argv[0] is the word "diff" (or the program name); the images follow. Prints the
 // statistics on stdout. Returns 0 when the images match within tolerance, 1 when they do
@@ -9,4 +9,4 @@ namespace rockfrac::render {
 // message naming the file on stderr.
 int diff_command(int argc, char** argv);
 
-}  // namespace rockfrac::render
+}  // namespace rockfrac::app

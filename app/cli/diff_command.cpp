@@ -1,4 +1,4 @@
-#include "render/diff_command.h"
+#include "app/cli/diff_command.h"
 
 #include <cstdio>
 #include <exception>
@@ -7,11 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "common/options.h"
+#include "app/cli/options.h"
 #include "render/image_diff.h"
 #include "render/png_io.h"
 
-namespace rockfrac::render {
+namespace rockfrac::app {
+using namespace rockfrac::render;
 namespace {
 
 const std::vector<OptionSpec>& diff_options() {
@@ -100,4 +101,4 @@ int diff_command(int argc, char** argv) {
   }
 }
 
-}  // namespace rockfrac::render
+}  // namespace rockfrac::app

@@ -1,7 +1,6 @@
-// The command-line parser of every rockfrac command (app/cli.cpp's table of commands,
-// `rockfrac material-point`, `rockfrac diff` in render/): each command lists its options in a
-// table (name, value placeholder, help) and this one parser splits argv by it and prints its
-// --help. Standard library only, so render/ may use it (common/, docs/architecture.md).
+// The command-line parser of every rockfrac command (app/cli/cli.cpp's table of commands,
+// `rockfrac material-point`, `rockfrac diff`): each command lists its options in a table (name,
+// value placeholder, help) and this one parser splits argv by it and prints its --help.
 //
 // Syntax: --name VALUE or --name=VALUE for an option with a value, --name for a flag; -h is
 // --help; an option may repeat (values() has every value, value() the last); anything not
@@ -22,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-#include "common/format.h"
+#include "engine/format.h"
 
 namespace rockfrac {
 

@@ -1,4 +1,4 @@
-#include "render/diff_command.h"
+#include "app/cli/diff_command.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -11,7 +11,8 @@
 #include "render/png_io.h"
 #include "tests/render/render_test_files.h"
 
-namespace rockfrac::render {
+namespace rockfrac::app {
+using namespace rockfrac::render;
 namespace {
 
 struct CommandResult {
@@ -142,4 +143,4 @@ TEST_F(DiffCommand, HelpExitsZero) {
 }
 
 }  // namespace
-}  // namespace rockfrac::render
+}  // namespace rockfrac::app
