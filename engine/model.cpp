@@ -94,10 +94,9 @@ std::vector<int> cell_order(const Specimen& sp, const CellGrid& grid) {
 void fill_particles(Model& m, const SimulationConfig& c, const Specimen& sp,
                     const std::vector<int>& order) {
   const int n = m.particle_count;
-  auto resize = [n](auto&... v) { (v.resize(n), ...); };
-  resize(m.x0, m.y0, m.mass, m.density0, m.youngs_modulus, m.poisson_ratio, m.sound_speed,
-         m.stiffness_11, m.stiffness_12, m.stiffness_shear, m.mineral, m.grain,
-         m.strength_scale, m.specimen_index);
+#define ROCKFRAC_RESIZE_MODEL_FIELD(type, name, unit, doc) m.name.resize(n);
+  ROCKFRAC_MODEL_PARTICLE_FIELDS(ROCKFRAC_RESIZE_MODEL_FIELD)
+#undef ROCKFRAC_RESIZE_MODEL_FIELD
   for (int i = 0; i < n; ++i) {
     const int k = order[i];
     const MineralProperties& mp = c.minerals[sp.mineral[k]];
@@ -135,6 +134,12 @@ void set_up_platens(Model& m, const SimulationConfig& c) {
   p.speed = platen_speed_for_rate(c.loading, m.nominal_length);
   p.ramp_time = effective_ramp_time(c.loading, m.nominal_length, m.max_sound_speed);
   p.sticking = c.loading.sticking_platens;
+}
+
+// n zeros into a buffer of Scratch, or into each of a per-platen pair of buffers.
+void assign_zeros(std::vector<double>& v, int n) { v.assign(n, 0.0); }
+void assign_zeros(std::vector<double> (&per_platen)[2], int n) {
+  for (std::vector<double>& v : per_platen) v.assign(n, 0.0);
 }
 
 }  // namespace
@@ -198,15 +203,14 @@ Scratch make_scratch(const Model& m, double skin_fraction) {
   w.neighbours.reserve(n, row_capacity(support, m.spacing));
   w.ghosts.active.reserve(2 * n);
   PairInputs& p = w.pair;
-  auto resize = [items](auto&... v) { (v.assign(items, 0.0), ...); };
-  resize(p.x, p.y, p.vx, p.vy, p.rho, p.sxx, p.syy, p.sxy, p.sxx_rho2, p.syy_rho2, p.sxy_rho2,
-         p.volume, p.mass, p.sound_speed);
+#define ROCKFRAC_SIZE_PAIR_FIELD(name, unit, doc) p.name.assign(items, 0.0);
+  ROCKFRAC_PAIR_INPUT_FIELDS(ROCKFRAC_SIZE_PAIR_FIELD)
+#undef ROCKFRAC_SIZE_PAIR_FIELD
   std::copy(m.mass.begin(), m.mass.end(), p.mass.begin());
   std::copy(m.sound_speed.begin(), m.sound_speed.end(), p.sound_speed.begin());
-  for (auto* v : {&w.lxx, &w.lxy, &w.lyx, &w.lyy, &w.wall_fx[0], &w.wall_fx[1], &w.wall_fy[0],
-                  &w.wall_fy[1], &w.trial_sxx, &w.trial_syy, &w.trial_sxy, &w.smooth_vx,
-                  &w.smooth_vy, &w.smooth_rho, &w.smooth_e})
-    v->assign(n, 0.0);
+#define ROCKFRAC_SIZE_SCRATCH_FIELD(name, extent, unit, doc) assign_zeros(w.name, n);
+  ROCKFRAC_SCRATCH_PARTICLE_FIELDS(ROCKFRAC_SIZE_SCRATCH_FIELD)
+#undef ROCKFRAC_SIZE_SCRATCH_FIELD
   return w;
 }
 

@@ -42,6 +42,25 @@ struct Extent {
   double height() const { return y_max - y_min; }
 };
 
+// The per-particle constants of Model, written once: X(type, name, unit, description). Their
+// declaration and their sizing in build_model() are generated from this table, so a new
+// array cannot be left unsized. Size n, engine order.
+#define ROCKFRAC_MODEL_PARTICLE_FIELDS(X)                                                 \
+  X(double, x0, "m", "reference position x")                                              \
+  X(double, y0, "m", "reference position y")                                              \
+  X(double, mass, "kg/m", "m_i = rho_i dx^2 (blue noise: rho_i A_i), per unit thickness") \
+  X(double, density0, "kg/m^3", "reference density rho_i")                                \
+  X(double, youngs_modulus, "Pa", "E_i")                                                  \
+  X(double, poisson_ratio, "-", "nu_i")                                                   \
+  X(double, sound_speed, "m/s", "c_i = sqrt((K + 4G/3)/rho) (docs/engine.md §3.9)")       \
+  X(double, stiffness_11, "Pa", "E/(1-nu^2), plane stress")                               \
+  X(double, stiffness_12, "Pa", "nu E/(1-nu^2)")                                          \
+  X(double, stiffness_shear, "Pa", "E/(1+nu) = 2G")                                       \
+  X(int, mineral, "-", "mineral index")                                                   \
+  X(int, grain, "-", "grain id (-1 without polycrystal)")                                 \
+  X(double, strength_scale, "-", "Weibull w")                                             \
+  X(int, specimen_index, "-", "index of the particle in the Specimen")
+
 struct Model {
   // --- discretisation
   int particle_count = 0;        // n real particles
@@ -50,20 +69,10 @@ struct Model {
   CubicSplineKernel kernel;
   double dt = 0.0;               // fixed leap-frog step [s]
 
-  // --- per-particle static data (size n, engine order)
-  std::vector<double> x0, y0;            // reference positions [m]
-  std::vector<double> mass;              // m_i = rho_i dx^2 (blue noise: rho_i A_i) [kg/m]
-  std::vector<double> density0;          // reference density rho_i [kg/m^3]
-  std::vector<double> youngs_modulus;    // E_i [Pa]
-  std::vector<double> poisson_ratio;     // nu_i [-]
-  std::vector<double> sound_speed;       // c_i = sqrt((K + 4G/3)/rho) [m/s] (physics.md 3.9)
-  std::vector<double> stiffness_11;      // E/(1-nu^2), plane stress [Pa]
-  std::vector<double> stiffness_12;      // nu E/(1-nu^2) [Pa]
-  std::vector<double> stiffness_shear;   // E/(1+nu) = 2G [Pa]
-  std::vector<int> mineral;              // mineral index
-  std::vector<int> grain;                // grain id (-1 without polycrystal)
-  std::vector<double> strength_scale;    // Weibull w [-]
-  std::vector<int> specimen_index;       // index of the particle in the Specimen
+  // --- per-particle static data (size n, engine order): ROCKFRAC_MODEL_PARTICLE_FIELDS
+#define ROCKFRAC_DECLARE_MODEL_FIELD(type, name, unit, doc) std::vector<type> name;  // [unit] doc
+  ROCKFRAC_MODEL_PARTICLE_FIELDS(ROCKFRAC_DECLARE_MODEL_FIELD)
+#undef ROCKFRAC_DECLARE_MODEL_FIELD
 
   // --- materials
   std::vector<MineralProperties> minerals;

@@ -14,15 +14,27 @@ struct Model;
 
 // Pair-loop inputs for real particles [0, n) and wall ghosts [n, 3n) (ghost_item): the leap-frog
 // prediction Q* at t_n (physics.md 3.10) and derived per-item constants.
+// X(name, unit, description), each an array of 3n items; declared and sized from this table.
+#define ROCKFRAC_PAIR_INPUT_FIELDS(X)                      \
+  X(x, "m", "position x")                                  \
+  X(y, "m", "position y")                                  \
+  X(vx, "m/s", "predicted velocity x")                     \
+  X(vy, "m/s", "predicted velocity y")                     \
+  X(rho, "kg/m^3", "predicted density")                    \
+  X(sxx, "Pa", "predicted stress xx")                      \
+  X(syy, "Pa", "predicted stress yy")                      \
+  X(sxy, "Pa", "predicted stress xy")                      \
+  X(sxx_rho2, "Pa m^6/kg^2", "sigma_xx / rho^2")           \
+  X(syy_rho2, "Pa m^6/kg^2", "sigma_yy / rho^2")           \
+  X(sxy_rho2, "Pa m^6/kg^2", "sigma_xy / rho^2")           \
+  X(volume, "m^2", "m / rho (per unit thickness)")         \
+  X(mass, "kg/m", "particle mass (copied from the Model)") \
+  X(sound_speed, "m/s", "sound speed (copied from the Model)")
+
 struct PairInputs {
-  std::vector<double> x, y;            // positions [m]
-  std::vector<double> vx, vy;          // predicted velocity [m/s]
-  std::vector<double> rho;             // predicted density [kg/m^3]
-  std::vector<double> sxx, syy, sxy;   // predicted stress [Pa]
-  std::vector<double> sxx_rho2, syy_rho2, sxy_rho2;  // sigma / rho^2 [Pa m^6/kg^2]
-  std::vector<double> volume;          // m / rho [m^2] (per unit thickness)
-  std::vector<double> mass;            // [kg/m]
-  std::vector<double> sound_speed;     // [m/s]
+#define ROCKFRAC_DECLARE_PAIR_FIELD(name, unit, doc) std::vector<double> name;  // [unit] doc
+  ROCKFRAC_PAIR_INPUT_FIELDS(ROCKFRAC_DECLARE_PAIR_FIELD)
+#undef ROCKFRAC_DECLARE_PAIR_FIELD
 };
 
 // Mirror ghosts of real particles near the platens (physics.md 5.4) live in fixed item slots:
@@ -63,20 +75,38 @@ enum class Stage { ROCKFRAC_STAGES(ROCKFRAC_STAGE_ENUMERATOR) count };
 // "predict", "pair sums", ...: the names of stage_list.h.
 const char* stage_name(Stage stage);
 
+// The per-particle buffers of Scratch over the n real particles: X(name, extent, unit,
+// description), declared `std::vector<double> name extent;` (extent empty, or [2]: one per
+// platen) and sized by make_scratch() from this table.
+#define ROCKFRAC_SCRATCH_PARTICLE_FIELDS(X)                                             \
+  /* velocity gradient L^{ab} = dv^a/dx^b of real particles (docs/engine.md §3.4) */   \
+  X(lxx, , "1/s", "L^xx")                                                               \
+  X(lxy, , "1/s", "L^xy")                                                               \
+  X(lyx, , "1/s", "L^yx")                                                               \
+  X(lyy, , "1/s", "L^yy")                                                               \
+  /* per-particle share of each platen force (summed in index order for determinism) */ \
+  X(wall_fx, [2], "N/m", "x force on platen w")                                         \
+  X(wall_fy, [2], "N/m", "y force on platen w")                                         \
+  /* elastic trial stress before the material update, for the dissipation */            \
+  X(trial_sxx, , "Pa", "trial stress xx")                                               \
+  X(trial_syy, , "Pa", "trial stress yy")                                               \
+  X(trial_sxy, , "Pa", "trial stress xy")                                               \
+  /* Jacobi copies for conservative smoothing (docs/engine.md §3.8) */                 \
+  X(smooth_vx, , "m/s", "smoothed velocity x")                                          \
+  X(smooth_vy, , "m/s", "smoothed velocity y")                                          \
+  X(smooth_rho, , "kg/m^3", "smoothed density")                                         \
+  X(smooth_e, , "J/kg", "smoothed specific internal energy")
+
 struct Scratch {
   CellGrid grid;
   CandidateRows candidates;
   NeighbourList neighbours;
   PairInputs pair;
   WallGhosts ghosts;
-  // velocity gradient L^{ab} = dv^a/dx^b of real particles (physics.md 3.4) [1/s]
-  std::vector<double> lxx, lxy, lyx, lyy;
-  // per-particle share of each platen force (summed in index order for determinism) [N/m]
-  std::vector<double> wall_fx[2], wall_fy[2];
-  // elastic trial stress before the material update, for the dissipation [Pa]
-  std::vector<double> trial_sxx, trial_syy, trial_sxy;
-  // Jacobi copies for conservative smoothing (physics.md 3.8)
-  std::vector<double> smooth_vx, smooth_vy, smooth_rho, smooth_e;
+#define ROCKFRAC_DECLARE_SCRATCH_FIELD(name, extent, unit, doc) \
+  std::vector<double> name extent;  // [unit] doc
+  ROCKFRAC_SCRATCH_PARTICLE_FIELDS(ROCKFRAC_DECLARE_SCRATCH_FIELD)
+#undef ROCKFRAC_DECLARE_SCRATCH_FIELD
   PlatenForces platen_forces;
   double max_signal_speed = 0.0;  // max_i (c_i + |v_i|) after the last step [m/s]
   // wall-clock seconds spent in each stage since the scratch was made (profiling only)

@@ -1,8 +1,10 @@
 // The per-particle fields of State, written once (physics.md section 6, "per-particle data").
 //
-// X(name, unit, description). Allocation, reset, hashing, checkpoints, VTK export and the
-// list of fields the renderer can colour by are all generated from this table, so a new
-// field cannot be forgotten by any of them.
+// X(name, unit, description). Allocation, reset, hashing, checkpoints and VTK export are all
+// generated from this table, so a new field cannot be forgotten by any of them. The fields
+// frames can be coloured by are a list of their own (app/config/render_fields.h): some are
+// derived (mean pressure, speed), mineral comes from the Model, and the leap-frog rates are
+// not drawn.
 //
 // Time levels of the leap-frog scheme (physics.md 3.10): positions live at full steps t_n,
 // the state Q = {v, rho, sigma, e} at half steps t_{n-1/2}; the rates R^{n-1} are those of
