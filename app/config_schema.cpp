@@ -390,7 +390,7 @@ void add_stop_keys(std::vector<Param>& t) {
 void add_output_keys(std::vector<Param>& t) {
   Param fields = base("output.fields", ParamType::choice_list, Reload::live, "[DEFAULT]",
                       "Fields drawn into frames/<field>_NNNNN.png (one image sequence each).");
-  for (const std::string_view n : render_field_names()) fields.choices.emplace_back(n);
+  for (const RenderFieldInfo& f : render_fields()) fields.choices.emplace_back(f.name);
   fields.get = [](const ScenarioConfig& c) -> ParamValue {
     std::vector<std::string> names;
     for (const RenderField f : c.output.fields) names.emplace_back(render_field_name(f));
@@ -457,21 +457,6 @@ void add_probe_keys(std::vector<Param>& t) {
                       "Fragments in summary.json count from this many particles up."));
 }
 
-// Unit in which a field's colour range is written.
-std::string colour_unit(RenderField f) {
-  switch (f) {
-    case RenderField::sxx:
-    case RenderField::syy:
-    case RenderField::sxy:
-    case RenderField::pressure:
-      return "MPa";
-    case RenderField::velocity:
-      return "m/s";
-    default:
-      return "";
-  }
-}
-
 void add_colour_keys(std::vector<Param>& t) {
   for (int i = 0; i < render_field_count; ++i) {
     const auto field = static_cast<RenderField>(i);
@@ -484,11 +469,11 @@ void add_colour_keys(std::vector<Param>& t) {
         "Fit the colour range of " + name + " to each frame; false: use min, max."));
     t.push_back(quantity(
         prefix + "min", [i](auto& c) -> auto& { return c.output.colour[i].min; },
-        colour_unit(field), unbounded(), Reload::live, "[DEFAULT]",
+        std::string(render_field_info(field).key_unit), unbounded(), Reload::live, "[DEFAULT]",
         "Value at the bottom of the colour map of " + name + " (auto = false)."));
     t.push_back(quantity(
         prefix + "max", [i](auto& c) -> auto& { return c.output.colour[i].max; },
-        colour_unit(field), unbounded(), Reload::live, "[DEFAULT]",
+        std::string(render_field_info(field).key_unit), unbounded(), Reload::live, "[DEFAULT]",
         "Value at the top of the colour map of " + name + " (auto = false)."));
   }
 }

@@ -12,15 +12,8 @@ namespace rockfrac::app {
 namespace {
 
 render::ColorMap field_colormap(RenderField field) {
-  switch (field) {
-    case RenderField::sxx:
-    case RenderField::syy:
-    case RenderField::sxy:
-    case RenderField::pressure:
-      return render::ColorMap::coolwarm;
-    default:
-      return render::ColorMap::viridis;
-  }
+  return render_field_info(field).kind == RenderFieldKind::diverging ? render::ColorMap::coolwarm
+                                                                     : render::ColorMap::viridis;
 }
 
 // "av_alpha = 1 (live)": the key's last part (the panel is narrow), its value, and whether an
@@ -39,71 +32,22 @@ std::vector<double> field_values(RenderField field, const State& s) {
   const std::size_t n = s.size();
   std::vector<double> v(n);
   for (std::size_t i = 0; i < n; ++i) {
-    switch (field) {
-      case RenderField::damage:
-        v[i] = s.damage[i];
-        break;
-      case RenderField::sxx:
-        v[i] = s.sxx[i];
-        break;
-      case RenderField::syy:
-        v[i] = s.syy[i];
-        break;
-      case RenderField::sxy:
-        v[i] = s.sxy[i];
-        break;
-      case RenderField::pressure:
-        v[i] = -(s.sxx[i] + s.syy[i]) / 3.0;
-        break;
-      case RenderField::velocity:
-        v[i] = std::hypot(s.vx[i], s.vy[i]);
-        break;
-      case RenderField::plastic_strain:
-        v[i] = s.plastic_strain[i];
-        break;
-      case RenderField::mineral:
-        v[i] = 0.0;
-        break;
+    switch (field) {  // the value column of app/config/render_fields.h
+#define ROCKFRAC_RENDER_FIELD_VALUE(id, label, unit, key_unit, kind, automatic, min, max, value, \
+                                    description)                                                 \
+  case RenderField::id:                                                                          \
+    v[i] = value;                                                                                \
+    break;
+      ROCKFRAC_RENDER_FIELDS(ROCKFRAC_RENDER_FIELD_VALUE)
+#undef ROCKFRAC_RENDER_FIELD_VALUE
     }
   }
   return v;
 }
 
-std::string field_unit(RenderField field) {
-  switch (field) {
-    case RenderField::sxx:
-    case RenderField::syy:
-    case RenderField::sxy:
-    case RenderField::pressure:
-      return "Pa";
-    case RenderField::velocity:
-      return "m/s";
-    default:
-      return "";
-  }
-}
+std::string field_unit(RenderField field) { return std::string(render_field_info(field).unit); }
 
-std::string field_label(RenderField field) {
-  switch (field) {
-    case RenderField::damage:
-      return "damage D";
-    case RenderField::mineral:
-      return "Mineral";
-    case RenderField::sxx:
-      return "sigma_xx";
-    case RenderField::syy:
-      return "sigma_yy";
-    case RenderField::sxy:
-      return "sigma_xy";
-    case RenderField::pressure:
-      return "mean pressure p_c";
-    case RenderField::velocity:
-      return "speed |v|";
-    case RenderField::plastic_strain:
-      return "plastic strain";
-  }
-  return "";
-}
+std::string field_label(RenderField field) { return std::string(render_field_info(field).label); }
 
 namespace {
 

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "app/config/render_fields.h"
 #include "engine/config.h"
 
 namespace rockfrac::app {
@@ -23,26 +24,14 @@ struct ScenarioInfo {
   bool operator==(const ScenarioInfo&) const = default;
 };
 
-// Per-particle fields that can be drawn. Scalars are coloured through a range; mineral is
-// categorical.
-enum class RenderField {
-  damage,          // D [-]
-  mineral,         // mineral index (categorical)
-  sxx,             // sigma_xx [Pa], tension positive
-  syy,             // sigma_yy [Pa]
-  sxy,             // sigma_xy [Pa]
-  pressure,        // p_c = -(sxx + syy)/3 [Pa], compression positive (physics.md 4.1)
-  velocity,        // |v| [m/s]
-  plastic_strain,  // accumulated plastic strain [-]
-};
-inline constexpr int render_field_count = 8;
-
-// Stable names of the fields ("damage", ...), in enum order.
-const std::array<std::string_view, render_field_count>& render_field_names();
-std::string_view render_field_name(RenderField field);
-std::optional<RenderField> render_field_from_name(std::string_view name);
-// Whether a field is drawn through a colour range (every field but mineral).
-bool is_scalar_field(RenderField field);
+// Per-particle fields that can be drawn, in the order of app/config/render_fields.h. Scalars
+// are coloured through a range; mineral is categorical.
+#define ROCKFRAC_RENDER_FIELD_ENUMERATOR(id, ...) id,
+enum class RenderField { ROCKFRAC_RENDER_FIELDS(ROCKFRAC_RENDER_FIELD_ENUMERATOR) };
+#undef ROCKFRAC_RENDER_FIELD_ENUMERATOR
+#define ROCKFRAC_COUNT_RENDER_FIELD(...) +1
+inline constexpr int render_field_count = 0 ROCKFRAC_RENDER_FIELDS(ROCKFRAC_COUNT_RENDER_FIELD);
+#undef ROCKFRAC_COUNT_RENDER_FIELD
 
 // Colour range of a scalar field: fitted to each frame's data, or fixed [min, max] (SI).
 struct ColourRange {
@@ -51,6 +40,28 @@ struct ColourRange {
   double max = 1.0;
   bool operator==(const ColourRange&) const = default;
 };
+
+// How a field is coloured: a palette of categories, or a colour map over a range (diverging:
+// symmetric about 0).
+enum class RenderFieldKind { category, sequential, diverging };
+
+// One row of app/config/render_fields.h.
+struct RenderFieldInfo {
+  std::string_view name;      // "damage", ...
+  std::string_view label;     // "damage D", "sigma_yy", ...
+  std::string_view unit;      // SI unit of the values: "Pa", "m/s", "" (dimensionless)
+  std::string_view key_unit;  // unit of colour.<name>.min/max: "MPa", ...
+  RenderFieldKind kind;
+  ColourRange default_range;     // SI
+  std::string_view description;  // for docs/scenarios.md
+};
+const std::array<RenderFieldInfo, render_field_count>& render_fields();
+const RenderFieldInfo& render_field_info(RenderField field);
+
+std::string_view render_field_name(RenderField field);
+std::optional<RenderField> render_field_from_name(std::string_view name);
+// Whether a field is drawn through a colour range (every field but mineral).
+bool is_scalar_field(RenderField field);
 
 // How frames are spaced: by simulated time, or by nominal strain (equal strain increments
 // make frames comparable across strain rates).
@@ -92,7 +103,7 @@ struct ProbeConfig {
   // crack_check_every steps (at steps divisible by it, so resumed runs check the same steps).
   int crack_particles = 5;
   int crack_check_every = 20;
-  double crack_damage = 0.99;       // [physics.md 4.6: D >= 0.99 means cracked]
+  double crack_damage = 0.99;       // [docs/materials.md §1.5: D >= 0.99 means cracked]
   int fragment_min_particles = 10;  // fragments of the summary count from this size up
   bool operator==(const ProbeConfig&) const = default;
 };

@@ -133,6 +133,34 @@ std::string unit_cell(const Param& p) {
   return "";
 }
 
+// The fields of output.fields and [colour.*], from app/config/render_fields.h.
+std::string render_fields_markdown() {
+  std::ostringstream out;
+  out << "\n## Render fields\n\n"
+      << "The names `output.fields` accepts, each drawn into `frames/<name>_NNNNN.png`, and the "
+         "[colour.<name>] tables\nabove (every field but mineral). Written once in "
+         "app/config/render_fields.h.\n\n"
+      << "| name | label | unit | colour map | default range | description |\n"
+      << "|---|---|---|---|---|---|\n";
+  for (const RenderFieldInfo& f : render_fields()) {
+    const char* map = f.kind == RenderFieldKind::category    ? "mineral palette"
+                      : f.kind == RenderFieldKind::diverging ? "coolwarm"
+                                                             : "viridis";
+    const ColourRange& r = f.default_range;
+    std::ostringstream range;
+    if (f.kind == RenderFieldKind::category)
+      range << "-";
+    else if (r.automatic)
+      range << "auto";
+    else
+      range << "fixed [" << r.min << ", " << r.max << "]";
+    out << "| `" << f.name << "` | " << escape_cell(std::string(f.label)) << " | "
+        << (f.unit.empty() ? "-" : f.unit) << " | " << map << " | " << range.str() << " | "
+        << escape_cell(std::string(f.description)) << " |\n";
+  }
+  return out.str();
+}
+
 }  // namespace
 
 std::string schema_markdown() {
@@ -155,6 +183,7 @@ std::string schema_markdown() {
         << " | " << escape_cell(describe_range(p)) << " | " << reload_name(p.reload) << " | "
         << escape_cell(p.provenance) << " | " << escape_cell(p.doc) << " |\n";
   }
+  out << render_fields_markdown();
   return out.str();
 }
 
