@@ -134,7 +134,7 @@ void add_scenario_keys(std::vector<Param>& t) {
 void add_lattice_keys(std::vector<Param>& t) {
   t.push_back(quantity("lattice.spacing", FIELD(simulation.lattice.spacing), "mm",
                        left_open(0, 10e-3), Reload::restart, "[D]",
-                       "Square lattice spacing dx: 50 mm / 125 particles (physics.md 2.1)."));
+                       "Square lattice spacing dx: 50 mm / 125 particles (docs/specimen.md §1)."));
   t.push_back(quantity("lattice.width", FIELD(simulation.lattice.width), "mm", left_open(0, 1.0),
                        Reload::restart, "[P]",
                        "Width of the parent specimen N1; a whole number of spacings."));
@@ -176,7 +176,7 @@ void add_sample_keys(std::vector<Param>& t) {
                        left_open(0, 1.0), Reload::restart, "[P]", "Brazilian disc diameter D."));
   t.push_back(quantity("sample.disc_centre_x", FIELD(simulation.sample.disc_centre[0]), "mm",
                        closed(0, 1.0), Reload::restart, "[D]",
-                       "Disc centre x: the N1 lattice point i = 62 (physics.md 2.2)."));
+                       "Disc centre x: the N1 lattice point i = 62 (docs/specimen.md §7)."));
   t.push_back(quantity("sample.disc_centre_y", FIELD(simulation.sample.disc_centre[1]), "mm",
                        closed(0, 1.0), Reload::restart, "[D]",
                        "Disc centre y: the lattice point j = 125, which gives the paper's 12281 "
@@ -184,7 +184,7 @@ void add_sample_keys(std::vector<Param>& t) {
   t.push_back(
       quantity("sample.block_y_min", FIELD(simulation.sample.block_y_min), "mm", closed(0, 1.0),
                Reload::restart, "[D]",
-               "Lowest particle row kept in the block (rows j = 87..161, physics.md 2.2)."));
+               "Lowest particle row kept in the block (rows j = 87..161, docs/specimen.md §7)."));
   t.push_back(quantity("sample.block_y_max", FIELD(simulation.sample.block_y_max), "mm",
                        closed(0, 1.0), Reload::restart, "[D]",
                        "Top of the block, exclusive: 30 mm high with block_y_min [P]."));
@@ -199,7 +199,7 @@ void add_sample_keys(std::vector<Param>& t) {
 void add_polycrystal_keys(std::vector<Param>& t) {
   t.push_back(flag("polycrystal.enabled", FIELD(simulation.polycrystal.enabled), Reload::restart,
                    "[P]",
-                   "Voronoi grains, 6:3:1 minerals and Weibull scatter (physics.md 2.3-2.8); "
+                   "Voronoi grains, 6:3:1 minerals and Weibull scatter (docs/specimen.md §2-§6); "
                    "false: one homogeneous mineral without scatter."));
   t.push_back(choice<int>("polycrystal.homogeneous_mineral",
                           FIELD(simulation.polycrystal.homogeneous_mineral), mineral_choices(),
@@ -212,7 +212,7 @@ void add_polycrystal_keys(std::vector<Param>& t) {
                        FIELD(simulation.polycrystal.min_seed_distance), "mm", left_open(0, 0.1),
                        Reload::restart, "[DEFAULT]",
                        "l_min of inequality (6); the paper's text says 0.3 mm, read as 3 mm "
-                       "(physics.md 2.4)."));
+                       "(docs/specimen.md §2)."));
   t.push_back(quantity("polycrystal.max_seed_distance",
                        FIELD(simulation.polycrystal.max_seed_distance), "mm", left_open(0, 0.1),
                        Reload::restart, "[DEFAULT]",
@@ -226,8 +226,8 @@ void add_polycrystal_keys(std::vector<Param>& t) {
   t.push_back(quantity("polycrystal.fraction_tolerance",
                        FIELD(simulation.polycrystal.fraction_tolerance), "", left_open(0, 1),
                        Reload::restart, "[DEFAULT]",
-                       "Minerals are redrawn until every |f_k - target_k| <= this (physics.md "
-                       "2.5)."));
+                       "Minerals are redrawn until every |f_k - target_k| <= this "
+                       "(docs/specimen.md §5)."));
   t.push_back(integer("polycrystal.max_classification_draws",
                       FIELD(simulation.polycrystal.max_classification_draws), closed(1, 1e9),
                       Reload::restart, "[DEFAULT]",
@@ -238,7 +238,7 @@ void add_polycrystal_keys(std::vector<Param>& t) {
        {"scale_equals_mean", WeibullConvention::scale_equals_mean}},
       Reload::restart, "[DEFAULT]",
       "Weibull sampling: mean_preserving w = (-ln(1-xi))^(1/m) / Gamma(1+1/m), mean 1; "
-      "scale_equals_mean: RFPA's u0 = tabulated mean (physics.md 2.8)."));
+      "scale_equals_mean: RFPA's u0 = tabulated mean (docs/specimen.md §6)."));
   t.push_back(flag("polycrystal.scatter_strength", FIELD(simulation.polycrystal.scatter_strength),
                    Reload::restart, "[P]",
                    "Scale sigma_c and sigma_t of each particle by its Weibull w."));
@@ -272,7 +272,8 @@ void add_mineral_keys(std::vector<Param>& t) {
     add("density", &MineralProperties::density, "kg/m^3", left_open(0, 20000), "[L:" + source + "]",
         "Density rho.");
     add("youngs_modulus", &MineralProperties::youngs_modulus, "GPa", left_open(0, 1e12),
-        "[L:" + source + " -> D]", "Young's modulus E from the aggregate K, G (physics.md 2.7).");
+        "[L:" + source + " -> D]",
+        "Young's modulus E from the aggregate K, G (docs/materials.md §3.1).");
     add("poisson_ratio", &MineralProperties::poisson_ratio, "",
         open(limits::min_poisson_ratio, limits::max_poisson_ratio), "[L:" + source + " -> D]",
         "Poisson's ratio nu from the aggregate K, G.");
@@ -282,15 +283,15 @@ void add_mineral_keys(std::vector<Param>& t) {
         "[DEFAULT]", "Mean tensile strength sigma_t (< sigma_c; alpha = sigma_t/sigma_c).");
     add("utss_b", &MineralProperties::utss_b, "", closed(0, limits::max_utss_b),
         "[DEFAULT; P: 0.5..1 for rock]",
-        "UTSS intermediate principal stress parameter b (physics.md 4.2).");
+        "UTSS intermediate principal stress parameter b (docs/materials.md §1.2).");
     add("weibull_m", &MineralProperties::weibull_m, "", closed(limits::min_weibull_m, 1e6), "[P]",
         "Weibull homogeneity index m of the particle strengths.");
     add("fractured_B", &MineralProperties::fractured_B, "", left_open(0, 100), "[DEFAULT]",
-        "B_f, scale of the fractured strength surface (physics.md 4.4).");
+        "B_f, scale of the fractured strength surface (docs/materials.md §1.3).");
     add("fractured_M", &MineralProperties::fractured_M, "", open(0, limits::max_fractured_M),
         "[DEFAULT]", "M_f, pressure exponent of the fractured surface.");
     add("damage_D1", &MineralProperties::damage_D1, "", left_open(0, 100), "[DEFAULT]",
-        "D1, failure strain scale of the damage law (physics.md 4.5).");
+        "D1, failure strain scale of the damage law (docs/materials.md §1.4).");
     add("damage_D2", &MineralProperties::damage_D2, "", left_open(0, 100), "[DEFAULT]",
         "D2, failure strain exponent.");
     add("fracture_energy", &MineralProperties::fracture_energy, "N/m", left_open(0, 1e6),
@@ -303,31 +304,30 @@ void add_solver_keys(std::vector<Param>& t) {
       "solver.material", FIELD(simulation.solver.material),
       {{"elastic", "elastic"}, {"utss_damage", "utss_damage"}}, Reload::restart, "[DEFAULT]",
       "Constitutive model by name: elastic, or utss_damage (UTSS strength, damage; "
-      "physics.md 4)."));
+      "docs/materials.md §1)."));
   t.push_back(quantity("solver.smoothing_length_ratio",
                        FIELD(simulation.solver.smoothing_length_ratio), "",
                        closed(limits::min_smoothing_length_ratio,
                               limits::max_smoothing_length_ratio),
                        Reload::restart, "[P]", "h/dx (the paper: h = dx = 0.4 mm)."));
   t.push_back(quantity("solver.courant", FIELD(simulation.solver.courant), "",
-                       left_open(0, limits::max_courant),
-                       Reload::restart, "[P]", "C in dt = C h / (c + |v|) (physics.md 3.9)."));
+                       left_open(0, limits::max_courant), Reload::restart, "[P]",
+                       "C in dt = C h / (c + |v|) (docs/engine.md §3.9)."));
   t.push_back(quantity("solver.speed_allowance", FIELD(simulation.solver.speed_allowance), "m/s",
                        closed(0, 1e4), Reload::restart, "[DEFAULT]",
                        "Particle speed |v| budgeted into the fixed time step."));
   t.push_back(quantity("solver.av_alpha", FIELD(simulation.solver.av_alpha), "", closed(0, 10),
                        Reload::live, "[DEFAULT; L:S5]",
-                       "Monaghan linear artificial viscosity alpha_Pi (physics.md 3.6)."));
+                       "Monaghan linear artificial viscosity alpha_Pi (docs/engine.md §3.6)."));
   t.push_back(quantity("solver.av_beta", FIELD(simulation.solver.av_beta), "", closed(0, 20),
                        Reload::live, "[DEFAULT; L:S5]",
                        "Monaghan quadratic artificial viscosity beta_Pi."));
   t.push_back(quantity("solver.av_eta2", FIELD(simulation.solver.av_eta2), "", left_open(0, 1),
                        Reload::restart, "[L]", "eta^2 / h^2 in mu_ij of the viscosity."));
   t.push_back(quantity("solver.smoothing", FIELD(simulation.solver.smoothing), "",
-                       closed(0, limits::max_smoothing),
-                       Reload::live, "[DEFAULT]",
-                       "Conservative smoothing alpha_cs, 0 = off; sensible 0.01-0.1 (physics.md "
-                       "3.8)."));
+                       closed(0, limits::max_smoothing), Reload::live, "[DEFAULT]",
+                       "Conservative smoothing alpha_cs, 0 = off; sensible 0.01-0.1 "
+                       "(docs/engine.md §3.8)."));
   t.push_back(flag("solver.gradient_correction", FIELD(simulation.solver.gradient_correction),
                    Reload::restart, "[DEFAULT: off = the paper; L: Randles and Libersky 1996]",
                    "Normalise the velocity gradient by M_i^-1, M_i = sum_j V_j (x_j - x_i) (x) "
@@ -344,11 +344,12 @@ void add_loading_keys(std::vector<Param>& t) {
       Reload::restart, "[P]",
       "none (free body), brazilian (disc, sigma_t = 2 P / (pi D)), ucs (block, sigma_c = P / "
       "W)."));
-  t.push_back(quantity("loading.strain_rate", FIELD(simulation.loading.strain_rate), "/s",
-                       left_open(0, 1e6), Reload::live, "[DEFAULT]",
-                       "Nominal strain rate after the ramp; platen speed v0 = rate L / 2 with "
-                       "both platens moving (physics.md 5.2-5.3). Live: v0 changes at once, t0 "
-                       "stays."));
+  t.push_back(
+      quantity("loading.strain_rate", FIELD(simulation.loading.strain_rate), "/s",
+               left_open(0, 1e6), Reload::live, "[DEFAULT]",
+               "Nominal strain rate after the ramp; platen speed v0 = rate L / 2 with "
+               "both platens moving (docs/engine.md §5.2-§5.3). Live: v0 changes at once, t0 "
+               "stays."));
   t.push_back(quantity("loading.ramp_time", FIELD(simulation.loading.ramp_time), "s", closed(0, 10),
                        Reload::restart, "[DEFAULT]",
                        "t0 of the linear velocity ramp; 0 = max(0.1 reference_strain / "
@@ -450,7 +451,7 @@ void add_probe_keys(std::vector<Param>& t) {
                       Reload::live, "[DEFAULT]",
                       "Steps between crack checks (at steps divisible by it)."));
   t.push_back(quantity("probes.crack_damage", FIELD(probes.crack_damage), "", left_open(0, 1),
-                       Reload::live, "[P: physics.md 4.6]",
+                       Reload::live, "[P: docs/materials.md §1.5]",
                        "Damage from which a particle counts as cracked."));
   t.push_back(integer("probes.fragment_min_particles", FIELD(probes.fragment_min_particles),
                       closed(1, 1e9), Reload::live, "[DEFAULT]",

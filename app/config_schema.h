@@ -55,7 +55,7 @@ struct Param {
   std::int64_t multiple_of = 1;  // integer: the value must be a multiple of this
   std::vector<std::string> choices;  // choice, choice_list
   Reload reload = Reload::restart;
-  std::string provenance;  // [P], [D], [L:...], [DEFAULT] (docs/physics.md section 0)
+  std::string provenance;  // [P], [D], [L:...], [DEFAULT] (docs/engine.md §0)
   std::string doc;         // one line
   std::function<ParamValue(const ScenarioConfig&)> get;
   std::function<void(ScenarioConfig&, const ParamValue&)> set;

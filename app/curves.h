@@ -25,7 +25,7 @@ struct CurveRow {
   double force_bottom = 0.0;         // P_bot [N/m]
   double force_average = 0.0;        // P_avg [N/m]
   double stress_average = 0.0;       // 2 P/(pi D) or P / W [Pa]
-  double mean_pressure = 0.0;        // volume-weighted p_c (physics.md 5.7) [Pa]
+  double mean_pressure = 0.0;        // volume-weighted p_c (docs/engine.md §5.7) [Pa]
   double damaged_fraction = 0.0;     // fraction of particles with D >= probes.crack_damage [-]
   double kinetic_energy = 0.0;       // sum m v^2 / 2 [J/m]
   // appended columns

@@ -22,8 +22,8 @@ double frame_time_interval(const ScenarioConfig& config);
 std::int64_t steps_per_frame(const ScenarioConfig& config, double dt);
 std::int64_t steps_per_frame(const ScenarioConfig& config, const Model& model);
 
-// Time at which the nominal strain reaches `strain` under the linear ramp of physics.md
-// 5.1: eps = rate t^2 / (2 t0) for t <= t0, else rate (t - t0/2) [s].
+// Time at which the nominal strain reaches `strain` under the linear ramp of docs/engine.md
+// §5.1: eps = rate t^2 / (2 t0) for t <= t0, else rate (t - t0/2) [s].
 double time_at_nominal_strain(double strain, double rate, double ramp_time);
 
 // The simulated time at which the first stop criterion that can be known in advance ends

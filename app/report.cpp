@@ -299,10 +299,12 @@ int write_report(const ReportOptions& options, std::ostream& out, std::ostream& 
   std::ostringstream index;
   index << "# rockfrac report of " << options.runs_dir.string() << "\n\n"
         << "Made by `rockfrac report`; docs/reproduction.md defines every column and check.\n\n"
-        << "## Strengths (paper Table 4)\n\n" << strengths_table_markdown(series)
+        << "## Strengths (paper Table 4)\n\n"
+        << strengths_table_markdown(series)
         << "\nDIF (lowest): over the lowest default rate, as the paper; DIF (ref.): over the "
-           "quasi-static reference. p: volume-mean pressure at the peak (physics.md 5.7).\n\n"
-        << "## Checks (issue 7)\n\n" << checks_markdown(checks) << "\n## Figures\n\n";
+           "quasi-static reference. p: volume-mean pressure at the peak (docs/engine.md §5.7).\n\n"
+        << "## Checks (issue 7)\n\n"
+        << checks_markdown(checks) << "\n## Figures\n\n";
   for (const std::string& png : pngs) index << "![" << png << "](" << png << ")\n\n";
   if (!problems.empty()) {
     index << "## Problems\n\n";

@@ -33,7 +33,7 @@ std::string strengths_table_csv(const std::vector<TestSeries>& series);
 std::string strengths_table_markdown(const std::vector<TestSeries>& series);
 std::string fragments_csv(const std::vector<TestSeries>& series);
 
-// A finding of the paper (physics.md 5.6) as issue 7 states it, measured on the runs.
+// A finding of the paper (docs/engine.md §5.6) as issue 7 states it, measured on the runs.
 struct ReportCheck {
   std::string id;         // "2", "3a", ...
   std::string statement;  // what should hold

@@ -37,7 +37,7 @@ inline constexpr double platen_zone_depth = 5e-3;   // [m] [DEFAULT]
 inline constexpr double rising_branch_fraction = 0.8;  // of P_max [DEFAULT]
 inline constexpr int damage_onset_particles = 50;      // [DEFAULT]
 inline constexpr double main_fragment_share = 0.1;  // of the particles [DEFAULT]
-inline constexpr double cracked_damage = 0.99;      // physics.md 4.6
+inline constexpr double cracked_damage = 0.99;      // docs/materials.md §1.5
 
 // One damage frame of a run: its file and the simulated time at its end.
 struct RunFrame {
@@ -76,7 +76,7 @@ struct TestSeries {
 // The series of `test` in `all`, nullptr when there is none.
 const TestSeries* find_series(const std::vector<TestSeries>& all, const std::string& test);
 
-// Dynamic increase factors of a run (physics.md 5.7): its strength and its mean pressure at
+// Dynamic increase factors of a run (docs/engine.md §5.7): its strength and its mean pressure at
 // the peak over those of the lowest dynamic run (the paper's normalisation) and of the
 // quasi-static reference (NAN without one).
 struct DifValues {

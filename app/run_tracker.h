@@ -1,7 +1,7 @@
 // The probes the game loop runs after every step (docs/usage.md "Probes"):
 //   - the peak of the average platen force P_avg (the strength must come from every step,
 //     not from the frames), its time, nominal strain, stress, and the mean pressure of the
-//     state at that step (physics.md 5.7: the DIF of mean pressure);
+//     state at that step (docs/engine.md §5.7: the DIF of mean pressure);
 //   - the first visible crack: engine/analysis.h largest_crack >= probes.crack_particles
 //     particles with D >= probes.crack_damage, checked at steps divisible by
 //     probes.crack_check_every (absolute step numbers, so a resumed run checks the same steps);

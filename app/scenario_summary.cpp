@@ -80,7 +80,7 @@ void describe_loading(std::ostream& out, const ScenarioConfig& c) {
     for (const MineralProperties& m : c.simulation.minerals)
       c_max = std::max(c_max, longitudinal_wave_speed(m));
     const double t0 = effective_ramp_time(l, length, c_max);
-    // eps_dot = 2 v0 / L with both platens moving, v0 / L with one (physics.md 5.2).
+    // eps_dot = 2 v0 / L with both platens moving, v0 / L with one (docs/engine.md §5.2).
     const double speed =
         l.one_platen_moving ? l.strain_rate * length : 0.5 * l.strain_rate * length;
     out << "loading:   " << (l.test == LoadingTest::brazilian ? "brazilian" : "ucs")

@@ -95,8 +95,8 @@ as a whole scenario, and run names must be unique. `rockfrac sweep FILE --list` 
 
 ## Provenance tags
 
-As in docs/physics.md section 0: **[P]** stated in the paper, **[D]** derived from [P]
-numbers, **[L:S*n*]** a standard value from the literature (source S*n* of physics.md), not a
+As in docs/engine.md §0: **[P]** stated in the paper, **[D]** derived from [P]
+numbers, **[L:S*n*]** a standard value from the literature (source S*n* of docs/engine.md §0), not a
 statement about the paper, **[DEFAULT]** not recoverable from the paper: our choice, a
 calibration knob. App settings (outputs, names) are [DEFAULT].
 

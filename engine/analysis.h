@@ -3,7 +3,7 @@
 // Connectivity is that of the particle lattice, so that it does not depend on h:
 // - a fragment is a set of particles that are not fully damaged, joined by bonds between
 //   nearest lattice neighbours (current distance < 1.2 dx: the 4 orthogonal neighbours);
-// - a crack is a set of cracked particles (D >= threshold, 0.99 by default: physics.md 4.6
+// - a crack is a set of cracked particles (D >= threshold, 0.99 by default: docs/materials.md §1.5
 //   "D >= 0.99 means cracked") joined within 1.5 dx (the 8 surrounding lattice neighbours).
 // On a square lattice a 4-connected path of intact particles cannot cross an 8-connected
 // chain of cracked ones, so a crack one particle wide, even a diagonal staircase, separates

@@ -6,7 +6,7 @@
 namespace rockfrac {
 
 std::vector<MineralProperties> default_granite_minerals() {
-  // physics.md section 2.7. Elastic constants from single-mineral aggregate moduli
+  // docs/materials.md §3.1. Elastic constants from single-mineral aggregate moduli
   // (K, G) via E = 9KG/(3K+G), nu = (3K-2G)/(2(3K+G)); strengths are [DEFAULT].
   MineralProperties feldspar;  // S8 plagioclase row: K = 75.6, G = 25.6 GPa
   feldspar.name = "feldspar";
@@ -57,7 +57,8 @@ double nominal_length(const SampleConfig& sample, const LatticeConfig& lattice) 
 double effective_ramp_time(const LoadingConfig& loading, double nominal_length,
                            double max_sound_speed) {
   if (loading.ramp_time > 0.0) return loading.ramp_time;
-  const double by_strain = 0.1 * loading.reference_strain / loading.strain_rate;  // physics 5.3
+  const double by_strain =
+      0.1 * loading.reference_strain / loading.strain_rate;  // docs/engine.md §5.3
   const double by_transit = loading.ramp_transit_times * nominal_length / max_sound_speed;
   return std::max(by_strain, by_transit);
 }

@@ -1,6 +1,6 @@
 // Plain configuration structs of a rockfrac run, with their defaults.
 //
-// Every default carries its provenance tag from docs/physics.md:
+// Every default carries its provenance tag of docs/engine.md §0:
 //   [P]       stated in the paper (Ma et al. 2014)
 //   [D]       derived by arithmetic from [P] numbers
 //   [L:...]   a standard value from the literature, not a statement about the paper
@@ -18,7 +18,7 @@
 
 namespace rockfrac {
 
-// One mineral's material constants (physics.md section 2.7 and section 4).
+// One mineral's material constants (docs/materials.md §3.1 and §1).
 struct MineralProperties {
   std::string name = "feldspar";
   double density = 2630.0;                // rho [kg/m^3]      [L:S8 Carmichael 1989]
@@ -36,7 +36,7 @@ struct MineralProperties {
   bool operator==(const MineralProperties&) const = default;
 };
 
-// The three minerals of Bukit Timah granite with the defaults of physics.md section 2.7,
+// The three minerals of Bukit Timah granite with the defaults of docs/materials.md §3.1,
 // in the order feldspar (0), quartz (1), biotite (2).
 std::vector<MineralProperties> default_granite_minerals();
 
@@ -48,7 +48,7 @@ enum class Arrangement {
   blue_noise,  // jittered square lattice relaxed by Lloyd iterations (centroidal Voronoi)
 };
 
-// The SPH particle lattice of the parent specimen N1 (physics.md section 2.1).
+// The SPH particle lattice of the parent specimen N1 (docs/specimen.md §1).
 struct LatticeConfig {
   double spacing = 0.4e-3;  // dx [m]          [D: 50 mm / 125]
   double width = 50.0e-3;   // N1 width [m]    [P]
@@ -59,7 +59,7 @@ struct LatticeConfig {
   bool operator==(const LatticeConfig&) const = default;
 };
 
-// Which sample is cut from the N1 lattice (physics.md section 2.2).
+// Which sample is cut from the N1 lattice (docs/specimen.md §7).
 enum class SampleShape {
   n1,         // the whole parent specimen
   disc,       // Brazilian disc
@@ -83,13 +83,14 @@ enum class WeibullConvention {
   scale_equals_mean,  // w = (-ln(1-xi))^(1/m): the RFPA convention, u0 = tabulated mean
 };
 
-// How the mineral fractions that the classification must meet are measured (physics.md 2.5).
+// How the mineral fractions that the classification must meet are measured (docs/specimen.md §5).
 enum class FractionMeasure {
   particle_count,  // fraction of N1 particles in grains of the mineral: what the SPH model sees [DEFAULT]
   polygon_area,    // fraction of the N1 rectangle covered by the clipped cells of the mineral
 };
 
-// The polycrystal: Voronoi grains, mineral classification, Weibull scatter (physics.md 2.3-2.8).
+// The polycrystal: Voronoi grains, mineral classification, Weibull scatter (docs/specimen.md
+// §2-§6).
 struct PolycrystalConfig {
   bool enabled = true;                 // false: one homogeneous mineral, no scatter
   int homogeneous_mineral = 0;         // mineral index used when enabled = false
@@ -99,7 +100,8 @@ struct PolycrystalConfig {
   int max_consecutive_rejections = 20000;  // RSA stop [DEFAULT]
   std::vector<double> target_fractions = {0.6, 0.3, 0.1};  // area fractions [P: 6:3:1]
   double fraction_tolerance = 0.01;    // |f_k - target_k| allowed [DEFAULT]
-  FractionMeasure fraction_measure = FractionMeasure::particle_count;  // [DEFAULT: physics.md 2.5]
+  FractionMeasure fraction_measure =
+      FractionMeasure::particle_count;   // [DEFAULT: docs/specimen.md §5]
   int max_classification_draws = 10000;  // redraws before giving up
   WeibullConvention weibull = WeibullConvention::mean_preserving;
   bool scatter_strength = true;        // scale sigma_c, sigma_t by w [P]
@@ -107,7 +109,7 @@ struct PolycrystalConfig {
   bool operator==(const PolycrystalConfig&) const = default;
 };
 
-// Numerical parameters of the SPH solver (physics.md section 3).
+// Numerical parameters of the SPH solver (docs/engine.md §3).
 struct SolverConfig {
   double smoothing_length_ratio = 1.0;  // h/dx [P: h = dx = 0.4 mm]
   double courant = 0.3;                 // C in dt = C h / (c + |v|) [P]
@@ -130,7 +132,7 @@ enum class LoadingTest {
   ucs,        // block between platens, strength P / W
 };
 
-// Rigid platens and their velocity ramp (physics.md sections 5.1-5.4).
+// Rigid platens and their velocity ramp (docs/engine.md §5.1-§5.4).
 struct LoadingConfig {
   LoadingTest test = LoadingTest::brazilian;
   double strain_rate = 10.0;           // nominal strain rate after the ramp [1/s]
@@ -143,7 +145,7 @@ struct LoadingConfig {
   double ramp_transit_times = 2.0;
   bool one_platen_moving = false;      // false: both move, eps_dot = 2 v0 / L [DEFAULT]
   bool sticking_platens = false;       // false: free slip [DEFAULT]
-  // Stop when P_avg < this * peak after the peak [DEFAULT; physics.md 5.3 says 0.2]. 0.2 ends
+  // Stop when P_avg < this * peak after the peak [DEFAULT; docs/engine.md §5.3 says 0.2]. 0.2 ends
   // the disc at 1 /s at 1.4 x its peak strain, while the grains under the platens still bridge
   // the crack (one fragment); below 0.1 it never falls (the split halves keep ~15 % on the
   // wedges), so the strain ratio below ends it, in two pieces.
@@ -168,7 +170,7 @@ struct SimulationConfig {
   bool operator==(const SimulationConfig&) const = default;
 };
 
-// Longitudinal wave speed c = sqrt((K + 4G/3)/rho) of a mineral [m/s] (physics.md 3.9,
+// Longitudinal wave speed c = sqrt((K + 4G/3)/rho) of a mineral [m/s] (docs/engine.md §3.9,
 // DEFAULT), for Young's modulus scaled by modulus_scale.
 double longitudinal_wave_speed(const MineralProperties& mineral, double modulus_scale = 1.0);
 

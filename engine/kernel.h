@@ -1,4 +1,4 @@
-// Cubic B-spline smoothing kernel in 2D, support 2h (physics.md 3.1; Monaghan & Lattanzio
+// Cubic B-spline smoothing kernel in 2D, support 2h (docs/engine.md §3.1; Monaghan & Lattanzio
 // 1985; identical to miluphcuda cubic_spline() with sml = 2h).
 //
 //   q = r/h, alpha_D = 10 / (7 pi h^2)

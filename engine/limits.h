@@ -14,20 +14,20 @@ namespace rockfrac::limits {
 inline constexpr double min_smoothing_length_ratio = 0.5;
 inline constexpr double max_smoothing_length_ratio = 3.0;
 
-// Courant number C of dt = C h / (c + |v|), 0 < C <= max_courant (physics.md 3.9).
+// Courant number C of dt = C h / (c + |v|), 0 < C <= max_courant (docs/engine.md §3.9).
 inline constexpr double max_courant = 1.0;
 
 // Conservative smoothing alpha_cs, 0 <= alpha_cs <= max_smoothing: above 1/2 a particle
-// would take more of its neighbours' average than it keeps of its own value (physics.md 3.8).
+// would take more of its neighbours' average than it keeps of its own value (docs/engine.md §3.8).
 inline constexpr double max_smoothing = 0.5;
 
 // Weibull homogeneity index m >= min_weibull_m. w = x^(1/m) / Gamma(1 + 1/m) with
 // x = -ln(1 - xi) >= 1.1e-16 (xi >= 2^-53) stays a normal double for 1/m <= 19 (x^19 >=
 // 1e-304); below m ~ 0.05 it underflows to 0 and Gamma(1 + 2/m) of weibull_cv overflows.
-// 0.1 leaves a factor 2 (physics.md 2.8; the paper's rocks have m of 1 to 50).
+// 0.1 leaves a factor 2 (docs/specimen.md §6; the paper's rocks have m of 1 to 50).
 inline constexpr double min_weibull_m = 0.1;
 
-// Seed points of the polycrystal (physics.md 2.4). Random sequential addition with spacing
+// Seed points of the polycrystal (docs/specimen.md §2). Random sequential addition with spacing
 // l_min jams at a covered fraction of 0.547 of discs of diameter l_min, about
 // 0.697 A / l_min^2 points in a box of area A (estimated_seed_count, seeds.h): the default
 // N1 (50 mm x 100 mm, l_min = 3 mm) has 384. max_seed_points allows l_min down to 0.19 mm
@@ -46,13 +46,13 @@ inline constexpr double min_poisson_ratio = -1.0;
 inline constexpr double max_poisson_ratio = 0.5;
 
 // UTSS intermediate principal stress weight b, 0 <= b <= max_utss_b (Yu's twin shear
-// criterion is defined on [0, 1]; physics.md 4.2). The pressure exponent M_f of the
+// criterion is defined on [0, 1]; docs/materials.md §1.2). The pressure exponent M_f of the
 // fractured surface, 0 < M_f < max_fractured_M (open): M_f >= 1 would make the fractured
-// strength grow at least linearly with pressure (physics.md 4.4).
+// strength grow at least linearly with pressure (docs/materials.md §1.3).
 inline constexpr double max_utss_b = 1.0;
 inline constexpr double max_fractured_M = 1.0;
 
-// |sum of the target mineral fractions - 1| allowed (physics.md 2.5).
+// |sum of the target mineral fractions - 1| allowed (docs/specimen.md §5).
 inline constexpr double fraction_sum_tolerance = 1e-9;
 
 }  // namespace rockfrac::limits

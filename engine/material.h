@@ -3,9 +3,9 @@
 // single material point with no neighbours at all.
 //
 // Every material shares the hypoelastic plane-stress stress rate with Jaumann terms
-// (physics.md 3.5, stage "stress rate" of step()); a material adds what happens after the
-// elastic trial: the strength check, the return mapping and damage (physics.md 4, section 6
-// stages 0 and 6).
+// (docs/engine.md §3.5, stage "stress rate" of step()); a material adds what happens after the
+// elastic trial: the strength check, the return mapping and damage (docs/materials.md §1,
+// docs/engine.md §6 stages 0 and 6).
 #pragma once
 
 #include <memory>

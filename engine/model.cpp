@@ -1,6 +1,6 @@
 // Model construction: per-particle constants, particle order, time step, platens.
-//   plane-stress stiffness: sxx = E/(1-nu^2)(exx + nu eyy), sxy = E/(1+nu) exy (physics.md 3.5)
-//   sound speed c = sqrt((K + 4G/3)/rho), K = E/(3(1-2nu)), G = E/(2(1+nu))  (3.9, DEFAULT)
+//   plane-stress stiffness: sxx = E/(1-nu^2)(exx + nu eyy), sxy = E/(1+nu) exy (docs/engine.md
+//   §3.5) sound speed c = sqrt((K + 4G/3)/rho), K = E/(3(1-2nu)), G = E/(2(1+nu))  (3.9, DEFAULT)
 //   dt = C h / (max_i c_i + v_allow)                                          (3.9)
 //   platen planes at the outermost particle centres +- dx/2                  (5.4)
 #include "engine/model.h"
@@ -126,7 +126,7 @@ void set_up_platens(Model& m, const SimulationConfig& c) {
   Platens& p = m.platens;
   p.enabled = c.loading.test != LoadingTest::none;
   if (!p.enabled) return;
-  // physics.md 5.4: planes at the outermost particle centres +- dx/2
+  // docs/engine.md §5.4: planes at the outermost particle centres +- dx/2
   p.start_y[0] = m.sample_extent.y_max + 0.5 * m.spacing;
   p.start_y[1] = m.sample_extent.y_min - 0.5 * m.spacing;
   p.moving[0] = true;

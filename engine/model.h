@@ -16,7 +16,7 @@
 
 namespace rockfrac {
 
-// The rigid platens and their velocity law (physics.md 5.1-5.2, 5.4).
+// The rigid platens and their velocity law (docs/engine.md §5.1-§5.2, §5.4).
 struct Platens {
   bool enabled = false;
   double start_y[2] = {0, 0};    // planes at t = 0: [0] top, [1] bottom [m]
@@ -96,7 +96,7 @@ struct Model {
 Model build_model(const SimulationConfig& config, const Specimen& specimen);
 
 // Platen speed v0 that gives config.loading.strain_rate on a sample of nominal length L:
-// eps_dot = 2 v0 / L (both move) or v0 / L (one moves) (physics.md 5.2).
+// eps_dot = 2 v0 / L (both move) or v0 / L (one moves) (docs/engine.md §5.2).
 double platen_speed_for_rate(const LoadingConfig& loading, double nominal_length);
 
 }  // namespace rockfrac

@@ -1,4 +1,4 @@
-// Neighbour search (physics.md section 6, stage 2): a cell-linked list builds Verlet candidate
+// Neighbour search (docs/engine.md §6, stage 2): a cell-linked list builds Verlet candidate
 // rows (all items within 2h + skin), rebuilt only when particles may have moved far enough
 // to bring a new pair within 2h; every step keeps the candidates closer than 2h.
 //

@@ -1,4 +1,4 @@
-// Measured quantities of a run (physics.md 5.5, 5.7, 6 stage 9).
+// Measured quantities of a run (docs/engine.md §5.5, §5.7, §5.8).
 //   P_top = -F_top,y, P_bot = +F_bot,y, P_avg = (P_top + P_bot)/2   [N/m] compressive load
 //   Brazilian strength   sigma_t = 2 P / (pi D)  (Eq. 8, per unit thickness)
 //   UCS stress           sigma_c = P / W
@@ -34,7 +34,7 @@ double internal_energy(const Model& m, const State& s);  // sum m e [J/m]
 std::array<double, 2> linear_momentum(const Model& m, const State& s);  // sum m v [kg/s]
 // sum m (x vy - y vx) about the origin [kg m/s]
 double angular_momentum(const Model& m, const State& s);
-// Volume-weighted mean of p_c = -(sxx + syy)/3 (sigma_zz = 0) [Pa] (physics.md 5.7)
+// Volume-weighted mean of p_c = -(sxx + syy)/3 (sigma_zz = 0) [Pa] (docs/engine.md §5.7)
 double mean_pressure(const Model& m, const State& s);
 // Fraction of particles with D >= threshold [-]
 double damaged_fraction(const State& s, double threshold);

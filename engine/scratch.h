@@ -13,7 +13,7 @@ namespace rockfrac {
 struct Model;
 
 // Pair-loop inputs for real particles [0, n) and wall ghosts [n, 3n) (ghost_item): the leap-frog
-// prediction Q* at t_n (physics.md 3.10) and derived per-item constants.
+// prediction Q* at t_n (docs/engine.md §3.10) and derived per-item constants.
 // X(name, unit, description), each an array of 3n items; declared and sized from this table.
 #define ROCKFRAC_PAIR_INPUT_FIELDS(X)                      \
   X(x, "m", "position x")                                  \
@@ -37,7 +37,7 @@ struct PairInputs {
 #undef ROCKFRAC_DECLARE_PAIR_FIELD
 };
 
-// Mirror ghosts of real particles near the platens (physics.md 5.4) live in fixed item slots:
+// Mirror ghosts of real particles near the platens (docs/engine.md §5.4) live in fixed item slots:
 // item n + 2 i + w is particle i's mirror image in platen w (0 top, 1 bottom).
 inline int ghost_item(int n, int particle, int wall) { return n + 2 * particle + wall; }
 
@@ -59,7 +59,7 @@ struct CandidateRows {
   long rebuilds = 0;
 };
 
-// Platen reaction of the last step, evaluated at its start time t_n (physics.md 5.5).
+// Platen reaction of the last step, evaluated at its start time t_n (docs/engine.md §5.5).
 struct PlatenForces {
   double time = 0.0;           // t_n [s]
   double closure = 0.0;        // total platen displacement towards each other at t_n [m]

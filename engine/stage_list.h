@@ -1,4 +1,4 @@
-// The stages of step(), written once, in the order step() calls them (physics.md section 6).
+// The stages of step(), written once, in the order step() calls them (docs/engine.md §6).
 //
 // X(id, name, call): `id` names the enumerator Stage::id (scratch.h), `name` is what the
 // per-stage profile of `rockfrac bench` and tests/bench/step_bench print and what a StepError

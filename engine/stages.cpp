@@ -1,10 +1,10 @@
-// Stages of the SPH step (physics.md section 6). Equations by section:
+// Stages of the SPH step (docs/engine.md §6). Equations by section:
 //   3.2 continuity      drho_i/dt = sum_j m_j v_ij . grad_i W_ij
-//   3.3 momentum        dv_i/dt   = sum_j m_j (sig_i/rho_i^2 + sig_j/rho_j^2 - Pi_ij I) . grad_i W_ij
-//   3.4 vel. gradient   L_i       = -sum_j (m_j/rho_j) v_ij (x) grad_i W_ij
-//   3.5 stress rate     plane-stress Hooke on sym(L) + Jaumann terms with omega = skew(L)
-//   3.6 art. viscosity  Pi_ij = (-alpha cbar mu + beta mu^2)/rhobar, mu = h v.x/(r^2 + eta^2 h^2)
-//   3.7 energy          de_i/dt = -(sig_i/rho_i^2) : sum_j m_j v_ij (x) grad_i W_ij
+//   3.3 momentum        dv_i/dt   = sum_j m_j (sig_i/rho_i^2 + sig_j/rho_j^2 - Pi_ij I) . grad_i
+//   W_ij 3.4 vel. gradient   L_i       = -sum_j (m_j/rho_j) v_ij (x) grad_i W_ij 3.5 stress rate
+//   plane-stress Hooke on sym(L) + Jaumann terms with omega = skew(L) 3.6 art. viscosity  Pi_ij =
+//   (-alpha cbar mu + beta mu^2)/rhobar, mu = h v.x/(r^2 + eta^2 h^2) 3.7 energy          de_i/dt =
+//   -(sig_i/rho_i^2) : sum_j m_j v_ij (x) grad_i W_ij
 //                                  + 1/2 sum_j m_j Pi_ij v_ij . grad_i W_ij
 //   3.8 cons. smoothing f_i += alpha_cs sum_j 2 m_j/(rho_i + rho_j) (f_j - f_i) W_ij
 //   5.4 mirror ghosts, 5.5 platen reaction
@@ -395,7 +395,7 @@ void drift_and_move_platens(const Model& m, State& s) {
     wall_vy[wall] = m.platens.velocity(wall, t_mid);
     s.platen_y[wall] += dt * wall_vy[wall];
   }
-  const double inset = 0.05 * m.spacing;  // physics.md 5.4 safety
+  const double inset = 0.05 * m.spacing;  // docs/engine.md §5.4 safety
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (s.y[i] > s.platen_y[0]) {

@@ -1,4 +1,4 @@
-// The per-particle fields of State, written once (physics.md section 6, "per-particle data").
+// The per-particle fields of State, written once (docs/engine.md §1, "Model / State / Scratch").
 //
 // X(name, unit, description). Allocation, reset, hashing, checkpoints and VTK export are all
 // generated from this table, so a new field cannot be forgotten by any of them. The fields
@@ -6,7 +6,7 @@
 // derived (mean pressure, speed), mineral comes from the Model, and the leap-frog rates are
 // not drawn.
 //
-// Time levels of the leap-frog scheme (physics.md 3.10): positions live at full steps t_n,
+// Time levels of the leap-frog scheme (docs/engine.md §3.10): positions live at full steps t_n,
 // the state Q = {v, rho, sigma, e} at half steps t_{n-1/2}; the rates R^{n-1} are those of
 // the previous step, needed to predict Q to t_n.
 #pragma once

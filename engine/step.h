@@ -1,4 +1,4 @@
-// One leap-frog step of the SPH solid solver (physics.md sections 3.10 and 6).
+// One leap-frog step of the SPH solid solver (docs/engine.md §3.10 and §6).
 #pragma once
 
 #include <cstdint>

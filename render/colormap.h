@@ -41,7 +41,7 @@ struct PaletteEntry {
   Rgb8 color;
 };
 
-// The paper's look for the granite minerals (physics.md 2.5: feldspar, quartz, biotite):
+// The paper's look for the granite minerals (docs/specimen.md §5: feldspar, quartz, biotite):
 // feldspar mid grey, quartz grey-white, biotite near-black [DEFAULT].
 Rgb8 mineral_color(std::string_view mineral_name);
 // A palette for mineral names in index order. A name other than the three above gets the next

@@ -48,3 +48,7 @@ add_subdirectory(app)
 add_subdirectory(reproduction)
 add_subdirectory(bench)
 add_subdirectory(fuzz)
+
+# Every "docs/X.md §N" of the sources names a heading of docs/, and no source cites the
+# specification outside the repository (issue 14): reads the tree, well under a second.
+rockfrac_add_test(rockfrac_citations_test SOURCES citations_test.cpp)

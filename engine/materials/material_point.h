@@ -1,6 +1,6 @@
 // Material-point driver: one particle, no neighbours, a prescribed plane-stress strain path.
 //
-// Each increment adds the plane-stress Hooke increment (physics.md 3.5 without rotation)
+// Each increment adds the plane-stress Hooke increment (docs/engine.md §3.5 without rotation)
 //   dsxx = E/(1-nu^2) (dexx + nu deyy),  dsyy = E/(1-nu^2) (deyy + nu dexx),  dsxy = E/(1+nu) dexy
 // to the stress and calls the material's update (strength check, return, damage) on a
 // one-particle State. It is how a mineral is calibrated without running SPH.
@@ -41,7 +41,7 @@ enum class MaterialPointPath {
 
 struct MaterialPointConfig {
   std::string material = "utss_damage";  // registered material name
-  MineralProperties mineral;             // default: feldspar of physics.md 2.7
+  MineralProperties mineral;             // default: feldspar of docs/materials.md §3.1
   double strength_scale = 1.0;           // Weibull w of the particle [-]
   double smoothing_length = 0.4e-3;      // h [m] (crack band eps_f_min, utss.h) [P]
   double initial_damage = 0.0;           // D at the start, in [0, 1]

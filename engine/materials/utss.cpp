@@ -1,4 +1,4 @@
-// UTSS criterion, surfaces, damage law and return of physics.md section 4: the parts off the
+// UTSS criterion, surfaces, damage law and return of docs/materials.md §1: the parts off the
 // per-particle hot path. Equations and provenance are listed in utss.h.
 #include "engine/materials/utss.h"
 
@@ -29,7 +29,7 @@ Invariants invariants(const PlaneStress& s) {
 double TwinShear::lode_boundary() const { return std::atan(kSqrt3 / (1.0 + 2.0 * alpha_)); }
 
 // Substituting s_k = sigma_m + (2/sqrt3) sqrt(J2) cos(theta - 2 pi (k-1)/3) into F and F'
-// (physics.md 4.2, derived and numerically verified).
+// (docs/materials.md §1.2, derived and numerically verified).
 double TwinShear::lode_factor(double theta) const {
   const double c = std::cos(theta), s = std::sin(theta);
   if (theta <= lode_boundary())

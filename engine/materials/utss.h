@@ -1,5 +1,5 @@
 // Yu's unified twin shear strength (UTSS) criterion in plane stress, its intact and
-// fractured surfaces, the damage law and the proportional return (physics.md section 4).
+// fractured surfaces, the damage law and the proportional return (docs/materials.md §1).
 //
 // Stresses are tension positive [Pa]; p_c = -sigma_m is the compression-positive pressure.
 //
@@ -251,8 +251,8 @@ double softening_area(double alpha);
 
 // Crack-band minimum failure strain eps_f_min [-] such that a band of width 2h softening in
 // uniaxial tension dissipates exactly G_f [N/m]: G_f = softening_area(alpha) sigma_t eps_f 2h.
-// physics.md 4.5 writes G_f/(sigma_t h), which assumes linear softening (area 0.5) and would
-// dissipate 1.124 G_f with this model's curved softening; docs/materials.md section 5.
+// docs/materials.md §1.4 writes G_f/(sigma_t h), which assumes linear softening (area 0.5) and
+// would dissipate 1.124 G_f with this model's curved softening; docs/materials.md section 5.
 inline double crack_band_failure_strain(double fracture_energy, double sigma_t,
                                         double smoothing_length, double alpha) {
   return fracture_energy / (2.0 * softening_area(alpha) * sigma_t * smoothing_length);
@@ -282,7 +282,7 @@ inline PlaneStress scaled(const PlaneStress& s, double k) {
 // the root. Agrees with return_scale_bisection to 1e-12 (tests/materials/utss_test.cpp).
 double return_scale(const Surfaces& m, const PointStrength& p, double damage, double q, double p_c);
 
-// Reference: physics.md 4.7 as written, on the theta-based (unscaled) yield function
+// Reference: docs/materials.md §1.6 as written, on the theta-based (unscaled) yield function
 // f(k) = sqrt(J2(k sigma)) - Y(p_c(k sigma), theta, D), bisection on [0, 1]. Returns 1 if
 // the trial stress (tension cut applied by the caller) is admissible.
 double return_scale_bisection(const Surfaces& m, const PointStrength& p, double damage,

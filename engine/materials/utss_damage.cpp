@@ -1,5 +1,5 @@
 // "utss_damage": the elastoplastic damage model on Yu's unified twin shear strength criterion
-// (physics.md section 4, stages 0 and 6 of section 6). Intact and fractured surfaces with
+// (docs/materials.md §1; stages 0 and 7 of docs/engine.md §6). Intact and fractured surfaces with
 // damage interpolation (4.4, JH-2-like [DEFAULT]), damage from plastic strain over a
 // pressure-dependent failure strain with a crack-band floor (4.5 [DEFAULT]), no tension at
 // D = 1 (4.6 [DEFAULT]), proportional return in plane stress (4.7 [DEFAULT]). The equations

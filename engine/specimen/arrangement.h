@@ -30,7 +30,7 @@ std::vector<Point2> blue_noise_points(const Rectangle& box, double spacing, std:
 // A block cut along a band edge then has flat faces, as the N1 edges do (the centroids of the
 // cells along a straight edge line up about dx/2 inside it); cut through the relaxed interior
 // instead, its faces would be rough to +-dx/2, and the mirror ghosts of the flat platens
-// (physics.md 5.4) would leave gaps that make the contact compliant (docs/discretisation.md).
+// (docs/engine.md §5.4) would leave gaps that make the contact compliant (docs/discretisation.md).
 struct BlueNoise {
   std::vector<Point2> points;  // [m], band by band
   std::vector<double> areas;   // [m^2]

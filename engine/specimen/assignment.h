@@ -1,4 +1,4 @@
-// Particle -> grain assignment (physics.md 2.6).
+// Particle -> grain assignment (docs/specimen.md §4).
 //
 // [P] A particle takes the grain whose clipped polygon contains its centre, by the crossing
 // test (polygon.h). Each polygon is tested only against the lattice particles in its bounding

@@ -1,5 +1,5 @@
 // The SPH particle centres of N1 (the square lattice [P] or another arrangement) and the
-// cuts of physics.md 2.1-2.2.
+// cuts of docs/specimen.md §1 and §7.
 #pragma once
 
 #include <vector>
@@ -34,7 +34,7 @@ struct Lattice {
 };
 
 // The rectangle tiled by the lattice's dx x dx particle squares: [origin, origin + n dx] in
-// each direction (50 x 100 mm for N1). Seeds and Voronoi cells live in it (physics.md 2.4).
+// each direction (50 x 100 mm for N1). Seeds and Voronoi cells live in it (docs/specimen.md §2).
 Rectangle lattice_rectangle(const Lattice& lattice);
 
 // The N1 lattice: width/dx by height/dx particles (125 x 250 at the defaults) [P] on the

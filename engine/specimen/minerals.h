@@ -1,4 +1,4 @@
-// Mineral classification of the grains (physics.md 2.5).
+// Mineral classification of the grains (docs/specimen.md §5).
 //
 // [P] Each grain g gets one pseudorandom u_g ~ U[0,1) (RandomStream::minerals, grains in seed
 // order). With the cumulative targets c_k = t_0 + ... + t_k, grain g is mineral

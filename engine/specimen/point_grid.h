@@ -1,5 +1,5 @@
 // A uniform bucket grid over a rectangle for the distance queries of the specimen generator:
-// the RSA spacing check of Eq. (6) (physics.md 2.4) and the nearest seed of a particle (2.6).
+// the RSA spacing check of Eq. (6) (docs/specimen.md §2) and the nearest seed of a particle (§4).
 //
 // Points are numbered in insertion order (0, 1, ...). Each cell keeps a singly linked list
 // (head per cell, next per point), so insertion never reallocates per-cell storage.

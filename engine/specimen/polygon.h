@@ -2,7 +2,7 @@
 // crossing (even-odd ray) test and the clipping of a convex cell to the rectangle.
 //
 //   area (shoelace):  A = 1/2 sum_i (x_i y_{i+1} - x_{i+1} y_i)   (> 0 counter-clockwise)
-//   crossing test [P, physics.md 2.6; Shimrat 1962, Haines 1994]: a ray from p towards +x
+//   crossing test [P, docs/specimen.md §4; Shimrat 1962, Haines 1994]: a ray from p towards +x
 //     crosses the boundary an odd number of times iff p is inside.
 //   clipping: Sutherland-Hodgman against the four half-planes of the rectangle (the Voronoi
 //     cells are convex, so the result is the exact intersection).

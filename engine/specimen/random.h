@@ -1,4 +1,4 @@
-// Reproducible uniform random numbers for the specimen generator (physics.md 2.4, 2.5, 2.8).
+// Reproducible uniform random numbers for the specimen generator (docs/specimen.md §2, §5, §6).
 //
 // Generator: std::mt19937_64, whose output sequence the C++ standard fixes exactly. No
 // std::*_distribution is used (their output is implementation-defined); doubles are made from
@@ -18,7 +18,7 @@
 namespace rockfrac {
 
 enum class RandomStream : std::uint64_t {
-  seed_points = 0,  // RSA trial points (physics.md 2.4)
+  seed_points = 0,  // RSA trial points (docs/specimen.md §2)
   minerals = 1,     // one u per grain and classification draw (2.5)
   strength = 2,     // one Weibull xi per N1 particle for the strength scale (2.8)
   modulus = 3,      // one Weibull xi per N1 particle for the modulus scale (2.8, optional)

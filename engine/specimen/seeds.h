@@ -1,4 +1,4 @@
-// Seed points of the Voronoi grains by random sequential addition, Eq. (6) (physics.md 2.4).
+// Seed points of the Voronoi grains by random sequential addition, Eq. (6) (docs/specimen.md §2).
 //
 // Trial points x are uniform in the box [P]. With d(x) = min_j |x - p_j| over the accepted
 // points, x is accepted iff l_min <= d(x) and, once a point exists, d(x) <= l_max

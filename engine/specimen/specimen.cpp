@@ -1,6 +1,6 @@
-// The specimen generator of physics.md section 2: N1 lattice [P/D], RSA seeds (2.4), Voronoi
-// grains (2.3), crossing-test assignment (2.6), mineral classification (2.5), Weibull scatter
-// (2.8), and the samples cut from N1 (2.2). The stages are in their own files (specimen.h).
+// The specimen generator of docs/specimen.md §1-§7: N1 lattice [P/D] (§1), RSA seeds (§2),
+// Voronoi grains (§3), crossing-test assignment (§4), mineral classification (§5), Weibull
+// scatter (§6), and the samples cut from N1 (§7). The stages are in their own files (specimen.h).
 #include "engine/specimen/specimen.h"
 
 #include <stdexcept>

@@ -1,5 +1,5 @@
 // A specimen: SPH particle centres on the N1 lattice, cut to a sample shape, each with a
-// mineral, a grain and Weibull strength/modulus scales (physics.md section 2).
+// mineral, a grain and Weibull strength/modulus scales (docs/specimen.md §1-§7).
 //
 // This is plain data handed from the specimen generator to Model construction; it knows
 // nothing of the solver. The generator, stage by stage (docs/specimen.md):
@@ -71,7 +71,7 @@ Specimen build_n1_specimen(const SimulationConfig& config, const WorkMonitor& mo
 Specimen cut_specimen(const Specimen& n1, const LatticeConfig& lattice, const SampleConfig& sample);
 
 // Build N1 and cut the sample of config.sample from its centre. Cut samples inherit N1's
-// minerals and Weibull samples particle by particle (physics.md 2.2).
+// minerals and Weibull samples particle by particle (docs/specimen.md §7).
 Specimen build_specimen(const SimulationConfig& config, const WorkMonitor& monitor = {});
 
 // Keep only the particles whose indices are listed (in that order).

@@ -1,4 +1,4 @@
-// Voronoi cells of seed points clipped to a rectangle, Eq. (5) [P] (physics.md 2.3):
+// Voronoi cells of seed points clipped to a rectangle, Eq. (5) [P] (docs/specimen.md §3):
 //   V(p_i) = { x in box : |x - p_i| <= |x - p_j| for all j != i }.
 //
 // CGAL-free interface; the only implementation is voronoi_cgal.cpp (library rockfrac_voronoi,

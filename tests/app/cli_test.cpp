@@ -241,7 +241,7 @@ TEST(CliCheck, PrintsTheResolvedSummary) {
   const CliResult r = run_rockfrac({"check", file.string()});
   EXPECT_EQ(r.code, exit_ok) << r.err;
   EXPECT_EQ(r.err, "");
-  // 12281 particles in the disc (physics.md 2.2); v0 = 10 /s * 50 mm / 2 = 0.25 m/s;
+  // 12281 particles in the disc (docs/specimen.md §7); v0 = 10 /s * 50 mm / 2 = 0.25 m/s;
   // t0 = max(0.1 * 2e-3 / 10, 2 * 50 mm / 6458 m/s) = max(2e-5, 1.55e-5) s; frames every
   // 2e-5 strain up to 6e-3: 300.
   for (const char* part : {"scenario 'brazilian'", "12281 particles", "v0 = rate L / 2 = 0.25 m/s",

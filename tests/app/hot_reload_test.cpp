@@ -102,7 +102,7 @@ TEST_F(HotReload, LiveEditsApplyAtTheNextFrameInvalidOnesAreReportedRestartsRebu
   // records_[k] is the state after k + 1 frames were written (frame 0 is the initial state)
   const FrameRecord& before = records_[2];
   const FrameRecord& after = records_[3];
-  // v0 = rate L / 2 (physics.md 5.2): exactly platen_speed_for_rate's value at each rate
+  // v0 = rate L / 2 (docs/engine.md §5.2): exactly platen_speed_for_rate's value at each rate
   LoadingConfig loading;
   loading.strain_rate = 10.0;
   EXPECT_EQ(before.platen_speed, platen_speed_for_rate(loading, before.nominal_length));

@@ -47,7 +47,7 @@ TEST(Scenarios, EveryFileLoadsAndValidates) {
   }
 }
 
-// The default cases of physics.md 5.3: each file runs its rate with the table's
+// The default cases of docs/engine.md §5.3: each file runs its rate with the table's
 // t0 = 0.1 eps_ref / rate, raised to 2 longitudinal transits of the sample where that is
 // longer (loading.ramp_transit_times, engine/config.h; 1e-15 relative) on the paper's specimen.
 TEST(Scenarios, RateVariantsFollowPhysicsSection53) {

@@ -1,5 +1,5 @@
-// rockfrac_bench_material: cost per particle of the utss_damage update (physics.md section 6,
-// stage 6), the call the SPH solver makes for every particle every step.
+// rockfrac_bench_material: cost per particle of the utss_damage update (docs/engine.md §6,
+// stage 7), the call the SPH solver makes for every particle every step.
 //
 //   build/tests/bench/rockfrac_bench_material [sweeps]      (default 400 sweeps per timing)
 //

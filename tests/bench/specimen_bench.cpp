@@ -1,5 +1,5 @@
 // Benchmark: generating N1 with its polycrystal and cutting the disc and the block from it
-// (physics.md 2.1-2.8). Target: under 1 s per specimen on the 2-core development machine.
+// (docs/specimen.md §1-§7). Target: under 1 s per specimen on the 2-core development machine.
 //
 //   rockfrac_bench_specimen [runs=9] [seed=20140808]
 //

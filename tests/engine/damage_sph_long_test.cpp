@@ -25,7 +25,7 @@ TEST(HomogeneousStrengthPaperResolution, BrazilianDiscPeaksAtTheUtssPrediction) 
   const SimulationConfig c =
       testing::coarse_damage_config(SampleShape::disc, LoadingTest::brazilian, 1.0, 0.4e-3);
   const testing::FailureRecord r = testing::run_to_failure(c);
-  const double expected = 10e6 / (1.0 + 3.0 / 16.0 / 1.75);  // physics.md 7 item 7
+  const double expected = 10e6 / (1.0 + 3.0 / 16.0 / 1.75);  // docs/engine.md §7 item 7
   std::printf("[measured] Brazilian 2P/(pi D) %.3f MPa, UTSS prediction %.3f MPa, dx = 0.4 mm\n",
               r.strength / 1e6, expected / 1e6);
   EXPECT_NEAR(r.strength / expected, 1.0, 0.15);

@@ -2,7 +2,7 @@
 //   5. Crack-band regularisation: a bar pulled apart dissipates G_f per unit crack length in
 //      its fracture process zone, at h and at h/2.
 //   6. Homogeneous material at 1 /s: the compression block peaks at sigma_c, the Brazilian
-//      disc at the UTSS prediction 0.903 sigma_t (physics.md section 7 item 7).
+//      disc at the UTSS prediction 0.903 sigma_t (docs/engine.md §7 item 7).
 // The default suite runs the coarse lattice (dx = 1 mm); `damage_sph_long_test` repeats 6 at
 // the paper's 0.4 mm.
 #include <gtest/gtest.h>
@@ -80,7 +80,7 @@ TEST(HomogeneousStrength, BrazilianDiscAtOnePerSecondPeaksAtTheUtssPrediction) {
   SimulationConfig c =
       testing::coarse_damage_config(SampleShape::disc, LoadingTest::brazilian, 1.0);
   const testing::FailureRecord r = run_to_failure(c);
-  // physics.md 7 item 7: sigma_1 at the disc centre state (s, -3 s), b = 0.75, alpha = 1/16
+  // docs/engine.md §7 item 7: sigma_1 at the disc centre state (s, -3 s), b = 0.75, alpha = 1/16
   const double expected = 10e6 / (1.0 + 3.0 / 16.0 / 1.75);
   std::printf("[measured] Brazilian 2P/(pi D) %.3f MPa, UTSS prediction %.3f MPa, dx = %.1f mm\n",
               r.strength / 1e6, expected / 1e6, c.lattice.spacing * 1e3);

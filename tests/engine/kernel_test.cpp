@@ -23,7 +23,8 @@ TEST(CubicSplineKernel, IntegratesToOneOverThePlane) {
 }
 
 TEST(CubicSplineKernel, ShepardSumOnThePaperLatticeIs1_0009) {
-  // physics.md 2.1: h = dx = 0.4 mm gives 8 neighbours; sum_j V_j W_ij (self included) = 1.0009.
+  // docs/engine.md §3.1: h = dx = 0.4 mm gives 8 neighbours; sum_j V_j W_ij (self included)
+  // = 1.0009.
   const double dx = 0.4e-3;
   const CubicSplineKernel kernel(dx);
   double sum = 0.0;

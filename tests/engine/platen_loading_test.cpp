@@ -1,5 +1,5 @@
 // Acceptance 6 and 7 (issue 2): elastic uniaxial compression of the 50 x 30 mm block and the
-// elastic Brazilian disc (D = 50 mm) between free-slip rigid platens (physics.md 5.1-5.5).
+// elastic Brazilian disc (D = 50 mm) between free-slip rigid platens (docs/engine.md §5.1-§5.5).
 #include <gtest/gtest.h>
 
 #include <cmath>

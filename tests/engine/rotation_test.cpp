@@ -1,5 +1,5 @@
 // Acceptance 5 (issue 2): a pre-stressed square in rigid rotation keeps its principal
-// stresses: the Jaumann terms of physics.md 3.5 rotate the stress with the body.
+// stresses: the Jaumann terms of docs/engine.md §3.5 rotate the stress with the body.
 //
 // The kinematics are prescribed (rigid rotation about the centre, positions rotated exactly
 // each step, velocities set to omega x r) and the solver's own stages compute the velocity

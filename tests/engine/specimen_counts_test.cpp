@@ -1,4 +1,4 @@
-// Acceptance 8 (issue 2): particle counts of N1 and its two cut samples (physics.md 2.1-2.2).
+// Acceptance 8 (issue 2): particle counts of N1 and its two cut samples (docs/specimen.md §1, §7).
 #include <gtest/gtest.h>
 
 #include "engine/specimen/lattice.h"
@@ -23,7 +23,7 @@ TEST(SpecimenCounts, N1DiscAndBlockHaveThePapersParticleCounts) {
 TEST(SpecimenCounts, DiscCentredOnTheN1MidpointWouldGive12270) {
   SimulationConfig c;
   c.polycrystal.enabled = false;
-  c.sample.disc_centre = {25.0e-3, 50.0e-3};  // physics.md 2.2: why (25.0, 50.2) is used
+  c.sample.disc_centre = {25.0e-3, 50.0e-3};  // docs/specimen.md §7: why (25.0, 50.2) is used
   EXPECT_EQ(build_specimen(c).size(), 12270u);
 }
 

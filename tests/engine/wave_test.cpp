@@ -1,5 +1,5 @@
 // Acceptance 4 (issue 2): a longitudinal pulse in a long narrow strip with free lateral
-// edges travels at the bar speed sqrt(E/rho) (physics.md section 7 item 5).
+// edges travels at the bar speed sqrt(E/rho) (docs/engine.md §7 item 5).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -106,7 +106,7 @@ TEST(MaterialPoint, PureShearStrengthsOfBZeroAndOneBracketTheDefault) {
                      shear_peak[0] / kMPa, shear_peak[1] / kMPa, shear_peak[2] / kMPa}));
 }
 
-// physics.md 7 item 7: at the Brazilian disc centre the stress is (sigma, -3 sigma); UTSS
+// docs/engine.md §7 item 7: at the Brazilian disc centre the stress is (sigma, -3 sigma); UTSS
 // (b = 0.75, alpha = 1/16) gives sigma = sigma_t/(1 + 3 alpha/(1 + b)) = 0.9032 sigma_t. A
 // table path strained along C^-1 (1, -3, 0) peaks there (1%, as the other peaks).
 TEST(MaterialPoint, BrazilianCentreStressStatePeaksAtNinetyPercentOfSigmaT) {

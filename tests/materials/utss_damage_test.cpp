@@ -1,5 +1,5 @@
 // The "utss_damage" Material through the registry: batch update/project on State ranges
-// (physics.md section 6, stages 0 and 6).
+// (docs/engine.md §6, stages 0 and 7).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,7 +52,7 @@ TEST(UtssDamageMaterial, IsRegisteredByName) {
   EXPECT_EQ(make_material("utss_damage", in.get())->name(), "utss_damage");
 }
 
-// physics.md 4.7 sample numbers through update() on a batch of particles; the elastic
+// docs/materials.md §1.6 sample numbers through update() on a batch of particles; the elastic
 // particle in the middle stays untouched. Relative 1e-12 (closed-form returns).
 TEST(UtssDamageMaterial, UpdateReproducesSampleReturns) {
   const Inputs in(4);

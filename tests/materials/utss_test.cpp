@@ -1,4 +1,4 @@
-// The UTSS criterion and the return of physics.md 4.1-4.7 as pure functions (utss.h).
+// The UTSS criterion and the return of docs/materials.md §1.1-§1.6 as pure functions (utss.h).
 #include "engine/materials/utss.h"
 
 #include <gtest/gtest.h>
@@ -15,7 +15,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kMPa = 1.0e6;
 
-// physics.md 4.7 sample material: alpha = 1/16, b = 0.75, sigma_t = 10, sigma_c = 160 MPa,
+// docs/materials.md §1.6 sample material: alpha = 1/16, b = 0.75, sigma_t = 10, sigma_c = 160 MPa,
 // B_f = 0.8, M_f = 0.6.
 Surfaces sample_surfaces() { return {TwinShear(1.0 / 16.0, 0.75), 0.8, 0.6}; }
 PointStrength sample_strength() { return {10.0 * kMPa, 160.0 * kMPa}; }
@@ -95,8 +95,8 @@ TEST(TwinShearCriterion, InvariantFormEqualsPrincipalFormOnMeridiansAndBranchBou
   }
 }
 
-// physics.md 4.2: g continuous at theta_b, 0.656114 on both sides for alpha = 1/16, b = 0.75
-// (quoted to 6 decimals, hence 5e-7); continuous for any alpha and b to rounding (1e-12).
+// docs/materials.md §1.2: g continuous at theta_b, 0.656114 on both sides for alpha = 1/16, b =
+// 0.75 (quoted to 6 decimals, hence 5e-7); continuous for any alpha and b to rounding (1e-12).
 TEST(TwinShearCriterion, LodeFactorIsContinuousAtTheBranchBoundary) {
   const TwinShear sample(1.0 / 16.0, 0.75);
   const double theta_b = sample.lode_boundary();
@@ -108,11 +108,11 @@ TEST(TwinShearCriterion, LodeFactorIsContinuousAtTheBranchBoundary) {
       const double t = shape.lode_boundary();
       EXPECT_NEAR(shape.lode_factor(t), shape.lode_factor(std::nextafter(t, 1.0)), 1e-12);
     }
-  // alpha = 1: theta_b = 30 degrees (physics.md 4.2).
+  // alpha = 1: theta_b = 30 degrees (docs/materials.md §1.2).
   EXPECT_NEAR(TwinShear(1.0, 0.5).lode_boundary(), kPi / 6.0, 1e-15);
 }
 
-// Meridians and Lode shape (physics.md 4.2): uniaxial tension and compression on the
+// Meridians and Lode shape (docs/materials.md §1.2): uniaxial tension and compression on the
 // surface, L(pi/3) = 1, L(0) = K = (1 + 2 alpha)/(2 + alpha); exact to rounding.
 TEST(TwinShearCriterion, MeridiansReproduceUniaxialStrengths) {
   const TwinShear shape(1.0 / 16.0, 0.75);
@@ -187,7 +187,7 @@ TEST(DamagedSurfaces, AdmissibilityTestEqualsExactComparison) {
   EXPECT_LT(admissible, 60000);
 }
 
-// physics.md 4.4: fully fractured residual uniaxial compressive strength
+// docs/materials.md §1.3: fully fractured residual uniaxial compressive strength
 // (B_f/3^M_f)^(1/(1-M_f)) sigma_c = 0.1102 sigma_c = 17.63 MPa at the defaults.
 TEST(DamagedSurfaces, ResidualUniaxialStrengthLiesOnTheFracturedSurface) {
   const Surfaces m = sample_surfaces();
@@ -212,8 +212,8 @@ TEST(DamageLaw, SofteningAreaMatchesTheClosedForm) {
   EXPECT_DOUBLE_EQ(softening_area(1.0), 0.5);
 }
 
-// physics.md 4.5 numbers: the crack band 30 N/m / (2 A sigma_t h), A = 0.5622 the softening
-// area, = 6.671e-3 (physics.md's linear-softening 30 / (10 MPa 0.4 mm) = 7.5e-3, divided by
+// docs/materials.md §1.4 numbers: the crack band 30 N/m / (2 A sigma_t h), A = 0.5622 the softening
+// area, = 6.671e-3 (the specification's linear-softening 30 / (10 MPa 0.4 mm) = 7.5e-3, divided by
 // 2A = 1.124); D1 term in uniaxial compression at the peak p_c = sigma_c/3:
 // 0.02 (1/3 + 1/16) = 7.917e-3; the floor where the bracket is <= 0. Exact formulas.
 TEST(DamageLaw, FailureStrainNumbers) {
@@ -229,7 +229,7 @@ TEST(DamageLaw, FailureStrainNumbers) {
   EXPECT_EQ(failure_strain(law, p, floor, 0.0), floor);  // 0.02/16 = 1.25e-3 < floor
 }
 
-// physics.md 4.6: positive principal stresses removed, directions and negative ones kept.
+// docs/materials.md §1.5: positive principal stresses removed, directions and negative ones kept.
 TEST(TensionCut, RemovesOnlyPositivePrincipalStresses) {
   const PlaneStress compressive{-10.0, -20.0, 3.0};
   const PlaneStress kept = cut_principal_tension(compressive);
@@ -254,7 +254,7 @@ TEST(TensionCut, RemovesOnlyPositivePrincipalStresses) {
   EXPECT_EQ(biaxial_tension.sxy, 0.0);
 }
 
-// physics.md 4.7 sample numbers with the sample material, through the whole return
+// docs/materials.md §1.6 sample numbers with the sample material, through the whole return
 // (cut + check + k). Relative 1e-12: these are closed-form returns.
 TEST(ProportionalReturn, SectionFourSevenSampleNumbers) {
   const Surfaces m = sample_surfaces();
@@ -285,8 +285,8 @@ TEST(ProportionalReturn, SectionFourSevenSampleNumbers) {
 }
 
 // The production k (closed form or safeguarded Newton on the g-scaled function) equals the
-// reference bisection of physics.md 4.7 (50 iterations on the theta-based function, interval
-// 2^-50 = 9e-16) to 1e-12 on 100,000 random trial states of random materials and damage.
+// reference bisection of docs/materials.md §1.6 (50 iterations on the theta-based function,
+// interval 2^-50 = 9e-16) to 1e-12 on 100,000 random trial states of random materials and damage.
 TEST(ProportionalReturn, ScaleMatchesFiftyStepBisection) {
   std::mt19937_64 rng(1234);
   std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -38,7 +38,7 @@ void expect_holds(const std::string& id) {
 TEST(Reproduction, OneCommandMadeEveryRunFigureAndTable) {
   ASSERT_EQ(study().size(), 2u) << "expected the brazilian and ucs sweeps in " << study_dir;
   for (const TestSeries& s : study()) {
-    EXPECT_EQ(s.dynamic.size(), 5u) << s.test << ": the five default rates of physics.md 5.3";
+    EXPECT_EQ(s.dynamic.size(), 5u) << s.test << ": the five default rates of docs/engine.md §5.3";
     for (const ReportRun& r : s.dynamic) EXPECT_EQ(r.summary.status, "complete") << r.dir;
   }
   const fs::path report = study_dir / "report";

@@ -1,4 +1,5 @@
-// Particle -> grain by the crossing test, cross-checked against the nearest seed (physics.md 2.6).
+// Particle -> grain by the crossing test, cross-checked against the nearest seed (docs/specimen.md
+// §4).
 #include <gtest/gtest.h>
 
 #include <cmath>

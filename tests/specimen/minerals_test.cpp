@@ -1,4 +1,4 @@
-// Mineral classification of the grains to the 6:3:1 targets (physics.md 2.5).
+// Mineral classification of the grains to the 6:3:1 targets (docs/specimen.md §5).
 #include <gtest/gtest.h>
 
 #include <numeric>

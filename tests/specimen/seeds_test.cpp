@@ -1,4 +1,4 @@
-// Seed points by random sequential addition, Eq. (6) (physics.md 2.4).
+// Seed points by random sequential addition, Eq. (6) (docs/specimen.md §2).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -54,7 +54,7 @@ TEST(Seeds, GridSearchGivesTheSamePointsAsTheAllPointsCheck) {
     EXPECT_EQ(grid.trials, all.trials) << "seed " << seed;
     EXPECT_EQ(grid.points, all.points) << "seed " << seed;
   }
-  // The paper's literal 0.3 / 0.5 mm lengths (physics.md 2.4), on a 10 x 10 mm box.
+  // The paper's literal 0.3 / 0.5 mm lengths (docs/specimen.md §2), on a 10 x 10 mm box.
   config.min_seed_distance = 0.3e-3;
   config.max_seed_distance = 0.5e-3;
   const Rectangle small{0.0, 0.0, 10e-3, 10e-3};
@@ -65,7 +65,7 @@ TEST(Seeds, GridSearchGivesTheSamePointsAsTheAllPointsCheck) {
 }
 
 // Acceptance 1: a few hundred grains of median equivalent diameter 3-5 mm in N1 [P: grain
-// size 3.0-5.0 mm]. physics.md 2.4 estimates ~390 seeds for jammed RSA at l_min = 3 mm.
+// size 3.0-5.0 mm]. docs/specimen.md §2 estimates ~390 seeds for jammed RSA at l_min = 3 mm.
 TEST(Seeds, N1HasAFewHundredGrainsOfMedianDiameterBetween3And5mm) {
   const testing::DefaultSamples samples;
   const Polycrystal& p = *samples.n1.polycrystal;

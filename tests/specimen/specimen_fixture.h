@@ -12,7 +12,7 @@ inline SampleConfig sample_of(SampleShape shape) {
   return sample;
 }
 
-// N1 of the default configuration and the disc and block cut from it (physics.md 2.2).
+// N1 of the default configuration and the disc and block cut from it (docs/specimen.md §7).
 struct DefaultSamples {
   SimulationConfig config;
   Specimen n1 = build_n1_specimen(config);

@@ -1,5 +1,5 @@
 // The assembled specimen: particle counts of N1 and its cuts, inheritance, the homogeneous
-// path, reproducibility (physics.md 2.1-2.2, 2.8).
+// path, reproducibility (docs/specimen.md §1, §7, §6).
 #include <gtest/gtest.h>
 
 #include "engine/specimen/random.h"

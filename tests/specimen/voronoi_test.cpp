@@ -1,4 +1,4 @@
-// Voronoi cells clipped to the rectangle, Eq. (5) (physics.md 2.3), and the polygon helpers.
+// Voronoi cells clipped to the rectangle, Eq. (5) (docs/specimen.md §3), and the polygon helpers.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Per-particle Weibull scatter of strength (and optionally modulus), physics.md 2.8.
+// Per-particle Weibull scatter of strength (and optionally modulus), docs/specimen.md §6.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,7 +26,7 @@ Moments moments_of_mineral(const std::vector<double>& w, const std::vector<int>&
   return m;
 }
 
-// The closed-form coefficients of variation quoted in physics.md 2.8 (to their 3 decimals).
+// The closed-form coefficients of variation quoted in docs/specimen.md §6 (to their 3 decimals).
 TEST(Weibull, CoefficientOfVariationMatchesTheQuotedValues) {
   EXPECT_NEAR(weibull_cv(50.0), 0.025, 0.0005);
   EXPECT_NEAR(weibull_cv(5.0), 0.229, 0.0005);
