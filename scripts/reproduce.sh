@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerate the paper's strain-rate study from nothing (issue 7, docs/reproduction.md):
 # install what is missing, build, run the Brazilian disc and the compression block at every
-# default strain rate (physics.md 5.3) and at the quasi-static reference (0.1 /s) at the
+# default strain rate (docs/engine.md §5.3) and at the quasi-static reference (0.1 /s) at the
 # paper's resolution, then `rockfrac report` the figures and tables.
 #
 #   bash scripts/reproduce.sh [--out DIR] [--jobs N] [--build DIR]

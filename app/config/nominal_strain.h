@@ -5,8 +5,8 @@
 
 namespace rockfrac::app {
 
-// Time at which the nominal strain reaches `strain` under the linear ramp of physics.md
-// 5.1: eps = rate t^2 / (2 t0) for t <= t0, else rate (t - t0/2) [s].
+// Time at which the nominal strain reaches `strain` under the linear ramp of docs/engine.md
+// §5.1: eps = rate t^2 / (2 t0) for t <= t0, else rate (t - t0/2) [s].
 double time_at_nominal_strain(double strain, double rate, double ramp_time);
 
 }  // namespace rockfrac::app
