@@ -192,7 +192,7 @@ Scratch make_scratch(const Model& m, double skin_fraction) {
   c.x.assign(n, 0.0);
   c.y.assign(n, 0.0);
   c.binned.reserve(items);
-  w.neighbours.reserve(n, row_capacity(support, m.spacing));
+  w.neighbours.reserve(n, c.rows.stride);  // a neighbour row is a subset of its candidate row
   w.ghosts.active.reserve(2 * n);
   PairInputs& p = w.pair;
   auto resize = [items](auto&... v) { (v.assign(items, 0.0), ...); };

@@ -62,7 +62,6 @@ void NeighbourList::reserve(int particles, int row_capacity) {
   const std::size_t size = static_cast<std::size_t>(particles) * row_capacity;
   index.assign(size, 0);
   kernel.assign(size, 0.0);
-  gradient.assign(size, 0.0);
 }
 
 int find_candidates(const CellGrid& grid, const double* x, const double* y, double radius,
@@ -92,31 +91,11 @@ int find_candidates(const CellGrid& grid, const double* x, const double* y, doub
   return longest;
 }
 
-int select_neighbours(const IndexRows& candidates, const double* x, const double* y,
-                      const CubicSplineKernel& kernel, NeighbourList& list, Range range) {
-  const double support2 = kernel.support() * kernel.support();
-  int longest = 0;
-#pragma omp parallel for schedule(static) reduction(max : longest)
-  for (int i = range.begin; i < range.end; ++i) {
-    const int* cand = candidates.index.data() + static_cast<std::size_t>(i) * candidates.stride;
-    const std::size_t row = static_cast<std::size_t>(i) * list.stride;
-    int found = 0;
-    for (int k = 0; k < candidates.count[i]; ++k) {
-      const int j = cand[k];
-      const double dx = x[i] - x[j], dy = y[i] - y[j];
-      const double r2 = dx * dx + dy * dy;
-      if (r2 >= support2) continue;
-      if (found < list.stride) {
-        const double r = std::sqrt(r2);
-        list.index[row + found] = j;
-        kernel.evaluate(r, list.kernel[row + found], list.gradient[row + found]);
-      }
-      ++found;
-    }
-    list.count[i] = std::min(found, list.stride);
-    longest = std::max(longest, found);
-  }
-  return longest;
+void select_neighbours(const IndexRows& candidates, const double* x, const double* y,
+                       const CubicSplineKernel& kernel, NeighbourList& list, Range range) {
+#pragma omp parallel for schedule(static)
+  for (int i = range.begin; i < range.end; ++i)
+    select_row(candidates, x, y, kernel, list, i, [](int, double, double, double) {});
 }
 
 }  // namespace rockfrac

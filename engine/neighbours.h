@@ -12,6 +12,8 @@
 // the skin, the rebuild history (a resumed run rebuilds at once) or the thread count.
 #pragma once
 
+#include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include "engine/kernel.h"
@@ -52,13 +54,13 @@ struct IndexRows {
   void reserve(int rows, int row_capacity);
 };
 
-// Each real particle's neighbours within 2h: j, W_ij and (dW/dr)/r, ascending j.
+// Each real particle's neighbours within 2h: j and W_ij, ascending j. A neighbour row is a
+// subset of its candidate row, so a stride >= the candidates' stride never overflows.
 struct NeighbourList {
   int stride = 0;                     // row capacity per particle
   std::vector<int> count;             // neighbours of particle i
   std::vector<int> index;             // j (real or ghost item index), row i at i*stride
   std::vector<double> kernel;         // W_ij [1/m^2]
-  std::vector<double> gradient;       // (dW/dr)/r at r_ij [1/m^4]: grad_i W = this * x_ij
   int regrowths = 0;                  // times the rows had to grow (steady state: 0)
 
   void reserve(int particles, int row_capacity);
@@ -70,9 +72,42 @@ struct NeighbourList {
 int find_candidates(const CellGrid& grid, const double* x, const double* y, double radius,
                     IndexRows& rows, Range range);
 
-// Neighbour rows [range): the candidates closer than the kernel support 2h, with W_ij and
-// (dW/dr)/r. Candidate rows are ascending, so neighbour rows are too. Returns the longest row.
-int select_neighbours(const IndexRows& candidates, const double* x, const double* y,
-                      const CubicSplineKernel& kernel, NeighbourList& list, Range range);
+// Neighbour row i: the candidates of i closer than the kernel support 2h (r^2 < (2h)^2),
+// stored with W_ij in ascending j (candidate rows are ascending) and handed, as they are
+// found, to on_pair(j, dx, dy, gradient) with (dx, dy) = x_i - x_j [m] and gradient =
+// (dW/dr)/r [1/m^4], so that grad_i W_ij = gradient * (dx, dy). The pair sums select as they
+// sum, reading each candidate's position once (issue 12). Needs list.stride >=
+// candidates.stride.
+// The kernel is taken by value: a local copy that the row's stores cannot alias, so its
+// constants stay in registers.
+template <class OnPair>
+void select_row(const IndexRows& candidates, const double* x, const double* y,
+                const CubicSplineKernel kernel, NeighbourList& list, int i, OnPair&& on_pair) {
+  const double support2 = kernel.support() * kernel.support();
+  const int* cand = candidates.index.data() + static_cast<std::size_t>(i) * candidates.stride;
+  const int cand_count = candidates.count[i];
+  int* row = list.index.data() + static_cast<std::size_t>(i) * list.stride;
+  double* row_kernel = list.kernel.data() + static_cast<std::size_t>(i) * list.stride;
+  const double xi = x[i], yi = y[i];
+  int found = 0;
+  for (int k = 0; k < cand_count; ++k) {
+    const int j = cand[k];
+    const double dx = xi - x[j], dy = yi - y[j];
+    const double r2 = dx * dx + dy * dy;
+    if (r2 >= support2) continue;
+    double w, gradient;
+    kernel.evaluate(std::sqrt(r2), w, gradient);
+    row[found] = j;
+    row_kernel[found] = w;
+    ++found;
+    on_pair(j, dx, dy, gradient);
+  }
+  list.count[i] = found;
+}
+
+// Neighbour rows [range) alone (select_row without pair work). Needs list.stride >=
+// candidates.stride.
+void select_neighbours(const IndexRows& candidates, const double* x, const double* y,
+                       const CubicSplineKernel& kernel, NeighbourList& list, Range range);
 
 }  // namespace rockfrac

@@ -43,28 +43,27 @@ void predict_to_full_step(const Model& m, const State& s, Scratch& w) {
   const int n = m.particle_count;
   const double half_dt = s.step > 0 ? 0.5 * m.dt : 0.0;  // Q* = Q^0 at n = 0
   PairInputs& p = w.pair;
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    p.x[i] = s.x[i];
-    p.y[i] = s.y[i];
-    p.vx[i] = s.vx[i] + half_dt * s.rate_vx[i];
-    p.vy[i] = s.vy[i] + half_dt * s.rate_vy[i];
-    p.rho[i] = s.rho[i] + half_dt * s.rate_rho[i];
-    p.sxx[i] = s.sxx[i] + half_dt * s.rate_sxx[i];
-    p.syy[i] = s.syy[i] + half_dt * s.rate_syy[i];
-    p.sxy[i] = s.sxy[i] + half_dt * s.rate_sxy[i];
-  }
+  // one parallel region for the three passes (each particle's own entries only)
   for_each_chunk(n, [&](Range r) {
+    for (int i = r.begin; i < r.end; ++i) {
+      p.x[i] = s.x[i];
+      p.y[i] = s.y[i];
+      p.vx[i] = s.vx[i] + half_dt * s.rate_vx[i];
+      p.vy[i] = s.vy[i] + half_dt * s.rate_vy[i];
+      p.rho[i] = s.rho[i] + half_dt * s.rate_rho[i];
+      p.sxx[i] = s.sxx[i] + half_dt * s.rate_sxx[i];
+      p.syy[i] = s.syy[i] + half_dt * s.rate_syy[i];
+      p.sxy[i] = s.sxy[i] + half_dt * s.rate_sxy[i];
+    }
     m.material->project(s.damage.data(), StressSpan{p.sxx.data(), p.syy.data(), p.sxy.data()}, r);
+    for (int i = r.begin; i < r.end; ++i) {
+      const double inv_rho2 = 1.0 / (p.rho[i] * p.rho[i]);
+      p.sxx_rho2[i] = p.sxx[i] * inv_rho2;
+      p.syy_rho2[i] = p.syy[i] * inv_rho2;
+      p.sxy_rho2[i] = p.sxy[i] * inv_rho2;
+      p.volume[i] = p.mass[i] / p.rho[i];
+    }
   });
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    const double inv_rho2 = 1.0 / (p.rho[i] * p.rho[i]);
-    p.sxx_rho2[i] = p.sxx[i] * inv_rho2;
-    p.syy_rho2[i] = p.syy[i] * inv_rho2;
-    p.sxy_rho2[i] = p.sxy[i] * inv_rho2;
-    p.volume[i] = p.mass[i] / p.rho[i];
-  }
 }
 
 namespace {
@@ -143,6 +142,7 @@ void rebuild_candidates(const Model& m, Scratch& w) {
         find_candidates(w.grid, w.pair.x.data(), w.pair.y.data(), radius, c.rows, Range{0, n});
     if (longest <= c.rows.stride) break;
     c.rows.reserve(n, std::max(2 * c.rows.stride, longest));
+    w.neighbours.reserve(n, c.rows.stride);  // neighbour rows are subsets of candidate rows
     ++w.neighbours.regrowths;
   }
   std::copy(w.pair.x.begin(), w.pair.x.begin() + n, c.x.begin());
@@ -154,17 +154,7 @@ void rebuild_candidates(const Model& m, Scratch& w) {
 }  // namespace
 
 void find_pair_neighbours(const Model& m, Scratch& w) {
-  CandidateRows& c = w.candidates;
-  if (c.rebuild_due) rebuild_candidates(m, w);
-  const int n = m.particle_count;
-  for (;;) {
-    const int longest = select_neighbours(c.rows, w.pair.x.data(), w.pair.y.data(), m.kernel,
-                                          w.neighbours, Range{0, n});
-    if (longest <= w.neighbours.stride) return;
-    const int regrowths = w.neighbours.regrowths + 1;
-    w.neighbours.reserve(n, std::max(2 * w.neighbours.stride, longest));
-    w.neighbours.regrowths = regrowths;
-  }
+  if (w.candidates.rebuild_due) rebuild_candidates(m, w);
 }
 
 namespace {
@@ -183,82 +173,95 @@ void normalise_gradient(double mxx, double mxy, double myx, double myy, double& 
   lxx = xx, lxy = xy, lyx = yx, lyy = yy;
 }
 
+// Two doubles, one per lane (GCC/Clang vector extension: SSE2, so any x86-64). Each lane does
+// the operations of the scalar expression it stands for, in the same order (no fused
+// multiply-add: -ffp-contract=off), so its results are bitwise those of the scalar code. Pairing
+// x with y halves the accumulators the pair loop keeps in registers (issue 12).
+using Double2 = double __attribute__((vector_size(16)));
+
+double lane_sum(Double2 v) { return v[0] + v[1]; }          // v_x + v_y
+Double2 swapped(Double2 v) { return Double2{v[1], v[0]}; }  // (v_y, v_x)
+
 // The pair sums, with (kCorrect) or without the gradient normalisation; without, the
-// arithmetic is exactly that of the uncorrected solver.
+// arithmetic is exactly that of the uncorrected solver. Vectors are (x, y) pairs: gw =
+// grad_i W_ij, v_ij, acceleration, the rows (L_xx, L_xy) and (L_yx, L_yy) of L and of M.
 template <bool kCorrect>
 void sum_pairs(const Model& m, State& s, Scratch& w) {
   const int n = m.particle_count;
   const PairInputs& p = w.pair;
-  const NeighbourList& nb = w.neighbours;
+  NeighbourList& nb = w.neighbours;
   const double h = m.smoothing_length;
   const double eta2 = m.solver.av_eta2 * h * h;
   const double alpha = m.solver.av_alpha, beta = m.solver.av_beta;
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i];
-    const double rhoi = p.rho[i], ci = p.sound_speed[i];
-    const double sxxi = p.sxx_rho2[i], syyi = p.syy_rho2[i], sxyi = p.sxy_rho2[i];
-    double drho = 0, ax = 0, ay = 0, de = 0;
-    double lxx = 0, lxy = 0, lyx = 0, lyy = 0;
-    double mxx = 0, mxy = 0, myx = 0, myy = 0;  // M_i (kCorrect only)
-    double wall_fx[2] = {0, 0}, wall_fy[2] = {0, 0};
-    const int row = i * nb.stride;
-    for (int k = row; k < row + nb.count[i]; ++k) {
-      const int j = nb.index[k];
-      const double dx = xi - p.x[j], dy = yi - p.y[j];
-      const double gwx = nb.gradient[k] * dx, gwy = nb.gradient[k] * dy;  // grad_i W_ij
-      const double vxij = vxi - p.vx[j], vyij = vyi - p.vy[j];
-      const double mj = p.mass[j], vj = p.volume[j];
-      const double v_dot_gw = vxij * gwx + vyij * gwy;
+    const Double2 v_i = {p.vx[i], p.vy[i]};
+    const Double2 s_i = {p.sxx_rho2[i], p.syy_rho2[i]};  // diagonal of sigma_i / rho_i^2
+    const double sxyi = p.sxy_rho2[i], rhoi = p.rho[i], ci = p.sound_speed[i];
+    double drho = 0, de = 0;
+    Double2 accel = {0, 0}, l_x = {0, 0}, l_y = {0, 0};
+    Double2 m_x = {0, 0}, m_y = {0, 0};     // rows of M_i (kCorrect only)
+    Double2 top = {0, 0}, bottom = {0, 0};  // platen reactions / m_i
+    // Neighbours within 2h, selected from the candidate rows as they are summed. The
+    // constants are captured by value: the row's stores cannot alias copies, so they stay in
+    // registers.
+    select_row(
+        w.candidates.rows, p.x.data(), p.y.data(), m.kernel, nb, i,
+        [&, n, h, eta2, alpha, beta, v_i, s_i, sxyi, rhoi, ci](int j, double dx, double dy,
+                                                               double gradient) {
+          const Double2 d = {dx, dy};  // x_i - x_j
+          const Double2 gw = gradient * d;
+          const Double2 v_ij = v_i - Double2{p.vx[j], p.vy[j]};
+          const double mj = p.mass[j], vj = p.volume[j];
+          const double v_dot_gw = lane_sum(v_ij * gw);
 
-      drho += mj * v_dot_gw;
-      lxx -= vj * vxij * gwx;
-      lxy -= vj * vxij * gwy;
-      lyx -= vj * vyij * gwx;
-      lyy -= vj * vyij * gwy;
-      if constexpr (kCorrect) {  // x_j - x_i = -(dx, dy)
-        mxx -= vj * dx * gwx;
-        mxy -= vj * dx * gwy;
-        myx -= vj * dy * gwx;
-        myy -= vj * dy * gwy;
-      }
+          drho += mj * v_dot_gw;
+          const Double2 vj_v_ij = vj * v_ij;
+          l_x -= vj_v_ij[0] * gw;    // L_xb -= vj vx_ij gw_b
+          l_y -= vj_v_ij[1] * gw;    // L_yb -= vj vy_ij gw_b
+          if constexpr (kCorrect) {  // x_j - x_i = -(dx, dy)
+            const Double2 vj_d = vj * d;
+            m_x -= vj_d[0] * gw;
+            m_y -= vj_d[1] * gw;
+          }
 
-      double visc = 0.0;  // Pi_ij [Pa m^6/kg^2 = m^2/s^2 / (kg/m^3)]
-      const double v_dot_x = vxij * dx + vyij * dy;
-      if (v_dot_x < 0.0) {
-        const double mu = h * v_dot_x / (dx * dx + dy * dy + eta2);
-        visc = (-alpha * 0.5 * (ci + p.sound_speed[j]) * mu + beta * mu * mu) /
-               (0.5 * (rhoi + p.rho[j]));
-      }
-      const double txx = sxxi + p.sxx_rho2[j] - visc;
-      const double tyy = syyi + p.syy_rho2[j] - visc;
-      const double txy = sxyi + p.sxy_rho2[j];
-      const double fx = mj * (txx * gwx + txy * gwy);
-      const double fy = mj * (txy * gwx + tyy * gwy);
-      ax += fx;
-      ay += fy;
-      de += -mj * (sxxi * vxij * gwx + sxyi * (vxij * gwy + vyij * gwx) + syyi * vyij * gwy) +
-            0.5 * mj * visc * v_dot_gw;
-      if (j >= n) {
-        const int wall = (j - n) % 2;  // ghost_item
-        wall_fx[wall] += fx;
-        wall_fy[wall] += fy;
-      }
-    }
+          double visc = 0.0;  // Pi_ij [Pa m^6/kg^2 = m^2/s^2 / (kg/m^3)]
+          const double v_dot_x = lane_sum(v_ij * d);
+          if (v_dot_x < 0.0) {
+            const double mu = h * v_dot_x / (dx * dx + dy * dy + eta2);
+            visc = (-alpha * 0.5 * (ci + p.sound_speed[j]) * mu + beta * mu * mu) /
+                   (0.5 * (rhoi + p.rho[j]));
+          }
+          const Double2 t_diag = s_i + Double2{p.sxx_rho2[j], p.syy_rho2[j]} - visc;  // txx, tyy
+          const double txy = sxyi + p.sxy_rho2[j];
+          // (txx gwx + txy gwy, tyy gwy + txy gwx): the momentum pair term
+          const Double2 f = mj * (t_diag * gw + txy * swapped(gw));
+          accel += f;
+          const Double2 s_v_gw = s_i * v_ij * gw;  // (sxx vx_ij gwx, syy vy_ij gwy)
+          const double shear = sxyi * lane_sum(v_ij * swapped(gw));  // sxy (vx_ij gwy + vy_ij gwx)
+          de += -mj * (s_v_gw[0] + shear + s_v_gw[1]) + 0.5 * mj * visc * v_dot_gw;
+          if (j >= n) {  // a wall ghost (ghost_item): wall (j - n) % 2
+            if ((j - n) % 2 == 0)
+              top += f;
+            else
+              bottom += f;
+          }
+        });
     s.rate_rho[i] = drho;
-    s.rate_vx[i] = ax;
-    s.rate_vy[i] = ay;
+    s.rate_vx[i] = accel[0];
+    s.rate_vy[i] = accel[1];
     s.rate_e[i] = de;
-    if constexpr (kCorrect) normalise_gradient(mxx, mxy, myx, myy, lxx, lxy, lyx, lyy);
+    double lxx = l_x[0], lxy = l_x[1], lyx = l_y[0], lyy = l_y[1];
+    if constexpr (kCorrect) normalise_gradient(m_x[0], m_x[1], m_y[0], m_y[1], lxx, lxy, lyx, lyy);
     w.lxx[i] = lxx;
     w.lxy[i] = lxy;
     w.lyx[i] = lyx;
     w.lyy[i] = lyy;
     const double mi = m.mass[i];
-    for (int wall = 0; wall < 2; ++wall) {
-      w.wall_fx[wall][i] = mi * wall_fx[wall];
-      w.wall_fy[wall][i] = mi * wall_fy[wall];
-    }
+    w.wall_fx[0][i] = mi * top[0];
+    w.wall_fy[0][i] = mi * top[1];
+    w.wall_fx[1][i] = mi * bottom[0];
+    w.wall_fy[1][i] = mi * bottom[1];
   }
 }
 
@@ -347,47 +350,48 @@ void smooth_conservatively(const Model& m, State& s, Scratch& w) {
   const double *rho = w.smooth_rho.data(), *e = w.smooth_e.data();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    double dvx = 0, dvy = 0, drho = 0, de = 0;
+    const Double2 v_i = {vx[i], vy[i]}, q_i = {rho[i], e[i]};
+    const double rhoi = rho[i];
+    Double2 dv = {0, 0}, dq = {0, 0};  // (dvx, dvy), (drho, de): lane by lane as in scalar code
     const int row = i * nb.stride;
     for (int k = row; k < row + nb.count[i]; ++k) {
       const int j = nb.index[k];
-      if (j >= n) continue;  // real pairs only, never wall ghosts
-      const double weight = 2.0 * m.mass[j] / (rho[i] + rho[j]) * nb.kernel[k];
-      dvx += weight * (vx[j] - vx[i]);
-      dvy += weight * (vy[j] - vy[i]);
-      drho += weight * (rho[j] - rho[i]);
-      de += weight * (e[j] - e[i]);
+      if (j >= n) break;  // real pairs only: wall ghosts (items >= n) end the ascending row
+      const double weight = 2.0 * m.mass[j] / (rhoi + rho[j]) * nb.kernel[k];
+      dv += weight * (Double2{vx[j], vy[j]} - v_i);
+      dq += weight * (Double2{rho[j], e[j]} - q_i);
     }
-    s.vx[i] = vx[i] + alpha * dvx;
-    s.vy[i] = vy[i] + alpha * dvy;
-    s.rho[i] = rho[i] + alpha * drho;
-    s.e[i] = e[i] + alpha * de;
+    s.vx[i] = v_i[0] + alpha * dv[0];
+    s.vy[i] = v_i[1] + alpha * dv[1];
+    s.rho[i] = q_i[0] + alpha * dq[0];
+    s.e[i] = q_i[1] + alpha * dq[1];
   }
 }
 
 void drift_and_move_platens(const Model& m, State& s) {
   const int n = m.particle_count;
   const double dt = m.dt;
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    s.x[i] += dt * s.vx[i];
-    s.y[i] += dt * s.vy[i];
-  }
-  if (!m.platens.enabled) return;
-  const double t_mid = s.time + 0.5 * dt;
-  double wall_vy[2];
-  for (int wall = 0; wall < 2; ++wall) {
-    wall_vy[wall] = m.platens.velocity(wall, t_mid);
-    s.platen_y[wall] += dt * wall_vy[wall];
+  const bool platens = m.platens.enabled;
+  double wall_vy[2] = {0, 0};
+  if (platens) {
+    const double t_mid = s.time + 0.5 * dt;
+    for (int wall = 0; wall < 2; ++wall) {
+      wall_vy[wall] = m.platens.velocity(wall, t_mid);
+      s.platen_y[wall] += dt * wall_vy[wall];
+    }
   }
   const double inset = 0.05 * m.spacing;  // physics.md 5.4 safety
+  const double top = s.platen_y[0], bottom = s.platen_y[1];  // the planes at t_{n+1} [m]
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    if (s.y[i] > s.platen_y[0]) {
-      s.y[i] = s.platen_y[0] - inset;
+  for (int i = 0; i < n; ++i) {  // one pass: drift, then the push-back against the moved planes
+    s.x[i] += dt * s.vx[i];
+    s.y[i] += dt * s.vy[i];
+    if (!platens) continue;
+    if (s.y[i] > top) {
+      s.y[i] = top - inset;
       s.vy[i] = wall_vy[0];
-    } else if (s.y[i] < s.platen_y[1]) {
-      s.y[i] = s.platen_y[1] + inset;
+    } else if (s.y[i] < bottom) {
+      s.y[i] = bottom + inset;
       s.vy[i] = wall_vy[1];
     }
   }

@@ -18,11 +18,12 @@ void predict_to_full_step(const Model& m, const State& s, Scratch& w);
 //    particle within 2h + skin of a platen plane). Fill the active ghosts (physics.md 5.4).
 void make_wall_ghosts(const Model& m, const State& s, Scratch& w);
 
-// 2. Neighbour rows of every real particle over real particles and ghosts: rebuild the
-//    candidates with the cell list when due, then keep those within 2h.
+// 2. Rebuild the Verlet candidate rows (real particles and ghosts within 2h + skin) with the
+//    cell list when due; stage 3 selects the pairs within 2h from them.
 void find_pair_neighbours(const Model& m, Scratch& w);
 
-// 3. Pair sums: continuity (3.2), velocity gradient (3.4), momentum with artificial
+// 3. Pair sums over the candidates within 2h, which it stores as the neighbour rows
+//    (select_row): continuity (3.2), velocity gradient (3.4), momentum with artificial
 //    viscosity (3.3, 3.6), energy (3.7), platen reaction (5.5). Writes R^n into the state's
 //    rate fields (except the stress rate) and L into scratch.
 void sum_pair_interactions(const Model& m, State& s, Scratch& w);

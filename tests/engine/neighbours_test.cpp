@@ -35,9 +35,7 @@ TEST(NeighbourSearch, EqualsBruteForceOnTenThousandRandomParticles) {
   ASSERT_LE(find_candidates(grid, x.data(), y.data(), radius, candidates, Range{0, n}), 64);
   NeighbourList list;
   list.reserve(n, 64);
-  const int longest =
-      select_neighbours(candidates, x.data(), y.data(), kernel, list, Range{0, n});
-  ASSERT_LE(longest, list.stride);
+  select_neighbours(candidates, x.data(), y.data(), kernel, list, Range{0, n});
   for (int i = 0; i < n; ++i)  // rows are canonical: ascending j
     for (int k = 1; k < list.count[i]; ++k)
       ASSERT_LT(list.index[i * list.stride + k - 1], list.index[i * list.stride + k]);
