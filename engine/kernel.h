@@ -17,7 +17,12 @@ class CubicSplineKernel {
  public:
   CubicSplineKernel() = default;
   explicit CubicSplineKernel(double h)
-      : h_(h), inv_h_(1.0 / h), norm_(10.0 / (7.0 * std::numbers::pi * h * h)) {}
+      : h_(h),
+        inv_h_(1.0 / h),
+        norm_(10.0 / (7.0 * std::numbers::pi * h * h)),
+        outer_w_(norm_ * 0.25),
+        inner_gradient_(norm_ * inv_h_ * inv_h_),
+        outer_gradient_(-norm_ * inv_h_ * 0.75) {}
 
   double smoothing_length() const { return h_; }  // h [m]
   double support() const { return 2.0 * h_; }     // 2h [m]
@@ -44,16 +49,18 @@ class CubicSplineKernel {
     return 0.0;
   }
 
-  // W(r) and (dW/dr)/r together, sharing q (the neighbour search evaluates both per pair).
+  // W(r) and (dW/dr)/r together, sharing q (the pair loop evaluates both per pair). The
+  // constant factors are the leading products of gradient_factor() and value(), evaluated once
+  // in the same order, so the results are bitwise theirs.
   void evaluate(double r, double& w, double& gradient) const {
     const double q = r * inv_h_;
     if (q < 1.0) {
       w = norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-      gradient = norm_ * inv_h_ * inv_h_ * (-3.0 + 2.25 * q);
+      gradient = inner_gradient_ * (-3.0 + 2.25 * q);
     } else if (q < 2.0) {
       const double t = 2.0 - q;
-      w = norm_ * 0.25 * t * t * t;
-      gradient = -norm_ * inv_h_ * 0.75 * t * t / r;
+      w = outer_w_ * t * t * t;
+      gradient = outer_gradient_ * t * t / r;
     } else {
       w = gradient = 0.0;
     }
@@ -75,6 +82,9 @@ class CubicSplineKernel {
   double h_ = 0.0;
   double inv_h_ = 0.0;
   double norm_ = 0.0;
+  double outer_w_ = 0.0;         // alpha_D / 4 [1/m^2]
+  double inner_gradient_ = 0.0;  // alpha_D / h^2 [1/m^4]
+  double outer_gradient_ = 0.0;  // -0.75 alpha_D / h [1/m^3]
 };
 
 }  // namespace rockfrac

@@ -79,10 +79,12 @@ int find_candidates(const CellGrid& grid, const double* x, const double* y, doub
 // sum, reading each candidate's position once (issue 12). Needs list.stride >=
 // candidates.stride.
 // The kernel is taken by value: a local copy that the row's stores cannot alias, so its
-// constants stay in registers.
+// constants stay in registers. Always inlined, so that it and on_pair are compiled for the
+// caller's instruction set (stages.cpp's AVX2 variant).
 template <class OnPair>
-void select_row(const IndexRows& candidates, const double* x, const double* y,
-                const CubicSplineKernel kernel, NeighbourList& list, int i, OnPair&& on_pair) {
+[[gnu::always_inline]] inline void select_row(const IndexRows& candidates, const double* x,
+                                              const double* y, const CubicSplineKernel kernel,
+                                              NeighbourList& list, int i, OnPair&& on_pair) {
   const double support2 = kernel.support() * kernel.support();
   const int* cand = candidates.index.data() + static_cast<std::size_t>(i) * candidates.stride;
   const int cand_count = candidates.count[i];

@@ -16,6 +16,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -185,16 +186,16 @@ Double2 swapped(Double2 v) { return Double2{v[1], v[0]}; }  // (v_y, v_x)
 // The pair sums, with (kCorrect) or without the gradient normalisation; without, the
 // arithmetic is exactly that of the uncorrected solver. Vectors are (x, y) pairs: gw =
 // grad_i W_ij, v_ij, acceleration, the rows (L_xx, L_xy) and (L_yx, L_yy) of L and of M.
+// Rows [r) (one thread's share); always inlined into each instruction-set variant below.
 template <bool kCorrect>
-void sum_pairs(const Model& m, State& s, Scratch& w) {
+[[gnu::always_inline]] inline void sum_pair_rows(const Model& m, State& s, Scratch& w, Range r) {
   const int n = m.particle_count;
   const PairInputs& p = w.pair;
   NeighbourList& nb = w.neighbours;
   const double h = m.smoothing_length;
   const double eta2 = m.solver.av_eta2 * h * h;
   const double alpha = m.solver.av_alpha, beta = m.solver.av_beta;
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
+  for (int i = r.begin; i < r.end; ++i) {
     const Double2 v_i = {p.vx[i], p.vy[i]};
     const Double2 s_i = {p.sxx_rho2[i], p.syy_rho2[i]};  // diagonal of sigma_i / rho_i^2
     const double sxyi = p.sxy_rho2[i], rhoi = p.rho[i], ci = p.sound_speed[i];
@@ -207,8 +208,8 @@ void sum_pairs(const Model& m, State& s, Scratch& w) {
     // registers.
     select_row(
         w.candidates.rows, p.x.data(), p.y.data(), m.kernel, nb, i,
-        [&, n, h, eta2, alpha, beta, v_i, s_i, sxyi, rhoi, ci](int j, double dx, double dy,
-                                                               double gradient) {
+        [&, n, h, eta2, alpha, beta, v_i, s_i, sxyi, rhoi,
+         ci ](int j, double dx, double dy, double gradient) __attribute__((always_inline)) {
           const Double2 d = {dx, dy};  // x_i - x_j
           const Double2 gw = gradient * d;
           const Double2 v_ij = v_i - Double2{p.vx[j], p.vy[j]};
@@ -265,15 +266,99 @@ void sum_pairs(const Model& m, State& s, Scratch& w) {
   }
 }
 
-}  // namespace
-
-void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
-  if (m.solver.gradient_correction)
-    sum_pairs<true>(m, s, w);
-  else
-    sum_pairs<false>(m, s, w);
+// Conservative smoothing of rows [r) from the Jacobi copies; always inlined into each
+// instruction-set variant below.
+[[gnu::always_inline]] inline void smooth_rows(const Model& m, State& s, const Scratch& w,
+                                               Range r) {
+  const int n = m.particle_count;
+  const double alpha = m.solver.smoothing;
+  const NeighbourList& nb = w.neighbours;
+  const double *vx = w.smooth_vx.data(), *vy = w.smooth_vy.data();
+  const double *rho = w.smooth_rho.data(), *e = w.smooth_e.data();
+  for (int i = r.begin; i < r.end; ++i) {
+    const Double2 v_i = {vx[i], vy[i]}, q_i = {rho[i], e[i]};
+    const double rhoi = rho[i];
+    Double2 dv = {0, 0}, dq = {0, 0};  // (dvx, dvy), (drho, de): lane by lane as in scalar code
+    const int row = i * nb.stride;
+    for (int k = row; k < row + nb.count[i]; ++k) {
+      const int j = nb.index[k];
+      if (j >= n) break;  // real pairs only: wall ghosts (items >= n) end the ascending row
+      const double weight = 2.0 * m.mass[j] / (rhoi + rho[j]) * nb.kernel[k];
+      dv += weight * (Double2{vx[j], vy[j]} - v_i);
+      dq += weight * (Double2{rho[j], e[j]} - q_i);
+    }
+    s.vx[i] = v_i[0] + alpha * dv[0];
+    s.vy[i] = v_i[1] + alpha * dv[1];
+    s.rho[i] = q_i[0] + alpha * dq[0];
+    s.e[i] = q_i[1] + alpha * dq[1];
+  }
 }
 
+// The pair loops compiled twice: for any x86-64 (SSE2) and for AVX2. The AVX2 variant is the
+// same source with VEX three-operand instructions (about 10 % fewer instructions per step, no
+// register copies); neither uses FMA (the AVX2 target does not enable it, and the build has
+// -ffp-contract=off), so both give the same bits (test
+// Determinism.PairLoopsGiveTheSameBitsOnEveryInstructionSet).
+void pair_rows_baseline(const Model& m, State& s, Scratch& w, Range r) {
+  if (m.solver.gradient_correction)
+    sum_pair_rows<true>(m, s, w, r);
+  else
+    sum_pair_rows<false>(m, s, w, r);
+}
+void smooth_rows_baseline(const Model& m, State& s, const Scratch& w, Range r) {
+  smooth_rows(m, s, w, r);
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+constexpr bool kHaveAvx2Variant = true;
+__attribute__((target("avx2"))) void pair_rows_avx2(const Model& m, State& s, Scratch& w, Range r) {
+  if (m.solver.gradient_correction)
+    sum_pair_rows<true>(m, s, w, r);
+  else
+    sum_pair_rows<false>(m, s, w, r);
+}
+__attribute__((target("avx2"))) void smooth_rows_avx2(const Model& m, State& s, const Scratch& w,
+                                                      Range r) {
+  smooth_rows(m, s, w, r);
+}
+bool cpu_has_avx2() { return __builtin_cpu_supports("avx2"); }
+#else
+constexpr bool kHaveAvx2Variant = false;
+void pair_rows_avx2(const Model& m, State& s, Scratch& w, Range r) {
+  pair_rows_baseline(m, s, w, r);
+}
+void smooth_rows_avx2(const Model& m, State& s, const Scratch& w, Range r) {
+  smooth_rows_baseline(m, s, w, r);
+}
+bool cpu_has_avx2() { return false; }
+#endif
+
+std::atomic<PairLoopIsa>& chosen_isa() {
+  static std::atomic<PairLoopIsa> isa{kHaveAvx2Variant && cpu_has_avx2() ? PairLoopIsa::avx2
+                                                                         : PairLoopIsa::baseline};
+  return isa;
+}
+
+}  // namespace
+
+PairLoopIsa pair_loop_isa() { return chosen_isa().load(std::memory_order_relaxed); }
+
+PairLoopIsa set_pair_loop_isa(PairLoopIsa isa) {
+  if (isa == PairLoopIsa::avx2 && !(kHaveAvx2Variant && cpu_has_avx2()))
+    isa = PairLoopIsa::baseline;
+  chosen_isa().store(isa, std::memory_order_relaxed);
+  return isa;
+}
+
+void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
+  const bool avx2 = pair_loop_isa() == PairLoopIsa::avx2;
+  for_each_chunk(m.particle_count, [&](Range r) {
+    if (avx2)
+      pair_rows_avx2(m, s, w, r);
+    else
+      pair_rows_baseline(m, s, w, r);
+  });
+}
 
 void compute_stress_rate(const Model& m, State& s, const Scratch& w) {
   const int n = m.particle_count;
@@ -345,27 +430,13 @@ void smooth_conservatively(const Model& m, State& s, Scratch& w) {
   std::copy(s.vy.begin(), s.vy.end(), w.smooth_vy.begin());
   std::copy(s.rho.begin(), s.rho.end(), w.smooth_rho.begin());
   std::copy(s.e.begin(), s.e.end(), w.smooth_e.begin());
-  const NeighbourList& nb = w.neighbours;
-  const double *vx = w.smooth_vx.data(), *vy = w.smooth_vy.data();
-  const double *rho = w.smooth_rho.data(), *e = w.smooth_e.data();
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    const Double2 v_i = {vx[i], vy[i]}, q_i = {rho[i], e[i]};
-    const double rhoi = rho[i];
-    Double2 dv = {0, 0}, dq = {0, 0};  // (dvx, dvy), (drho, de): lane by lane as in scalar code
-    const int row = i * nb.stride;
-    for (int k = row; k < row + nb.count[i]; ++k) {
-      const int j = nb.index[k];
-      if (j >= n) break;  // real pairs only: wall ghosts (items >= n) end the ascending row
-      const double weight = 2.0 * m.mass[j] / (rhoi + rho[j]) * nb.kernel[k];
-      dv += weight * (Double2{vx[j], vy[j]} - v_i);
-      dq += weight * (Double2{rho[j], e[j]} - q_i);
-    }
-    s.vx[i] = v_i[0] + alpha * dv[0];
-    s.vy[i] = v_i[1] + alpha * dv[1];
-    s.rho[i] = q_i[0] + alpha * dq[0];
-    s.e[i] = q_i[1] + alpha * dq[1];
-  }
+  const bool avx2 = pair_loop_isa() == PairLoopIsa::avx2;
+  for_each_chunk(n, [&](Range r) {
+    if (avx2)
+      smooth_rows_avx2(m, s, w, r);
+    else
+      smooth_rows_baseline(m, s, w, r);
+  });
 }
 
 void drift_and_move_platens(const Model& m, State& s) {

@@ -28,6 +28,16 @@ void find_pair_neighbours(const Model& m, Scratch& w);
 //    rate fields (except the stress rate) and L into scratch.
 void sum_pair_interactions(const Model& m, State& s, Scratch& w);
 
+// The instruction set of the pair sums and conservative smoothing: AVX2 where the CPU has it,
+// else baseline x86-64 (SSE2); chosen once at run time, so one binary runs on any x86-64. Both
+// compute every vector lane with the same IEEE operations in the same order (no FMA), so the
+// results are bitwise the same.
+enum class PairLoopIsa { baseline, avx2 };
+PairLoopIsa pair_loop_isa();
+// For the test that compares them: use `isa` from now on (AVX2 only where the CPU has it);
+// returns the one in use.
+PairLoopIsa set_pair_loop_isa(PairLoopIsa isa);
+
 // 4. Plane-stress hypoelastic stress rate with Jaumann terms (3.5); completes R^n.
 void compute_stress_rate(const Model& m, State& s, const Scratch& w);
 

@@ -4,7 +4,9 @@
 #include <omp.h>
 
 #include <sstream>
+#include <string>
 
+#include "engine/stages.h"
 #include "tests/engine/engine_fixtures.h"
 
 namespace rockfrac {
@@ -28,6 +30,29 @@ TEST(Determinism, StateHashIsIndependentOfThreadCountAndRun) {
   omp_set_num_threads(default_threads);
   EXPECT_EQ(hash_hex(one), hash_hex(two));
   EXPECT_EQ(hash_hex(two), hash_hex(again));
+}
+
+// The pair loops' two instruction-set variants (stages.h, PairLoopIsa: SSE2 and AVX2) give the
+// same bits, with and without the gradient correction, over 200 loaded steps.
+TEST(Determinism, PairLoopsGiveTheSameBitsOnEveryInstructionSet) {
+  using stages::PairLoopIsa;
+  const PairLoopIsa chosen = stages::pair_loop_isa();
+  if (stages::set_pair_loop_isa(PairLoopIsa::avx2) != PairLoopIsa::avx2)
+    GTEST_SKIP() << "this CPU has no AVX2: only the baseline variant runs here";
+  for (const bool corrected : {false, true}) {
+    SimulationConfig c = testing::homogeneous_config(SampleShape::disc, LoadingTest::brazilian);
+    c.loading.strain_rate = 200.0;
+    c.solver.gradient_correction = corrected;
+    std::string hashes[2];
+    for (const PairLoopIsa isa : {PairLoopIsa::baseline, PairLoopIsa::avx2}) {
+      ASSERT_EQ(stages::set_pair_loop_isa(isa), isa);
+      testing::Simulation sim(c);
+      sim.run(200);
+      hashes[static_cast<int>(isa)] = hash_hex(state_hash(sim.state));
+    }
+    EXPECT_EQ(hashes[0], hashes[1]) << "gradient correction " << corrected;
+  }
+  stages::set_pair_loop_isa(chosen);
 }
 
 TEST(Determinism, CheckpointRoundTripThenResumeMatchesUninterruptedRun) {
