@@ -21,14 +21,25 @@ void predict_to_full_step(const Model& m, const State& s, Scratch& w);
 //    §5.4).
 void make_wall_ghosts(const Model& m, const State& s, Scratch& w);
 
-// 2. neighbours: neighbour rows of every real particle over real particles and ghosts: rebuild
-//    the candidates with the cell list when due, then keep those within 2h.
+// 2. neighbours: rebuild the Verlet candidate rows (real particles and ghosts within 2h + skin)
+//    with the cell list when due; stage 3 selects the pairs within 2h from them.
 void find_pair_neighbours(const Model& m, Scratch& w);
 
-// 3. pair sums: continuity (3.2), velocity gradient (3.4), momentum with artificial viscosity
-//    (3.3, 3.6), energy (3.7), platen reaction (5.5) of docs/engine.md. Writes R^n into the
-//    state's rate fields (except the stress rate) and L into scratch.
+// 3. pair sums over the candidates within 2h, which it stores as the neighbour rows
+//    (select_row): continuity (3.2), velocity gradient (3.4), momentum with artificial
+//    viscosity (3.3, 3.6), energy (3.7), platen reaction (5.5) of docs/engine.md. Writes R^n
+//    into the state's rate fields (except the stress rate) and L into scratch.
 void sum_pair_interactions(const Model& m, State& s, Scratch& w);
+
+// The instruction set of the pair sums and conservative smoothing: AVX2 where the CPU has it,
+// else baseline x86-64 (SSE2); chosen once at run time, so one binary runs on any x86-64. Both
+// compute every vector lane with the same IEEE operations in the same order (no FMA), so the
+// results are bitwise the same.
+enum class PairLoopIsa { baseline, avx2 };
+PairLoopIsa pair_loop_isa();
+// For the test that compares them: use `isa` from now on (AVX2 only where the CPU has it);
+// returns the one in use.
+PairLoopIsa set_pair_loop_isa(PairLoopIsa isa);
 
 // 4. platen forces: sum the per-particle platen reactions of stage 3 into
 //    scratch.platen_forces, in particle order.
