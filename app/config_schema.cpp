@@ -160,6 +160,15 @@ void add_lattice_keys(std::vector<Param>& t) {
                       "Lloyd iterations of the blue-noise arrangement; 30 even the Voronoi "
                       "areas from 25 % to 5.6 % rms of dx^2, and each particle carries its own "
                       "cell area (docs/discretisation.md)."));
+  t.push_back(quantity(
+      "lattice.rotation_degrees", FIELD(simulation.lattice.rotation_degrees), "",
+      closed(-90, 90), Reload::restart, "[P: 0, the paper's lattice]",
+      "Counter-clockwise rotation of the particle arrangement, in degrees, about the centre of "
+      "N1, inside the fixed N1, sample and platens: relative to the lattice the same as rotating "
+      "grains, sample and platens together by minus this angle. Not 0: the arrangement is "
+      "generated over a square covering N1, rotated, and each block face gets one straight row "
+      "of particles dx/2 inside it (flat platen contact); particles carry their Voronoi "
+      "cells' areas (docs/discretisation.md)."));
 }
 
 void add_sample_keys(std::vector<Param>& t) {

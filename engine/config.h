@@ -56,6 +56,11 @@ struct LatticeConfig {
   Arrangement arrangement = Arrangement::square;  // [P: square lattice]
   std::uint64_t arrangement_seed = 1;  // std::mt19937_64 seed of the blue-noise jitter [DEFAULT]
   int relaxation_iterations = 30;      // Lloyd iterations of blue_noise [DEFAULT; L: Lloyd 1982]
+  // Counter-clockwise rotation of the arrangement about N1's centre [degrees], inside the fixed
+  // N1, sample and platens (arrangement.h rotated_points_in_bands). 0 = unrotated [P].
+  // Rotating the arrangement by +theta is, relative to the lattice, rotating grains, sample
+  // and platens by -theta together (docs/discretisation.md).
+  double rotation_degrees = 0.0;
   bool operator==(const LatticeConfig&) const = default;
 };
 

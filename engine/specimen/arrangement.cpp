@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 
@@ -28,6 +29,52 @@ Point2 polygon_centroid(const std::vector<Point2>& polygon) {
 
 // Uniform in [0, 1) from the top 53 bits (the same draw on every platform).
 double unit_uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+// The band edges of box: y_min, the heights of cuts strictly inside box (sorted, each once),
+// y_max [m].
+std::vector<double> band_edges(const Rectangle& box, std::vector<double> cuts) {
+  std::erase_if(cuts, [&](double y) { return !(y > box.y_min && y < box.y_max); });
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  cuts.insert(cuts.begin(), box.y_min);
+  cuts.push_back(box.y_max);
+  return cuts;
+}
+
+// The square lattice of spacing `spacing` filling box: round(W/dx) by round(H/dx) centres at
+// the middle of their cells.
+std::vector<Point2> square_points(const Rectangle& box, double spacing) {
+  const int nx = std::max(1, static_cast<int>(std::lround(box.width() / spacing)));
+  const int ny = std::max(1, static_cast<int>(std::lround(box.height() / spacing)));
+  const double sx = box.width() / nx, sy = box.height() / ny;
+  std::vector<Point2> points;
+  points.reserve(static_cast<std::size_t>(nx) * ny);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      points.push_back({box.x_min + (i + 0.5) * sx, box.y_min + (j + 0.5) * sy});
+  return points;
+}
+
+// config.arrangement over box, unrotated and without bands.
+std::vector<Point2> unrotated_points(const Rectangle& box, const LatticeConfig& config) {
+  switch (config.arrangement) {
+    case Arrangement::square:
+      return square_points(box, config.spacing);
+    case Arrangement::hexagonal:
+      return hexagonal_points(box, config.spacing);
+    case Arrangement::blue_noise:
+      return blue_noise_points(box, config.spacing, config.arrangement_seed,
+                               config.relaxation_iterations);
+  }
+  return {};
+}
+
+// One straight row of centres across box at height y [m], spacing W / round(W/dx).
+void add_straight_row(const Rectangle& box, double spacing, double y, std::vector<Point2>& out) {
+  const int n = std::max(1, static_cast<int>(std::lround(box.width() / spacing)));
+  const double step = box.width() / n;
+  for (int i = 0; i < n; ++i) out.push_back({box.x_min + (i + 0.5) * step, y});
+}
 
 }  // namespace
 
@@ -71,20 +118,56 @@ std::vector<Point2> blue_noise_points(const Rectangle& box, double spacing, std:
   return points;
 }
 
-BlueNoise blue_noise_in_bands(const Rectangle& box, double spacing, std::uint64_t seed,
-                              int relaxation_iterations, std::vector<double> cuts) {
-  std::erase_if(cuts, [&](double y) { return !(y > box.y_min && y < box.y_max); });
-  std::sort(cuts.begin(), cuts.end());
-  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
-  cuts.insert(cuts.begin(), box.y_min);
-  cuts.push_back(box.y_max);
-  BlueNoise result;
+PointsWithAreas blue_noise_in_bands(const Rectangle& box, double spacing, std::uint64_t seed,
+                                    int relaxation_iterations, std::vector<double> cuts) {
+  cuts = band_edges(box, std::move(cuts));
+  PointsWithAreas result;
   for (std::size_t band = 0; band + 1 < cuts.size(); ++band) {
     const Rectangle part{box.x_min, cuts[band], box.x_max, cuts[band + 1]};
     // Band 0 uses `seed` itself, so an uncut N1 is blue_noise_points(box, ...).
     const std::uint64_t band_seed = seed + 0x9E3779B97F4A7C15ull * band;
     const std::vector<Point2> points =
         blue_noise_points(part, spacing, band_seed, relaxation_iterations);
+    const std::vector<double> areas = voronoi_areas(points, part);
+    result.points.insert(result.points.end(), points.begin(), points.end());
+    result.areas.insert(result.areas.end(), areas.begin(), areas.end());
+  }
+  return result;
+}
+
+PointsWithAreas rotated_points_in_bands(const Rectangle& box, const LatticeConfig& config,
+                                        std::vector<double> cuts) {
+  const double dx = config.spacing;
+  const double cx = 0.5 * (box.x_min + box.x_max), cy = 0.5 * (box.y_min + box.y_max);
+  // box grown by a whole number k of spacings on every side (so the unrotated square lattice of
+  // cover has box's own sites) until it holds the disc of box's circumradius about c.
+  const double grow =
+      0.5 * (std::hypot(box.width(), box.height()) - std::min(box.width(), box.height()));
+  const double k = std::ceil(grow / dx) + 2.0;
+  const Rectangle cover{box.x_min - k * dx, box.y_min - k * dx, box.x_max + k * dx,
+                        box.y_max + k * dx};
+  const double theta = config.rotation_degrees * std::numbers::pi / 180.0;  // [rad]
+  const double cos_t = std::cos(theta), sin_t = std::sin(theta);
+  std::vector<Point2> rotated;
+  for (const Point2& p : unrotated_points(cover, config)) {
+    const double u = p[0] - cx, v = p[1] - cy;
+    const Point2 q{cx + cos_t * u - sin_t * v, cy + sin_t * u + cos_t * v};
+    if (q[0] >= box.x_min && q[0] < box.x_max) rotated.push_back(q);
+  }
+  const std::vector<double> edges = band_edges(box, std::move(cuts));
+  PointsWithAreas result;
+  // Rotated centres closer than `clearance` to a band edge give way to the straight rows, so
+  // none is nearer than 0.3 dx to a row. Measured on the elastic 16 x 20 mm block at 50 /s
+  // (tests/engine/discretisation_test.cpp, docs/discretisation.md): 0.6-0.8 dx give the same
+  // slope to 0.3 %, 1.0 dx is 6 % softer at 45 degrees, no rows at all 0.09 E at 30 degrees.
+  const double clearance = 0.8 * dx;  // [m]
+  for (std::size_t band = 0; band + 1 < edges.size(); ++band) {
+    const Rectangle part{box.x_min, edges[band], box.x_max, edges[band + 1]};
+    std::vector<Point2> points;
+    add_straight_row(part, dx, part.y_min + 0.5 * dx, points);
+    if (part.height() >= 2.0 * dx) add_straight_row(part, dx, part.y_max - 0.5 * dx, points);
+    for (const Point2& q : rotated)
+      if (q[1] >= part.y_min + clearance && q[1] < part.y_max - clearance) points.push_back(q);
     const std::vector<double> areas = voronoi_areas(points, part);
     result.points.insert(result.points.end(), points.begin(), points.end());
     result.areas.insert(result.areas.end(), areas.begin(), areas.end());

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/config.h"
 #include "engine/specimen/polygon.h"
 
 namespace rockfrac {
@@ -31,12 +32,30 @@ std::vector<Point2> blue_noise_points(const Rectangle& box, double spacing, std:
 // cells along a straight edge line up about dx/2 inside it); cut through the relaxed interior
 // instead, its faces would be rough to +-dx/2, and the mirror ghosts of the flat platens
 // (physics.md 5.4) would leave gaps that make the contact compliant (docs/discretisation.md).
-struct BlueNoise {
+struct PointsWithAreas {
   std::vector<Point2> points;  // [m], band by band
   std::vector<double> areas;   // [m^2]
 };
-BlueNoise blue_noise_in_bands(const Rectangle& box, double spacing, std::uint64_t seed,
+PointsWithAreas blue_noise_in_bands(const Rectangle& box, double spacing, std::uint64_t seed,
                               int relaxation_iterations, std::vector<double> cuts);
+
+// The arrangement of config rotated by config.rotation_degrees (counter-clockwise) about the
+// centre of box, with flat faces at the band edges (box's y_min and y_max and the heights
+// `cuts` inside it), each particle with the area of its Voronoi cell in its band:
+//   1. config.arrangement is generated unrotated over box grown by a whole number of dx on each
+//      side until it holds the circle round box (so box is inside it at any angle; the square
+//      lattice's sites are box's own at theta = 0);
+//   2. each centre p goes to c + R(theta) (p - c), c = the centre of box;
+//   3. per band [y_lo, y_hi): the rotated centres with y_lo + 0.8 dx <= y < y_hi - 0.8 dx are kept,
+//      and one straight row of round(W/dx) centres spaced W/round(W/dx) is put at
+//      y_lo + dx/2 and one at y_hi - dx/2 (a single row where the band is under 2 dx high).
+// Cut through the rotated lattice, a face would be rough to about dx/2 (the lattice rows
+// meet it at theta), and the flat platens' mirror ghosts (physics.md 5.4) would see a
+// compliant layer, as they did for blue noise (docs/discretisation.md); the straight row
+// mirrors to a row dx from it, as on the square lattice. The rotated interior starts 0.3 dx or
+// more from the row, unevenly, so the masses come from the Voronoi areas.
+PointsWithAreas rotated_points_in_bands(const Rectangle& box, const LatticeConfig& config,
+                                        std::vector<double> cuts);
 
 // Area of each point's Voronoi cell clipped to box [m^2]: the blue-noise particle areas (their
 // cells stay within 5-6 % rms of dx^2 however long Lloyd runs, docs/discretisation.md, so

@@ -23,10 +23,14 @@ Lattice n1_lattice(const LatticeConfig& config, const std::vector<double>& relax
     throw std::invalid_argument("lattice must hold at least one particle in each direction");
   lattice.arrangement = config.arrangement;
   const Rectangle box = lattice_rectangle(lattice);
-  if (config.arrangement == Arrangement::hexagonal)
+  if (config.rotation_degrees != 0.0) {
+    PointsWithAreas rotated = rotated_points_in_bands(box, config, relaxation_cuts);
+    lattice.points = std::move(rotated.points);
+    lattice.areas = std::move(rotated.areas);
+  } else if (config.arrangement == Arrangement::hexagonal)
     lattice.points = hexagonal_points(box, config.spacing);
   else if (config.arrangement == Arrangement::blue_noise) {
-    BlueNoise noise = blue_noise_in_bands(box, config.spacing, config.arrangement_seed,
+    PointsWithAreas noise = blue_noise_in_bands(box, config.spacing, config.arrangement_seed,
                                           config.relaxation_iterations, relaxation_cuts);
     lattice.points = std::move(noise.points);
     lattice.areas = std::move(noise.areas);

@@ -39,7 +39,8 @@ Rectangle lattice_rectangle(const Lattice& lattice);
 
 // The N1 lattice: width/dx by height/dx particles (125 x 250 at the defaults) [P] on the
 // square arrangement, or the centres of config.arrangement filling the same rectangle.
-// relaxation_cuts: heights [m] the blue noise is relaxed between (blue_noise_in_bands).
+// relaxation_cuts: heights [m] the blue noise is relaxed between (blue_noise_in_bands), and
+// the rotated arrangement gets flat faces at (rotated_points_in_bands, rotation_degrees != 0).
 Lattice n1_lattice(const LatticeConfig& config, const std::vector<double>& relaxation_cuts = {});
 
 // The heights a sample needs flat faces at: the block's y_min and y_max (the platen faces).

@@ -42,9 +42,11 @@ Specimen homogeneous_n1(const Lattice& lattice, int mineral) {
 // The lattice of n1's own centres: the square lattice is rebuilt (its indices are row-major),
 // the other arrangements take n1's points rather than generating them again.
 Lattice lattice_of(const Specimen& n1, const LatticeConfig& config) {
-  if (config.arrangement == Arrangement::square) return n1_lattice(config);
+  if (config.arrangement == Arrangement::square && config.rotation_degrees == 0.0)
+    return n1_lattice(config);
   LatticeConfig frame = config;
   frame.arrangement = Arrangement::square;
+  frame.rotation_degrees = 0.0;
   Lattice lattice = n1_lattice(frame);
   lattice.arrangement = config.arrangement;
   lattice.points.resize(n1.size());

@@ -190,31 +190,41 @@ TEST_P(EveryArrangement, LoadedDiscAndBlockRunFourHundredSteps) {
 // blue_noise_in_bands (arrangement.h): cut through the relaxed interior it gave 0.4 E. Its
 // faces still add a compliance worth about 0.5 mm of length (-5.2 % on a 10 mm block, -2.2 %
 // on 20 mm; docs/discretisation.md), hence the 20 mm block.
-TEST_P(EveryArrangement, ElasticBlockSlopeIsYoungsModulus) {
-  SimulationConfig c = small_loaded(GetParam(), SampleShape::block);
+// Slope / E of the elastic 16 x 20 mm block at 50 /s on c's arrangement (and rotation).
+double elastic_block_slope_ratio(SimulationConfig c, double smoothing_length_ratio) {
   c.lattice.height = 34e-3;
   c.sample.block_y_max = 27e-3;
   c.polycrystal.enabled = false;
   c.solver.material = "elastic";
-  c.solver.smoothing_length_ratio = 1.3;
+  c.solver.smoothing_length_ratio = smoothing_length_ratio;
   c.loading.strain_rate = 50.0;
   c.loading.ramp_time = 0.0;  // derived: two wave transits
   testing::Simulation sim(c);
   const double slope = testing::stress_strain_slope(sim, 2e-4, 1e-3);
   const double E = sim.model.youngs_modulus[0];
-  std::printf("[measured] %s block 16 x 20 mm, h = 1.3 dx: slope %.2f GPa, E = %.2f GPa, "
-              "error %.2f%%\n",
-              arrangement_label(GetParam()), slope / 1e9, E / 1e9, 100 * (slope / E - 1));
-  EXPECT_NEAR(slope / E, 1.0, 0.05);
+  std::printf("[measured] %s rotated %.0f deg, block 16 x 20 mm, h = %.1f dx: slope %.2f GPa, "
+              "E = %.2f GPa, error %.2f%%\n",
+              arrangement_label(c.lattice.arrangement), c.lattice.rotation_degrees,
+              smoothing_length_ratio, slope / 1e9, E / 1e9, 100 * (slope / E - 1));
+  return slope / E;
 }
 
-std::uint64_t disc_hash_after_200_steps(Arrangement arrangement, int threads) {
+TEST_P(EveryArrangement, ElasticBlockSlopeIsYoungsModulus) {
+  EXPECT_NEAR(elastic_block_slope_ratio(small_loaded(GetParam(), SampleShape::block), 1.3), 1.0,
+              0.05);
+}
+
+std::uint64_t hash_after_200_steps(const SimulationConfig& c, int threads) {
   const int default_threads = omp_get_max_threads();
   omp_set_num_threads(threads);
-  testing::Simulation sim(small_loaded(arrangement, SampleShape::disc));
+  testing::Simulation sim(c);
   sim.run(200);
   omp_set_num_threads(default_threads);
   return state_hash(sim.state);
+}
+
+std::uint64_t disc_hash_after_200_steps(Arrangement arrangement, int threads) {
+  return hash_after_200_steps(small_loaded(arrangement, SampleShape::disc), threads);
 }
 
 TEST_P(EveryArrangement, StateHashIsIndependentOfTheThreadCount) {
@@ -247,6 +257,63 @@ TEST_P(EveryArrangement, GoldenStateHashOfTheSmallDisc) {
 
 INSTANTIATE_TEST_SUITE_P(Arrangements, EveryArrangement, testing::every_arrangement(),
                          testing::arrangement_name);
+
+// --- lattice.rotation_degrees: the arrangement rotated inside the fixed specimen -----------
+
+SimulationConfig rotated(SimulationConfig c, double degrees) {
+  c.lattice.rotation_degrees = degrees;
+  return c;
+}
+
+struct RotatedCase {
+  Arrangement arrangement;
+  double degrees;
+  double smoothing_length_ratio;
+};
+
+std::string rotated_case_name(const ::testing::TestParamInfo<RotatedCase>& info) {
+  return std::string(arrangement_label(info.param.arrangement)) + "_" +
+         std::to_string(static_cast<int>(info.param.degrees)) + "deg_h" +
+         std::to_string(static_cast<int>(std::lround(10 * info.param.smoothing_length_ratio)));
+}
+
+class RotatedArrangement : public ::testing::TestWithParam<RotatedCase> {};
+
+// The elastic 16 x 20 mm block of ElasticBlockSlopeIsYoungsModulus on the rotated
+// arrangement: the straight rows at the faces (rotated_points_in_bands) keep the platen
+// contact as stiff as on the unrotated lattice, slope within the same 5 % of E.
+TEST_P(RotatedArrangement, ElasticBlockSlopeIsYoungsModulus) {
+  const RotatedCase rc = GetParam();
+  EXPECT_NEAR(elastic_block_slope_ratio(
+                  rotated(small_loaded(rc.arrangement, SampleShape::block), rc.degrees),
+                  rc.smoothing_length_ratio),
+              1.0, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(Angles, RotatedArrangement,
+                         ::testing::Values(RotatedCase{Arrangement::square, 30, 1.0},
+                                           RotatedCase{Arrangement::square, 30, 1.3},
+                                           RotatedCase{Arrangement::square, 45, 1.3},
+                                           RotatedCase{Arrangement::square, 15, 1.3},
+                                           RotatedCase{Arrangement::hexagonal, 30, 1.3},
+                                           RotatedCase{Arrangement::blue_noise, 30, 1.3}),
+                         rotated_case_name);
+
+TEST(RotatedArrangement, StateHashIsIndependentOfTheThreadCount) {
+  const SimulationConfig c = rotated(small_loaded(Arrangement::square, SampleShape::block), 30);
+  EXPECT_EQ(hash_hex(hash_after_200_steps(c, 1)), hash_hex(hash_after_200_steps(c, 2)));
+}
+
+// Golden state hashes of the 200-step disc on the square and hexagonal arrangements rotated by
+// 30 degrees (the rotation's own pin; the unrotated goldens above are unchanged by it).
+TEST(RotatedArrangement, GoldenStateHashOfTheSmallDisc) {
+  EXPECT_EQ(hash_hex(hash_after_200_steps(
+                rotated(small_loaded(Arrangement::square, SampleShape::disc), 30), 2)),
+            "fa2846f4bc28852d");
+  EXPECT_EQ(hash_hex(hash_after_200_steps(
+                rotated(small_loaded(Arrangement::hexagonal, SampleShape::disc), 30), 2)),
+            "d841232c4946f872");
+}
 
 }  // namespace
 }  // namespace rockfrac

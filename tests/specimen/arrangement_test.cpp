@@ -156,5 +156,50 @@ TEST_P(EveryArrangement, DiscAndBlockCutsHaveTheirArea) {
 INSTANTIATE_TEST_SUITE_P(Arrangements, EveryArrangement, testing::every_arrangement(),
                          testing::arrangement_name);
 
+// lattice.rotation_degrees (rotated_points_in_bands): a block cut from a rotated square lattice
+// has its particle areas tiling it, one straight row of round(W/dx) particles dx/2 inside each
+// face, and an interior whose nearest-neighbour directions are the lattice's turned by theta.
+TEST(RotatedArrangement, BlockHasFlatFacesAreasThatTileItAndARotatedInterior) {
+  for (const double degrees : {15.0, 30.0, 45.0}) {
+    SimulationConfig c;
+    c.lattice.width = 16e-3;
+    c.lattice.height = 24e-3;
+    c.lattice.rotation_degrees = degrees;
+    c.polycrystal.enabled = false;
+    c.sample.shape = SampleShape::block;
+    c.sample.block_y_min = 7e-3;
+    c.sample.block_y_max = 17e-3;
+    const Specimen block = build_specimen(c);
+    ASSERT_EQ(block.area.size(), block.size());
+    double total = 0.0;
+    int top = 0, bottom = 0;
+    for (std::size_t k = 0; k < block.size(); ++k) {
+      total += block.area[k];
+      top += std::abs(block.y[k] - (17e-3 - 0.5 * kSpacing)) < 1e-12;
+      bottom += std::abs(block.y[k] - (7e-3 + 0.5 * kSpacing)) < 1e-12;
+      ASSERT_GE(block.y[k], 7e-3 + 0.5 * kSpacing - 1e-12);
+      ASSERT_LE(block.y[k], 17e-3 - 0.5 * kSpacing + 1e-12);
+    }
+    EXPECT_NEAR(total / (16e-3 * 10e-3), 1.0, 1e-12) << degrees;
+    EXPECT_EQ(top, 40) << degrees;
+    EXPECT_EQ(bottom, 40) << degrees;
+    // An interior particle: its four nearest neighbours at dx in the directions theta + k 90 deg.
+    const double cx = 8e-3, cy = 12e-3;
+    std::size_t centre = 0;
+    for (std::size_t k = 0; k < block.size(); ++k)
+      if (std::hypot(block.x[k] - cx, block.y[k] - cy) <
+          std::hypot(block.x[centre] - cx, block.y[centre] - cy))
+        centre = k;
+    int at_lattice_angle = 0;
+    for (std::size_t k = 0; k < block.size(); ++k) {
+      const double dx = block.x[k] - block.x[centre], dy = block.y[k] - block.y[centre];
+      if (k == centre || std::abs(std::hypot(dx, dy) - kSpacing) > 1e-9) continue;
+      const double angle = std::atan2(dy, dx) * 180.0 / std::numbers::pi - degrees;
+      at_lattice_angle += std::abs(std::remainder(angle, 90.0)) < 1e-6;
+    }
+    EXPECT_EQ(at_lattice_angle, 4) << degrees;
+  }
+}
+
 }  // namespace
 }  // namespace rockfrac
