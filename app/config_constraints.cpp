@@ -134,9 +134,10 @@ void check_loading(Checker& ck) {
                     show(ck.config(), "sample.shape"));
       break;
     case LoadingTest::ucs:
+    case LoadingTest::tension:
       if (shape == SampleShape::disc)
         ck.fail({"loading.test", "sample.shape"},
-                "loading.test = ucs needs a block, rectangle or n1 sample, not " +
+                show(ck.config(), "loading.test") + " needs a block, rectangle or n1 sample, not " +
                     show(ck.config(), "sample.shape"));
       break;
   }

@@ -197,6 +197,24 @@ void add_sample_keys(std::vector<Param>& t) {
   t.push_back(quantity("sample.block_y_max", FIELD(simulation.sample.block_y_max), "mm",
                        closed(0, 1.0), Reload::restart, "[D]",
                        "Top of the block, exclusive: 30 mm high with block_y_min [P]."));
+  t.push_back(quantity("sample.weak_particle_strength_factor",
+                       FIELD(simulation.sample.weak_particle_strength_factor), "", left_open(0, 1),
+                       Reload::restart, "[DEFAULT: 1 = none]",
+                       "The particle nearest sample.weak_particle_x/y has its strengths "
+                       "(sigma_c, sigma_t) multiplied by this: the weak spot where a tension "
+                       "plate's crack starts (docs/discretisation.md)."));
+  t.push_back(quantity("sample.weak_particle_x", FIELD(simulation.sample.weak_particle_position[0]),
+                       "mm", closed(0, 1.0), Reload::restart, "[DEFAULT: N1 centre]",
+                       "Where the weak particle is (the nearest particle of the sample)."));
+  t.push_back(quantity("sample.weak_particle_y", FIELD(simulation.sample.weak_particle_position[1]),
+                       "mm", closed(0, 1.0), Reload::restart, "[DEFAULT: N1 centre]",
+                       "Height of the weak particle (the nearest particle of the sample) and of "
+                       "the edge notch."));
+  t.push_back(quantity("sample.notch_length", FIELD(simulation.sample.notch_length), "mm",
+                       closed(0, 1.0), Reload::restart, "[DEFAULT: 0 = none]",
+                       "Edge notch: the particles within dx/2 of the height "
+                       "sample.weak_particle_y and closer than this to the sample's left edge "
+                       "are removed (a one-row slit where a tension crack starts)."));
   t.push_back(quantity("sample.rectangle_width", FIELD(simulation.sample.rectangle_width), "mm",
                        left_open(0, 1.0), Reload::restart, "[DEFAULT]",
                        "Width of the centred rectangle (shape = rectangle)."));
@@ -347,10 +365,13 @@ void add_loading_keys(std::vector<Param>& t) {
       "loading.test", FIELD(simulation.loading.test),
       {{"none", LoadingTest::none},
        {"brazilian", LoadingTest::brazilian},
-       {"ucs", LoadingTest::ucs}},
+       {"ucs", LoadingTest::ucs},
+       {"tension", LoadingTest::tension}},
       Reload::restart, "[P]",
       "none (free body), brazilian (disc, sigma_t = 2 P / (pi D)), ucs (block, sigma_c = P / "
-      "W)."));
+      "W), tension (block pulled by its end faces, glued grips with free lateral slip, "
+      "sigma_t = P / W with the tensile load positive; not in the paper, "
+      "docs/discretisation.md)."));
   t.push_back(quantity("loading.strain_rate", FIELD(simulation.loading.strain_rate), "/s",
                        left_open(0, 1e6), Reload::live, "[DEFAULT]",
                        "Nominal strain rate after the ramp; platen speed v0 = rate L / 2 with "

@@ -31,6 +31,8 @@ const char* test_name(LoadingTest t) {
       return "brazilian";
     case LoadingTest::ucs:
       return "ucs";
+    case LoadingTest::tension:
+      return "tension";
   }
   return "none";
 }
@@ -73,7 +75,8 @@ std::string run_summary_json(const RunSummaryInputs& in, bool compact) {
   j["peak_force_N_per_m"] = peak ? Json(t.peak.force) : Json(nullptr);
   j["strength_Pa"] = peak ? Json(t.peak.stress) : Json(nullptr);
   j["strength_formula"] = m.test == LoadingTest::brazilian ? "2 P_max / (pi D), D = loaded width"
-                          : m.test == LoadingTest::ucs     ? "P_max / W"
+                          : m.test == LoadingTest::ucs || m.test == LoadingTest::tension
+                              ? "P_max / W"
                                                            : "none";
   j["loaded_width_m"] = m.loaded_width;
   j["nominal_length_m"] = m.nominal_length;

@@ -83,7 +83,10 @@ void describe_loading(std::ostream& out, const ScenarioConfig& c) {
     // eps_dot = 2 v0 / L with both platens moving, v0 / L with one (physics.md 5.2).
     const double speed =
         l.one_platen_moving ? l.strain_rate * length : 0.5 * l.strain_rate * length;
-    out << "loading:   " << (l.test == LoadingTest::brazilian ? "brazilian" : "ucs")
+    out << "loading:   "
+        << (l.test == LoadingTest::brazilian ? "brazilian"
+            : l.test == LoadingTest::ucs     ? "ucs"
+                                             : "tension")
         << ", strain rate " << format_quantity(l.strain_rate, "/s")
         << " after the ramp, L = " << mm(length) << "\n"
         << "           platen speed v0 = " << (l.one_platen_moving ? "rate L = " : "rate L / 2 = ")

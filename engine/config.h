@@ -80,6 +80,14 @@ struct SampleConfig {
   double block_y_max = 65.0e-3;                          // [m] (exclusive)
   double rectangle_width = 10.0e-3;                      // [m] (shape = rectangle)
   double rectangle_height = 10.0e-3;                     // [m] (shape = rectangle)
+  // One weak particle: the particle of the cut sample nearest weak_particle_position has its
+  // strength scale (sigma_c, sigma_t) multiplied by this factor; 1 = none. [DEFAULT]
+  double weak_particle_strength_factor = 1.0;             // [-]
+  std::array<double, 2> weak_particle_position = {25.0e-3, 50.0e-3};  // [m] [DEFAULT: N1 centre]
+  // An edge notch: the particles with centres within dx/2 of the height weak_particle_position[1]
+  // and less than this from the sample's left edge (its leftmost centre - dx/2) are removed;
+  // 0 = none. [DEFAULT]
+  double notch_length = 0.0;  // [m]
   bool operator==(const SampleConfig&) const = default;
 };
 
@@ -133,6 +141,11 @@ enum class LoadingTest {
   none,       // no platens (free body)
   brazilian,  // disc between flat platens, strength 2 P / (pi D)
   ucs,        // block between platens, strength P / W
+  // block pulled apart by its end faces, strength P / W with the tensile load P positive. The
+  // platens move outwards; their mirror ghosts (physics.md 5.4) copy the face particles'
+  // stress, so a tensile stress is carried across the plane as across a symmetry plane: the
+  // ends are glued grips with free lateral slip (docs/discretisation.md).
+  tension,
 };
 
 // Rigid platens and their velocity ramp (physics.md sections 5.1-5.4).

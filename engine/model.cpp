@@ -127,6 +127,10 @@ void set_up_platens(Model& m, const SimulationConfig& c) {
   // physics.md 5.4: planes at the outermost particle centres +- dx/2
   p.start_y[0] = m.sample_extent.y_max + 0.5 * m.spacing;
   p.start_y[1] = m.sample_extent.y_min - 0.5 * m.spacing;
+  if (c.loading.test == LoadingTest::tension) {  // the grips move outwards
+    p.direction[0] = 1.0;
+    p.direction[1] = -1.0;
+  }
   p.moving[0] = true;
   p.moving[1] = !c.loading.one_platen_moving;
   p.speed = platen_speed_for_rate(c.loading, m.nominal_length);

@@ -20,7 +20,7 @@ namespace rockfrac {
 struct Platens {
   bool enabled = false;
   double start_y[2] = {0, 0};    // planes at t = 0: [0] top, [1] bottom [m]
-  double direction[2] = {-1, 1}; // unit normal motion: top moves down, bottom up
+  double direction[2] = {-1, 1}; // unit normal motion: top moves down, bottom up (tension: out)
   bool moving[2] = {true, true};
   double speed = 0.0;            // v0 of each moving platen after the ramp [m/s] (live)
   double ramp_time = 0.0;        // t0 [s]

@@ -7,7 +7,8 @@ namespace rockfrac {
 double stress_from_force(const Model& m, double force) {
   switch (m.test) {
     case LoadingTest::brazilian: return 2.0 * force / (std::numbers::pi * m.loaded_width);
-    case LoadingTest::ucs: return force / m.loaded_width;
+    case LoadingTest::ucs:
+    case LoadingTest::tension: return force / m.loaded_width;
     case LoadingTest::none: return 0.0;
   }
   return 0.0;
@@ -19,8 +20,10 @@ PlatenReading read_platens(const Model& m, const Scratch& w) {
   r.time = f.time;
   r.displacement = f.closure;
   r.nominal_strain = m.nominal_length > 0.0 ? f.closure / m.nominal_length : 0.0;
-  r.force_top = -f.force_y[0];
-  r.force_bottom = f.force_y[1];
+  // compression tests: the compressive load; tension: the tensile load, both positive
+  const double sign = m.test == LoadingTest::tension ? -1.0 : 1.0;
+  r.force_top = -sign * f.force_y[0];
+  r.force_bottom = sign * f.force_y[1];
   r.force_average = 0.5 * (r.force_top + r.force_bottom);
   r.stress = stress_from_force(m, r.force_average);
   return r;

@@ -1,5 +1,6 @@
 // Measured quantities of a run (physics.md 5.5, 5.7, 6 stage 9).
 //   P_top = -F_top,y, P_bot = +F_bot,y, P_avg = (P_top + P_bot)/2   [N/m] compressive load
+//   (tension: P_top = +F_top,y, P_bot = -F_bot,y, the tensile load; stress P / W)
 //   Brazilian strength   sigma_t = 2 P / (pi D)  (Eq. 8, per unit thickness)
 //   UCS stress           sigma_c = P / W
 //   mean pressure        pbar = sum_i V_i p_c,i / sum_i V_i, p_c = -(sxx + syy)/3, V = m/rho
@@ -15,7 +16,7 @@ namespace rockfrac {
 
 struct PlatenReading {
   double time = 0.0;             // t_n of the forces [s]
-  double displacement = 0.0;     // platen closure (sum of both platens' travel) [m]
+  double displacement = 0.0;     // platen closure (tension: opening), both platens' travel [m]
   double nominal_strain = 0.0;   // closure / L [-]
   double force_top = 0.0;        // P_top, compressive positive [N/m]
   double force_bottom = 0.0;     // P_bot [N/m]

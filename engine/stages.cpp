@@ -397,6 +397,7 @@ void sum_platen_forces(const Model& m, const State& s, Scratch& w) {
   PlatenForces& f = w.platen_forces;
   f.time = s.time;
   f.closure = (m.platens.start_y[0] - s.platen_y[0]) + (s.platen_y[1] - m.platens.start_y[1]);
+  if (m.test == LoadingTest::tension) f.closure = -f.closure;  // the opening of the grips
   for (int wall = 0; wall < 2; ++wall) {
     double fx = 0, fy = 0;
     if (m.platens.enabled)

@@ -3,6 +3,8 @@
 // (2.8), and the samples cut from N1 (2.2). The stages are in their own files (specimen.h).
 #include "engine/specimen/specimen.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "engine/hash.h"
@@ -164,7 +166,35 @@ Specimen build_n1_specimen(const SimulationConfig& config, const WorkMonitor& mo
 }
 
 Specimen cut_specimen(const Specimen& n1, const LatticeConfig& lattice, const SampleConfig& sample) {
-  return select_particles(n1, cut_sample(lattice_of(n1, lattice), sample), shape_name(sample.shape));
+  Specimen s =
+      select_particles(n1, cut_sample(lattice_of(n1, lattice), sample), shape_name(sample.shape));
+  weaken_nearest_particle(s, sample);
+  return cut_notch(s, sample);
+}
+
+Specimen cut_notch(const Specimen& specimen, const SampleConfig& sample) {
+  if (!(sample.notch_length > 0.0) || specimen.size() == 0) return specimen;
+  const double left = *std::min_element(specimen.x.begin(), specimen.x.end()) -
+                      0.5 * specimen.spacing;  // the material's edge [m]
+  std::vector<int> keep;
+  for (std::size_t k = 0; k < specimen.size(); ++k) {
+    const bool in_notch = specimen.x[k] < left + sample.notch_length &&
+                          std::abs(specimen.y[k] - sample.weak_particle_position[1]) <
+                              0.5 * specimen.spacing;
+    if (!in_notch) keep.push_back(static_cast<int>(k));
+  }
+  return select_particles(specimen, keep, specimen.shape);
+}
+
+void weaken_nearest_particle(Specimen& specimen, const SampleConfig& sample) {
+  if (sample.weak_particle_strength_factor == 1.0 || specimen.size() == 0) return;
+  const auto [px, py] = sample.weak_particle_position;
+  std::size_t nearest = 0;
+  for (std::size_t k = 1; k < specimen.size(); ++k)
+    if (std::hypot(specimen.x[k] - px, specimen.y[k] - py) <
+        std::hypot(specimen.x[nearest] - px, specimen.y[nearest] - py))
+      nearest = k;
+  specimen.strength_scale[nearest] *= sample.weak_particle_strength_factor;
 }
 
 Specimen build_specimen(const SimulationConfig& config, const WorkMonitor& monitor) {

@@ -67,8 +67,18 @@ struct Specimen {
 // `monitor` reaches the seed generation (seeds.h), the one stage that can take long.
 Specimen build_n1_specimen(const SimulationConfig& config, const WorkMonitor& monitor = {});
 
-// The sample of `sample` cut from n1 (built from `lattice`), inheriting its particles' data.
+// The sample of `sample` cut from n1 (built from `lattice`), inheriting its particles' data,
+// with its weak particle (weaken_nearest_particle) and notch (cut_notch).
 Specimen cut_specimen(const Specimen& n1, const LatticeConfig& lattice, const SampleConfig& sample);
+
+// The particle nearest sample.weak_particle_position (the first of equals) has its strength
+// scale multiplied by sample.weak_particle_strength_factor (nothing when it is 1): the weak
+// spot where the tension plate's crack starts.
+void weaken_nearest_particle(Specimen& specimen, const SampleConfig& sample);
+
+// specimen without the particles of sample's edge notch (notch_length from the left edge, at
+// the height weak_particle_position[1], one dx high); specimen itself when notch_length = 0.
+Specimen cut_notch(const Specimen& specimen, const SampleConfig& sample);
 
 // Build N1 and cut the sample of config.sample from its centre. Cut samples inherit N1's
 // minerals and Weibull samples particle by particle (physics.md 2.2).

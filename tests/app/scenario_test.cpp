@@ -28,8 +28,8 @@ std::vector<fs::path> scenario_files() {
 // Every file in scenarios/ loads and validates; sweeps load all their runs.
 TEST(Scenarios, EveryFileLoadsAndValidates) {
   const std::vector<fs::path> files = scenario_files();
-  // 3 bases, the main job, 2 x 5 rates, 2 quasi-static, n1, 3 fast, 6 sweeps.
-  EXPECT_EQ(files.size(), 26u);
+  // 4 bases, the main job, 2 x 5 rates, tension_50, 2 quasi-static, n1, 4 fast, 6 sweeps.
+  EXPECT_EQ(files.size(), 29u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     try {
