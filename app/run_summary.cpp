@@ -99,6 +99,16 @@ std::string run_summary_json(const RunSummaryInputs& in, bool compact) {
                     {"sizes", in.fragments.sizes},
                     {"particles_in_fragments", in.fragments.particles_in_fragments},
                     {"min_particles", in.fragment_min_particles}};
+  const CrackOrientation cracks = crack_orientation(m, *in.state, c.probes.crack_damage);
+  j["crack_orientation"] = {
+      {"mean_angle_to_load_axis_deg", number(cracks.mean_angle_to_load_degrees)},
+      {"angles_to_load_axis_deg", cracks.angles_to_load_degrees},
+      {"cluster_sizes", cracks.sizes},
+      {"particles", cracks.particles},
+      {"definition", "principal axis of each cluster of particles with D >= the crack damage "
+                     "(joined within 1.5 dx, >= 3 particles) at their reference positions; "
+                     "angle to the load axis y, 90 = normal to the load; mean weighted by "
+                     "cluster size (engine/analysis.h)"}};
   j["damaged_fraction"] = damaged_fraction(*in.state, c.probes.crack_damage);
   j["state_hash"] = hash_hex(state_hash(*in.state));
   j["wall_seconds"] = in.wall_seconds;

@@ -1,7 +1,9 @@
 #include "engine/analysis.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
+#include <numbers>
 #include <numeric>
 
 #include "engine/neighbours.h"
@@ -104,6 +106,54 @@ FragmentSummary find_fragments(const Model& m, const State& s, double full_damag
   f.largest = f.sizes.empty() ? 0 : f.sizes.front();
   f.particles_in_fragments = std::accumulate(f.sizes.begin(), f.sizes.end(), 0);
   return f;
+}
+
+namespace {
+
+// Angle of the principal axis of the points `members` to the y axis, in [0, 90] degrees.
+double principal_axis_angle_to_y(const std::vector<double>& x, const std::vector<double>& y,
+                                 const std::vector<int>& members) {
+  double mx = 0.0, my = 0.0;
+  for (int i : members) mx += x[i], my += y[i];
+  mx /= static_cast<double>(members.size());
+  my /= static_cast<double>(members.size());
+  double cxx = 0.0, cyy = 0.0, cxy = 0.0;  // covariance times the count [m^2]
+  for (int i : members) {
+    const double dx = x[i] - mx, dy = y[i] - my;
+    cxx += dx * dx, cyy += dy * dy, cxy += dx * dy;
+  }
+  const double phi = 0.5 * std::atan2(2.0 * cxy, cxx - cyy) * 180.0 / std::numbers::pi;
+  return 90.0 - std::abs(phi);
+}
+
+}  // namespace
+
+CrackOrientation crack_orientation(const std::vector<double>& x, const std::vector<double>& y,
+                                   const std::vector<double>& damage, double spacing,
+                                   double threshold, int min_size) {
+  std::vector<char> cracked(damage.size());
+  for (std::size_t i = 0; i < damage.size(); ++i) cracked[i] = damage[i] >= threshold;
+  const Components c = connected_components(x, y, cracked, 1.5 * spacing);
+  std::vector<std::vector<int>> members(c.count());
+  for (std::size_t i = 0; i < c.label.size(); ++i)
+    if (c.label[i] >= 0) members[c.label[i]].push_back(static_cast<int>(i));
+  CrackOrientation o;
+  double weighted = 0.0;
+  for (const std::vector<int>& cluster : members) {
+    if (static_cast<int>(cluster.size()) < min_size) continue;
+    const double angle = principal_axis_angle_to_y(x, y, cluster);
+    o.sizes.push_back(static_cast<int>(cluster.size()));
+    o.angles_to_load_degrees.push_back(angle);
+    o.particles += static_cast<int>(cluster.size());
+    weighted += angle * static_cast<double>(cluster.size());
+  }
+  o.mean_angle_to_load_degrees = o.particles > 0 ? weighted / o.particles : std::nan("");
+  return o;
+}
+
+CrackOrientation crack_orientation(const Model& m, const State& s, double threshold,
+                                   int min_size) {
+  return crack_orientation(m.x0, m.y0, s.damage, m.spacing, threshold, min_size);
 }
 
 int largest_crack(const Model& m, const State& s, double threshold) {

@@ -47,6 +47,27 @@ Components fragment_components(const State& s, double spacing, double full_damag
 FragmentSummary find_fragments(const Model& m, const State& s, double full_damage = 0.99,
                                int min_size = 10);
 
+// Orientation of the cracks (issue 10): every cluster of cracked particles (D >= threshold,
+// joined within 1.5 dx like the cracks above) of at least min_size particles, and the
+// principal axis of its particle centres (the eigenvector of the larger eigenvalue of their
+// covariance C: phi = atan2(2 C_xy, C_xx - C_yy) / 2 from the x axis). Its angle to the load
+// axis (y) is 90 - |phi| in [0, 90] degrees: 90 for a crack normal to the load (tension),
+// 0 for one along it (axial splitting), 45 for a diagonal shear band.
+struct CrackOrientation {
+  std::vector<int> sizes;                     // particles per cluster, in label order
+  std::vector<double> angles_to_load_degrees; // per cluster [deg]
+  int particles = 0;                          // in those clusters
+  // sum_k n_k a_k / sum_k n_k over the clusters, weighted by size [deg]; NaN without clusters
+  double mean_angle_to_load_degrees = 0.0;
+};
+CrackOrientation crack_orientation(const std::vector<double>& x, const std::vector<double>& y,
+                                   const std::vector<double>& damage, double spacing,
+                                   double threshold = 0.99, int min_size = 3);
+// The same on the model's reference positions (the crack where it formed in the specimen,
+// not where its fragments moved to).
+CrackOrientation crack_orientation(const Model& m, const State& s, double threshold = 0.99,
+                                   int min_size = 3);
+
 // Particles in the largest 8-connected set with D >= threshold (0 when none is cracked).
 int largest_crack(const Model& m, const State& s, double threshold = 0.99);
 

@@ -1,6 +1,9 @@
 // Fragments and cracks as connected sets (issue 7 definitions, engine/analysis.h).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "engine/analysis.h"
 #include "tests/engine/engine_fixtures.h"
 
@@ -76,6 +79,39 @@ TEST(Cracks, ScatteredDamageIsNotOneCrack) {
       sim.state.damage[i] = 0.995;
   EXPECT_EQ(largest_crack(sim.model, sim.state), 1);
   EXPECT_EQ(largest_crack(sim.model, sim.state, 0.999), 0);  // below the threshold
+}
+
+// crack_orientation on synthetic cracks: straight lines of cracked particles spaced dx along a
+// direction alpha from the x axis have their principal axis at 90 - |alpha| to the load axis
+// y, for any alpha; two lines far apart are two clusters, and the mean is weighted by size.
+TEST(Cracks, OrientationOfSyntheticLinesIsTheirAngleToTheLoadAxis) {
+  const double dx = 0.4e-3;
+  for (const double alpha : {0.0, 15.0, 30.0, 45.0, 60.0, 90.0, -30.0, 120.0}) {
+    std::vector<double> x, y, damage;
+    const double a = alpha * std::numbers::pi / 180.0;
+    for (int k = 0; k < 20; ++k) {
+      x.push_back(10e-3 + k * dx * std::cos(a));
+      y.push_back(10e-3 + k * dx * std::sin(a));
+      damage.push_back(1.0);
+    }
+    x.push_back(0.0), y.push_back(0.0), damage.push_back(0.5);  // intact: not in any cluster
+    const CrackOrientation o = crack_orientation(x, y, damage, dx);
+    ASSERT_EQ(o.sizes.size(), 1u) << alpha;
+    EXPECT_EQ(o.sizes[0], 20);
+    const double folded = std::abs(std::remainder(alpha, 180.0));  // to the x axis, [0, 90]
+    EXPECT_NEAR(o.angles_to_load_degrees[0], 90.0 - folded, 1e-9) << alpha;
+  }
+  // A horizontal line of 30 and a vertical one of 10, 20 mm apart: (30 * 90 + 10 * 0) / 40.
+  std::vector<double> x, y, damage;
+  for (int k = 0; k < 30; ++k) x.push_back(k * dx), y.push_back(0.0), damage.push_back(1.0);
+  for (int k = 0; k < 10; ++k) x.push_back(0.0), y.push_back(20e-3 + k * dx), damage.push_back(1.0);
+  x.push_back(30e-3), y.push_back(30e-3), damage.push_back(1.0);  // a lone particle: under 3
+  const CrackOrientation o = crack_orientation(x, y, damage, dx);
+  ASSERT_EQ(o.sizes.size(), 2u);
+  EXPECT_EQ(o.particles, 40);
+  EXPECT_NEAR(o.mean_angle_to_load_degrees, 67.5, 1e-9);
+  EXPECT_TRUE(std::isnan(crack_orientation(x, y, std::vector<double>(x.size(), 0.0), dx)
+                             .mean_angle_to_load_degrees));
 }
 
 }  // namespace
