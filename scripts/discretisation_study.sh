@@ -12,7 +12,7 @@
 #              first four)
 #   env: ROCKFRAC (default build/app/rockfrac), OUT (default runs/discretisation),
 #        JOBS (runs at a time, default 2), ANGLES (default "0 15 30 45")
-# Reruns skip a run whose summary.json exists. Writes OUT/DX_MM/report.md.
+# Reruns skip a run whose summary.json says it is complete. Writes OUT/DX_MM/report.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dx="${1:-1}"
@@ -51,7 +51,7 @@ for test in compression tension; do
   for preset in "${presets[@]}"; do
     for angle in $angles; do
       dir="$out/$test/$preset/$angle"
-      [ -f "$dir/summary.json" ] && continue
+      grep -qs '"status": "complete"' "$dir/summary.json" && continue
       commands+=("nice -n 10 $rockfrac run $(test_keys "$test") $(preset_keys "$preset") \
 --set lattice.spacing=${dx}mm --set lattice.rotation_degrees=$angle \
 --no-render --out $dir")
@@ -76,7 +76,7 @@ for test_dir in sorted(p for p in out.iterdir() if p.is_dir()):
                 lines.append(f"| {test_dir.name} | {preset_dir.name} | {angle_dir.name} | - | missing | - | - |")
                 continue
             j = json.loads(f.read_text())
-            s = j.get("strength_Pa")
+            s = j.get("strength_Pa") if j.get("status") == "complete" else None
             c = j.get("crack_orientation", {})
             a = c.get("mean_angle_to_load_axis_deg")
             pss = j.get("particle_steps_per_second")
