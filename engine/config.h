@@ -56,6 +56,11 @@ struct LatticeConfig {
   Arrangement arrangement = Arrangement::square;  // [P: square lattice]
   std::uint64_t arrangement_seed = 1;  // std::mt19937_64 seed of the blue-noise jitter [DEFAULT]
   int relaxation_iterations = 30;      // Lloyd iterations of blue_noise [DEFAULT; L: Lloyd 1982]
+  // Counter-clockwise rotation of the arrangement about N1's centre [degrees], inside the fixed
+  // N1, sample and platens (arrangement.h rotated_points_in_bands). 0 = unrotated [P].
+  // Rotating the arrangement by +theta is, relative to the lattice, rotating grains, sample
+  // and platens by -theta together (docs/discretisation.md).
+  double rotation_degrees = 0.0;
   bool operator==(const LatticeConfig&) const = default;
 };
 
@@ -75,6 +80,14 @@ struct SampleConfig {
   double block_y_max = 65.0e-3;                          // [m] (exclusive)
   double rectangle_width = 10.0e-3;                      // [m] (shape = rectangle)
   double rectangle_height = 10.0e-3;                     // [m] (shape = rectangle)
+  // One weak particle: the particle of the cut sample nearest weak_particle_position has its
+  // strength scale (sigma_c, sigma_t) multiplied by this factor; 1 = none. [DEFAULT]
+  double weak_particle_strength_factor = 1.0;             // [-]
+  std::array<double, 2> weak_particle_position = {25.0e-3, 50.0e-3};  // [m] [DEFAULT: N1 centre]
+  // An edge notch: the particles with centres within dx/2 of the height weak_particle_position[1]
+  // and less than this from the sample's left edge (its leftmost centre - dx/2) are removed;
+  // 0 = none. [DEFAULT]
+  double notch_length = 0.0;  // [m]
   bool operator==(const SampleConfig&) const = default;
 };
 
@@ -130,6 +143,11 @@ enum class LoadingTest {
   none,       // no platens (free body)
   brazilian,  // disc between flat platens, strength 2 P / (pi D)
   ucs,        // block between platens, strength P / W
+  // block pulled apart by its end faces, strength P / W with the tensile load P positive. The
+  // platens move outwards; their mirror ghosts (docs/engine.md §5.4) copy the face particles'
+  // stress, so a tensile stress is carried across the plane as across a symmetry plane: the
+  // ends are glued grips with free lateral slip (docs/discretisation.md).
+  tension,
 };
 
 // Rigid platens and their velocity ramp (docs/engine.md §5.1-§5.4).
