@@ -17,6 +17,7 @@ add_library(rockfrac_app_lib STATIC
   config/toml_document.cpp
   config/scenario_config.cpp
   config/config_schema.cpp
+  config/schema_table.cpp
   config/config_constraints.cpp
   config/schema_docs.cpp
   config/scenario.cpp

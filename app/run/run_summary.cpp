@@ -49,41 +49,13 @@ Json config_object(const ScenarioConfig& c) {
   return object;
 }
 
-}  // namespace
-
-std::string run_summary_json(const RunSummaryInputs& in, bool compact) {
+// The first crack, the fragments and the crack orientation of summary.json.
+void add_crack_fields(Json& j, const RunSummaryInputs& in) {
   const ScenarioConfig& c = *in.config;
   const Model& m = *in.model;
   const TrackerState& t = *in.tracker;
   const bool peak = t.peak.step >= 0;
   const CrackRecord& crack = t.first_crack;
-  Json j;
-  j["scenario"] = c.scenario.name;
-  j["description"] = c.scenario.description;
-  j["scenario_file"] = in.scenario_file;
-  j["test"] = test_name(m.test);
-  j["status"] = in.status;
-  j["stop_reason"] = stop_reason_name(t.stop);
-  j["strain_rate_per_s"] = c.simulation.loading.strain_rate;
-  j["particles"] = m.particle_count;
-  j["spacing_m"] = m.spacing;
-  j["smoothing_length_m"] = m.smoothing_length;
-  j["steps"] = in.state->step;
-  j["dt_s"] = m.dt;
-  j["time_s"] = in.state->time;
-  j["frames"] = in.frames;
-  j["peak_force_N_per_m"] = peak ? Json(t.peak.force) : Json(nullptr);
-  j["strength_Pa"] = peak ? Json(t.peak.stress) : Json(nullptr);
-  j["strength_formula"] = m.test == LoadingTest::brazilian ? "2 P_max / (pi D), D = loaded width"
-                          : m.test == LoadingTest::ucs || m.test == LoadingTest::tension
-                              ? "P_max / W"
-                                                           : "none";
-  j["loaded_width_m"] = m.loaded_width;
-  j["nominal_length_m"] = m.nominal_length;
-  j["time_of_peak_s"] = peak ? Json(t.peak.time) : Json(nullptr);
-  j["nominal_strain_at_peak"] = peak ? Json(t.peak.nominal_strain) : Json(nullptr);
-  j["mean_pressure_at_peak_Pa"] = peak ? Json(t.peak.mean_pressure) : Json(nullptr);
-  j["strain_rate_at_peak_per_s"] = peak ? Json(t.peak.strain_rate) : Json(nullptr);
   j["first_crack_time_s"] = crack.found ? Json(crack.time) : Json(nullptr);
   j["first_crack_nominal_strain"] = crack.found ? Json(crack.nominal_strain) : Json(nullptr);
   j["first_crack_force_N_per_m"] = crack.found ? Json(crack.force) : Json(nullptr);
@@ -109,6 +81,43 @@ std::string run_summary_json(const RunSummaryInputs& in, bool compact) {
                      "(joined within 1.5 dx, >= 3 particles) at their reference positions; "
                      "angle to the load axis y, 90 = normal to the load; mean weighted by "
                      "cluster size (engine/analysis.h)"}};
+}
+
+}  // namespace
+
+std::string run_summary_json(const RunSummaryInputs& in, bool compact) {
+  const ScenarioConfig& c = *in.config;
+  const Model& m = *in.model;
+  const TrackerState& t = *in.tracker;
+  const bool peak = t.peak.step >= 0;
+  Json j;
+  j["scenario"] = c.scenario.name;
+  j["description"] = c.scenario.description;
+  j["scenario_file"] = in.scenario_file;
+  j["test"] = test_name(m.test);
+  j["status"] = in.status;
+  j["stop_reason"] = stop_reason_name(t.stop);
+  j["strain_rate_per_s"] = c.simulation.loading.strain_rate;
+  j["particles"] = m.particle_count;
+  j["spacing_m"] = m.spacing;
+  j["smoothing_length_m"] = m.smoothing_length;
+  j["steps"] = in.state->step;
+  j["dt_s"] = m.dt;
+  j["time_s"] = in.state->time;
+  j["frames"] = in.frames;
+  j["peak_force_N_per_m"] = peak ? Json(t.peak.force) : Json(nullptr);
+  j["strength_Pa"] = peak ? Json(t.peak.stress) : Json(nullptr);
+  j["strength_formula"] = m.test == LoadingTest::brazilian ? "2 P_max / (pi D), D = loaded width"
+                          : m.test == LoadingTest::ucs || m.test == LoadingTest::tension
+                              ? "P_max / W"
+                              : "none";
+  j["loaded_width_m"] = m.loaded_width;
+  j["nominal_length_m"] = m.nominal_length;
+  j["time_of_peak_s"] = peak ? Json(t.peak.time) : Json(nullptr);
+  j["nominal_strain_at_peak"] = peak ? Json(t.peak.nominal_strain) : Json(nullptr);
+  j["mean_pressure_at_peak_Pa"] = peak ? Json(t.peak.mean_pressure) : Json(nullptr);
+  j["strain_rate_at_peak_per_s"] = peak ? Json(t.peak.strain_rate) : Json(nullptr);
+  add_crack_fields(j, in);
   j["damaged_fraction"] = damaged_fraction(*in.state, c.probes.crack_damage);
   j["state_hash"] = hash_hex(state_hash(*in.state));
   j["wall_seconds"] = in.wall_seconds;
