@@ -45,8 +45,10 @@ struct StrengthRow {
   std::optional<StudyRow> study = std::nullopt;  // set for every row of a study's table
 };
 
-// The study's rows: per test, the reference first, then the dynamic runs by rate.
+// The study's rows: per test, the reference first, then the dynamic runs by rate. The rows point
+// into `series` (StudyRow::run), so it must outlive them: a temporary is refused at compile time.
 std::vector<StrengthRow> study_strength_rows(const std::vector<TestSeries>& series);
+std::vector<StrengthRow> study_strength_rows(std::vector<TestSeries>&& series) = delete;
 
 // The table of `rows` (all from a sweep or all from a study, as the first row says).
 std::string strengths_csv(const std::vector<StrengthRow>& rows);

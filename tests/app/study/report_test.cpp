@@ -114,8 +114,8 @@ TEST(ReportDif, BothNormalisations) {
 
 // The study's strengths table: the sweep's columns (SI) with the study's among them.
 TEST(ReportStrengths, TheStudyTableHasTheSweepColumnsAndItsOwn) {
-  const TestSeries s = study({4.0, 6.0});
-  const std::vector<StrengthRow> rows = study_strength_rows({s});
+  const std::vector<TestSeries> series = {study({4.0, 6.0})};  // the rows point into it
+  const std::vector<StrengthRow> rows = study_strength_rows(series);
   ASSERT_EQ(rows.size(), 3u);
   const std::string csv = strengths_csv(rows);
   EXPECT_EQ(csv.substr(0, csv.find(",fragments,")),
