@@ -51,6 +51,7 @@ add_library(rockfrac_app_lib STATIC
   live/live_page.cpp
   # app/study/: sweeps of runs and the report over them
   study/sweep_runner.cpp
+  study/sweep_slots.cpp
   study/report_runs.cpp
   study/report_figures.cpp
   study/strengths_table.cpp
@@ -66,6 +67,33 @@ target_link_libraries(rockfrac_app_lib
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB
           PkgConfig::CPP_HTTPLIB)
 target_compile_definitions(rockfrac_app_lib PRIVATE ROCKFRAC_VERSION="${PROJECT_VERSION}")
+
+# The MPI sweep (`mpirun -np N rockfrac sweep`, app/study/sweep_mpi.h, docs/scaling.md): an
+# optional dependency. Without MPI (libopenmpi-dev; scripts/install-deps.sh --with-mpi) or
+# with -DROCKFRAC_MPI=OFF everything else builds and tests, and a sweep started by an MPI
+# launcher is refused with that reason.
+option(ROCKFRAC_MPI "Build the MPI sweep when MPI is found" ON)
+set(ROCKFRAC_HAVE_MPI OFF CACHE INTERNAL "whether the MPI sweep is built (tests/ reads it)")
+if(ROCKFRAC_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    # An object library of its own, so that MPI's flags reach sweep_mpi.cpp only (and the
+    # rest of the app keeps its ccache hits); the one define goes to sweep_runner.cpp.
+    add_library(rockfrac_sweep_mpi OBJECT study/sweep_mpi.cpp)
+    target_link_libraries(rockfrac_sweep_mpi PRIVATE rockfrac_settings rockfrac_engine
+                          rockfrac_render MPI::MPI_CXX)
+    target_sources(rockfrac_app_lib PRIVATE $<TARGET_OBJECTS:rockfrac_sweep_mpi>)
+    target_link_libraries(rockfrac_app_lib PUBLIC ${MPI_CXX_LIBRARIES})
+    set_source_files_properties(study/sweep_runner.cpp PROPERTIES
+                                COMPILE_DEFINITIONS ROCKFRAC_HAVE_MPI=1)
+    set(ROCKFRAC_HAVE_MPI ON CACHE INTERNAL "whether the MPI sweep is built (tests/ reads it)")
+    set(ROCKFRAC_MPIEXEC "${MPIEXEC_EXECUTABLE}" CACHE INTERNAL "the MPI launcher of the tests")
+    message(STATUS "rockfrac: the MPI sweep is built (${MPIEXEC_EXECUTABLE})")
+  else()
+    message(STATUS "rockfrac: MPI not found; sweeps run on one machine (install libopenmpi-dev "
+                   "for mpirun -np N rockfrac sweep)")
+  endif()
+endif()
 
 add_executable(rockfrac cli/main.cpp)
 target_link_libraries(rockfrac PRIVATE rockfrac_app_lib)

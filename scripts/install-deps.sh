@@ -3,7 +3,8 @@
 # Idempotent: packages already installed are skipped, and apt is not touched at all
 # when nothing is missing, so a second run takes well under a second.
 #
-#   bash scripts/install-deps.sh          # as root (or with sudo available)
+#   bash scripts/install-deps.sh             # as root (or with sudo available)
+#   bash scripts/install-deps.sh --with-mpi  # also OpenMPI, for `mpirun -np N rockfrac sweep`
 #
 # Why each package is here:
 #   g++ cmake make pkg-config   the toolchain (C++20, CMake >= 3.25)
@@ -21,7 +22,19 @@
 #   ccache                      faster rebuilds on 2 cores (used automatically when present)
 #   libcpp-httplib-dev          the HTTP server of `--serve`, the live web view (a shared library)
 #   chromium                    the headless browser of the live-view page test (large, ~300 MB)
+# Only with --with-mpi (an optional extra: without it everything but the MPI sweep builds and
+# tests, and a cluster brings its own MPI; docs/scaling.md):
+#   openmpi-bin libopenmpi-dev  mpirun and the MPI library of the MPI sweep (app/study/sweep_mpi.h)
 set -euo pipefail
+
+with_mpi=0
+for arg in "$@"; do
+  case "$arg" in
+    --with-mpi) with_mpi=1 ;;
+    -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "install-deps: unknown option '$arg' (--with-mpi, --help)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   g++ cmake make pkg-config
@@ -30,6 +43,7 @@ packages=(
   ffmpeg gnuplot-nox fonts-dejavu-core ccache
   libcpp-httplib-dev chromium
 )
+if [ "$with_mpi" -eq 1 ]; then packages+=(openmpi-bin libopenmpi-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

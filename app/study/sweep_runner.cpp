@@ -1,16 +1,17 @@
 #include "app/study/sweep_runner.h"
 
-#include <signal.h>
-#include <sys/wait.h>
-
-#include <cmath>
 #include <deque>
+#include <memory>
 #include <ostream>
+#include <stdexcept>
 
 #include "app/config/scenario.h"
+#include "app/study/sweep_slots.h"
 #include "app/sys/atomic_file.h"
 #include "app/sys/process.h"
-#include "engine/format.h"
+#ifdef ROCKFRAC_HAVE_MPI
+#include "app/study/sweep_mpi.h"
+#endif
 
 namespace rockfrac::app {
 
@@ -18,158 +19,139 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct PlannedRun {
-  const SweepRun* run = nullptr;
-  fs::path dir;
-  ScenarioConfig config;  // as written to scenario.toml
-  bool resume = false;
-  pid_t pid = -1;
-  int exit_code = -1;
-};
-
-// Whether dir holds the complete result of this configuration (the thread count aside:
-// results do not depend on it, and --jobs sets it).
-bool already_done(const fs::path& dir, const ScenarioConfig& config) {
-  std::error_code ec;
-  if (!fs::exists(dir / "summary.json", ec)) return false;
-  try {
-    const RunResult r = read_run_summary(dir / "summary.json");
-    if (r.status != "complete") return false;
-    ScenarioConfig done = load_scenario_text(r.config_toml, (dir / "summary.json").string()).config;
-    done.run.threads = config.run.threads;
-    return done == config;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-std::vector<std::string> child_arguments(const fs::path& executable, const PlannedRun& p) {
-  std::vector<std::string> argv = {executable.string(), "run", (p.dir / "scenario.toml").string()};
-  if (p.resume) {
-    argv.insert(argv.end(), {"--resume", p.dir.string()});
-  } else {
-    argv.insert(argv.end(), {"--out", p.dir.string()});
-  }
-  return argv;
-}
-
-class Scheduler {
- public:
-  Scheduler(std::vector<PlannedRun>& runs, const SweepEnvironment& env, int jobs)
-      : runs_(runs), env_(env), jobs_(jobs) {}
-
-  // Runs everything; false when interrupted.
-  bool run_all(InterruptSignals& signals) {
-    std::deque<PlannedRun*> queue;
-    for (PlannedRun& p : runs_)
-      if (p.exit_code != 0) queue.push_back(&p);
-    const std::size_t total = queue.size();
-    std::size_t done = 0;
-    while (!queue.empty() || !running_.empty()) {
-      while (!interrupted_ && !queue.empty() && static_cast<int>(running_.size()) < jobs_) {
-        start(*queue.front());
-        queue.pop_front();
-      }
-      if (signals.wait(0.1)) interrupt();
-      for (auto it = running_.begin(); it != running_.end();) {
-        int status = 0;
-        if (waitpid((*it)->pid, &status, WNOHANG) != (*it)->pid) {
-          ++it;
-          continue;
-        }
-        PlannedRun& p = **it;
-        p.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-        *env_.out << "[" << ++done << "/" << total << "] " << p.run->name << ": "
-                  << (p.exit_code == 0     ? "done"
-                      : p.exit_code == 130 ? "interrupted (checkpointed)"
-                                           : "failed with exit code " + std::to_string(p.exit_code))
-                  << " (" << (p.dir / "log.txt").string() << ")\n"
-                  << std::flush;
-        it = running_.erase(it);
-      }
-      if (interrupted_ && running_.empty()) break;
-    }
-    return !interrupted_;
-  }
-
- private:
-  void start(PlannedRun& p) {
-    std::string error;
-    p.pid = start_process(child_arguments(env_.executable, p), p.dir / "log.txt", true, error);
-    if (p.pid < 0) {
-      p.exit_code = -1;
-      *env_.err << "rockfrac sweep: " << p.run->name << ": " << error << "\n";
-      return;
-    }
-    *env_.out << "started " << p.run->name << (p.resume ? " (resuming its checkpoint)" : "") << "\n"
-              << std::flush;
-    running_.push_back(&p);
-  }
-
-  void interrupt() {
-    if (!interrupted_)
-      *env_.err << "rockfrac sweep: interrupt: stopping the " << running_.size()
-                << " running runs (they checkpoint); no new runs start\n";
-    interrupted_ = true;
-    for (PlannedRun* p : running_) kill(p->pid, SIGINT);
-  }
-
-  std::vector<PlannedRun>& runs_;
-  const SweepEnvironment& env_;
-  int jobs_;
-  std::vector<PlannedRun*> running_;
-  bool interrupted_ = false;
-};
-
-}  // namespace
-
-int run_sweep(const SweepRequest& request, const SweepEnvironment& env) {
-  InterruptSignals signals;  // the sweep has no threads; children get an empty mask
-  try {
-    prepare_output_folder(request.out_dir);
-    std::vector<PlannedRun> planned;
-    for (const SweepRun& run : request.plan.runs) {
-      PlannedRun p;
-      p.run = &run;
-      p.dir = request.out_dir / run.name;
-      p.config = run.scenario.config;
-      if (request.jobs > 1) p.config.run.threads = 1;
+// Every run's folder and configuration; `write` (one machine, or the MPI master) writes each
+// scenario.toml and skips the runs already complete.
+std::vector<PlannedRun> plan_runs(const SweepRequest& request, int threads, bool write,
+                                  std::ostream& out) {
+  if (write) prepare_output_folder(request.out_dir);
+  std::vector<PlannedRun> planned;
+  for (const SweepRun& run : request.plan.runs) {
+    PlannedRun p;
+    p.run = &run;
+    p.dir = request.out_dir / run.name;
+    p.config = run.scenario.config;
+    if (threads > 0) p.config.run.threads = threads;
+    p.cost = run_cost(p.config);
+    if (write) {
       prepare_output_folder(p.dir);
       write_file_atomically(p.dir / "scenario.toml",
                             dump_config(p.config, {version_text() + ": run " + run.name +
                                                    " of sweep " + request.plan.file.string()}));
-      std::error_code ec;
       if (already_done(p.dir, p.config)) {
         p.exit_code = 0;
-        *env.out << "skipped " << run.name << ": complete in " << p.dir.string() << "\n";
-      } else {
-        p.resume = fs::exists(p.dir / "checkpoint.bin", ec);
+        out << "skipped " << run.name << ": complete in " << p.dir.string() << "\n";
       }
-      planned.push_back(std::move(p));
     }
-    Scheduler scheduler(planned, env, request.jobs);
-    const bool finished = scheduler.run_all(signals);
+    planned.push_back(std::move(p));
+  }
+  return planned;
+}
 
-    std::vector<StrengthRow> rows;
-    for (const PlannedRun& p : planned) {
-      StrengthRow row{p.run->name, p.run->varied, false, {}};
-      try {
-        row.result = read_run_summary(p.dir / "summary.json");
-        row.has_result = true;
-      } catch (const std::exception&) {
-      }
-      rows.push_back(std::move(row));
+// The runs on this machine, longest first, at most `jobs` at a time; false when interrupted.
+bool run_locally(std::vector<PlannedRun>& runs, RunSlots& slots, InterruptSignals& signals,
+                 std::ostream& out) {
+  const std::vector<std::size_t> order = longest_first(runs);
+  std::deque<std::size_t> queue(order.begin(), order.end());
+  std::size_t done = 0;
+  bool interrupted = false;
+  auto ended = [&](std::size_t k) {
+    out << "[" << ++done << "/" << order.size() << "] " << runs[k].run->name << ": "
+        << outcome_text(runs[k].exit_code) << " (" << (runs[k].dir / "log.txt").string() << ")\n"
+        << std::flush;
+  };
+  while (!queue.empty() || !slots.idle()) {
+    while (!interrupted && !queue.empty() && slots.has_room()) {
+      const std::size_t k = queue.front();
+      queue.pop_front();
+      if (!slots.start(k, runs[k])) ended(k);
     }
-    write_file_atomically(request.out_dir / "strengths.csv", strengths_csv(rows));
-    write_file_atomically(request.out_dir / "strengths.md",
-                          "# Sweep " + request.plan.name + "\n\n" + strengths_markdown(rows));
-    *env.out << "\n"
-             << strengths_markdown(rows) << "\nwrote "
-             << (request.out_dir / "strengths.csv").string() << " and strengths.md\n";
-    if (!finished) return exit_interrupted;
-    for (const PlannedRun& p : planned)
-      if (p.exit_code != 0) return exit_run_failed;
+    if (signals.wait(0.1) && !interrupted) {
+      out << "rockfrac sweep: interrupt: the running runs checkpoint and stop; no new runs "
+             "start\n" << std::flush;
+      interrupted = true;
+      slots.interrupt();
+    }
+    for (std::size_t k : slots.reap(runs)) ended(k);
+    if (interrupted && slots.idle()) break;
+  }
+  return !interrupted;
+}
+
+// strengths.csv and strengths.md of what is done; the exit code of the sweep.
+int write_strengths(const SweepRequest& request, const std::vector<PlannedRun>& planned,
+                    bool finished, std::ostream& out) {
+  std::vector<StrengthRow> rows;
+  for (const PlannedRun& p : planned) {
+    StrengthRow row{p.run->name, p.run->varied, false, {}};
+    try {
+      row.result = read_run_summary(p.dir / "summary.json");
+      row.has_result = true;
+    } catch (const std::exception&) {
+    }
+    rows.push_back(std::move(row));
+  }
+  write_file_atomically(request.out_dir / "strengths.csv", strengths_csv(rows));
+  write_file_atomically(request.out_dir / "strengths.md",
+                        "# Sweep " + request.plan.name + "\n\n" + strengths_markdown(rows));
+  out << "\n" << strengths_markdown(rows) << "\nwrote "
+      << (request.out_dir / "strengths.csv").string() << " and strengths.md\n";
+  if (!finished) return exit_interrupted;
+  for (const PlannedRun& p : planned)
+    if (p.exit_code != 0) return exit_run_failed;
+  return exit_ok;
+}
+
+int run_on_one_machine(const SweepRequest& request, const SweepEnvironment& env,
+                       InterruptSignals& signals) {
+  std::vector<PlannedRun> planned = plan_runs(request, threads_per_run(request.jobs, 1), true, *env.out);
+  bool finished = false;
+  {
+    RunSlots slots(env.executable, request.jobs, *env.out, *env.err);
+    finished = run_locally(planned, slots, signals, *env.out);
+  }
+  return write_strengths(request, planned, finished, *env.out);
+}
+
+#ifdef ROCKFRAC_HAVE_MPI
+int run_on_ranks(const SweepRequest& request, const SweepEnvironment& env,
+                 InterruptSignals& signals) {
+  MpiJob job;  // after InterruptSignals: MPI's threads inherit the blocked mask
+  if (job.size() == 1) return run_on_one_machine(request, env, signals);
+  const int threads = threads_per_run(request.jobs, job.ranks_on_node());
+  if (job.rank() != 0) {
+    std::vector<PlannedRun> planned = plan_runs(request, threads, false, *env.out);
+    RunSlots slots(env.executable, request.jobs, *env.out, *env.err);
+    run_worker(job, planned, slots, request.jobs, signals);
     return exit_ok;
+  }
+  std::vector<PlannedRun> planned = plan_runs(request, threads, true, *env.out);
+  *env.out << "rockfrac sweep: " << job.size() << " MPI ranks x " << request.jobs << " runs at a time, "
+           << (threads > 0 ? std::to_string(threads) : std::string("the scenario's"))
+           << " threads per run\n" << std::flush;
+  bool finished = false;
+  {
+    RunSlots slots(env.executable, request.jobs, *env.out, *env.err);
+    finished = run_master(job, planned, longest_first(planned), slots, request.jobs, signals, *env.out);
+  }
+  return write_strengths(request, planned, finished, *env.out);
+}
+#endif
+
+}  // namespace
+
+int run_sweep(const SweepRequest& request, const SweepEnvironment& env) {
+  InterruptSignals signals;  // before any thread (MPI's too); children get an empty mask
+  try {
+#ifdef ROCKFRAC_HAVE_MPI
+    if (launched_as_rank()) return run_on_ranks(request, env, signals);
+#else
+    if (launched_as_rank())
+      throw std::runtime_error(
+          "started by an MPI launcher, but this rockfrac was built without MPI (install "
+          "libopenmpi-dev, e.g. scripts/install-deps.sh --with-mpi, and build again); every rank "
+          "would run the whole sweep into the same folder");
+#endif
+    return run_on_one_machine(request, env, signals);
   } catch (const std::exception& e) {
     *env.err << "rockfrac sweep: " << e.what() << "\n";
     return exit_run_failed;

@@ -2,6 +2,8 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <stdexcept>
 #include <thread>
 
 extern char** environ;
@@ -105,6 +108,58 @@ int wait_process_unless(pid_t pid, const std::function<bool()>& stop) {
 }
 
 }  // namespace
+
+pid_t start_supervised_process(const std::vector<std::string>& argv,
+                               const std::filesystem::path& log, std::string& error) {
+  std::vector<char*> args;  // built before fork(): the child may not allocate
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const std::string log_path = log.string();
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    error = "cannot start " + argv[0] + ": " + std::strerror(errno);
+    return -1;
+  }
+  if (pid > 0) return pid;
+  // The child: async-signal-safe calls only, then execv; exit code 127 when it fails.
+  if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) _exit(127);
+  setpgid(0, 0);
+  const int in = open("/dev/null", O_RDONLY);
+  if (in >= 0) dup2(in, STDIN_FILENO);
+  if (!log_path.empty()) {
+    const int out = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (out < 0) _exit(127);
+    dup2(out, STDOUT_FILENO);
+    dup2(out, STDERR_FILENO);
+  }
+  struct sigaction defaults {};
+  defaults.sa_handler = SIG_DFL;
+  for (int s : {SIGINT, SIGTERM, SIGPIPE}) sigaction(s, &defaults, nullptr);
+  sigset_t none;
+  sigemptyset(&none);
+  sigprocmask(SIG_SETMASK, &none, nullptr);
+  execv(args[0], args.data());
+  _exit(127);
+}
+
+FolderLock::FolderLock(const std::filesystem::path& dir, bool* waited) {
+  const std::filesystem::path file = dir / ".lock";
+  fd_ = open(file.c_str(), O_RDWR | O_CREAT, 0644);  // no O_CLOEXEC: children inherit it
+  if (fd_ < 0) throw std::runtime_error("cannot open " + file.string() + ": " + std::strerror(errno));
+  const bool free = flock(fd_, LOCK_EX | LOCK_NB) == 0;
+  if (waited) *waited = !free;
+  if (!free)
+    while (flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+    }
+}
+
+FolderLock::~FolderLock() { hand_over(); }
+
+void FolderLock::hand_over() {
+  if (fd_ >= 0) close(fd_);
+  fd_ = -1;
+}
 
 int wait_process(pid_t pid) {
   int status = 0;

@@ -45,6 +45,34 @@ class InterruptSignals {
 pid_t start_process(const std::vector<std::string>& argv, const std::filesystem::path& log,
                     bool own_group, std::string& error);
 
+// start_process for a run of a sweep: in its own process group, and sent SIGTERM by the kernel
+// when the process that started it dies (prctl PR_SET_PDEATHSIG), so that a sweep killed
+// with SIGKILL (or an MPI rank killed with its job) leaves no run going on alone; the run
+// checkpoints on SIGTERM and the next sweep resumes it. argv[0] is a path (not searched in
+// PATH). Started with fork() and only async-signal-safe calls before execv(), so it may be
+// called from a process with other threads (an MPI rank). The descriptors the caller holds
+// open without FD_CLOEXEC (a FolderLock) are inherited.
+pid_t start_supervised_process(const std::vector<std::string>& argv,
+                               const std::filesystem::path& log, std::string& error);
+
+// An exclusive flock() of DIR/.lock, inherited by the children started while it is held, so
+// that the lock lives as long as the run that holds it: a sweep started again while a run of
+// an earlier one is still checkpointing waits for it rather than writing the same folder.
+class FolderLock {
+ public:
+  // Takes the lock, waiting for its holder when another process has it (`waited` says so).
+  // Throws std::runtime_error naming the file when it cannot be opened.
+  explicit FolderLock(const std::filesystem::path& dir, bool* waited = nullptr);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+  // Closes this process's descriptor; the lock stays with the children that inherited it.
+  void hand_over();
+
+ private:
+  int fd_ = -1;
+};
+
 // Waits for pid; returns its exit code, 128 + signal when it was killed by one.
 int wait_process(pid_t pid);
 

@@ -9,6 +9,7 @@ rockfrac_add_test(app_tests
           config/sweep_test.cpp config/input_limits_test.cpp sys/resources_test.cpp
           cli/cli_test.cpp run/outputs_test.cpp run/tracker_test.cpp
           run/checkpoint_file_test.cpp run/output_targets_test.cpp study/report_test.cpp
+          study/sweep_slots_test.cpp
           cli/diff_command_test.cpp
   LIBS rockfrac_app_lib ZLIB::ZLIB)
 target_compile_definitions(app_tests PRIVATE
@@ -38,6 +39,15 @@ rockfrac_add_loop_test(app_loop_tests
           run/run_folder_test.cpp cli/commands_test.cpp
   DEFINES ROCKFRAC_SIGNAL_MOMENTS=4 ROCKFRAC_SIGNAL_MOMENTS_SUITE=SignalMoments
   LABEL app)
+
+# The MPI sweep (issue 15, acceptance 2): serial and `mpirun -np 2` give the same state hashes,
+# also after a rank is killed midway and the sweep run again; only when CMake found MPI.
+if(ROCKFRAC_HAVE_MPI)
+  rockfrac_add_loop_test(app_sweep_mpi_tests
+    SOURCES study/sweep_mpi_test.cpp
+    DEFINES ROCKFRAC_MPIEXEC="${ROCKFRAC_MPIEXEC}"
+    LABEL app)
+endif()
 
 # SIGINT and SIGTERM at 20 random moments of a small run (issue 13, acceptance 4; ~2 min):
 # excluded from the default suite, which runs 4 of the moments (app_loop_tests).
