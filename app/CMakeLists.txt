@@ -56,6 +56,9 @@ add_library(rockfrac_app_lib STATIC
   study/report_figures.cpp
   study/strengths_table.cpp
   study/report.cpp
+  study/ensemble.cpp
+  study/ensemble_figures.cpp
+  study/ensemble_report.cpp
   # app/cli/: the command line and the commands behind it (main.cpp is the executable's)
   cli/cli.cpp
   cli/commands.cpp

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/cli/requests.h"
+#include "app/study/ensemble_report.h"
 #include "app/study/report_figures.h"
 #include "app/sys/atomic_file.h"
 #include "app/study/strengths_table.h"
@@ -181,6 +182,17 @@ std::string checks_markdown(const std::vector<ReportCheck>& checks) {
   return markdown_table({"#", "finding", "measured", ""}, rows);
 }
 
+std::string figures_markdown(const std::vector<std::string>& pngs,
+                             const std::vector<std::string>& problems) {
+  std::string text;
+  for (const std::string& png : pngs) text += "![" + png + "](" + png + ")\n\n";
+  if (!problems.empty()) {
+    text += "## Problems\n\n";
+    for (const std::string& p : problems) text += "- " + p + "\n";
+  }
+  return text;
+}
+
 int write_report(const ReportOptions& options, std::ostream& out, std::ostream& err) {
   const fs::path out_dir = options.out_dir.empty() ? options.runs_dir / "report" : options.out_dir;
   std::vector<TestSeries> series;
@@ -191,6 +203,8 @@ int write_report(const ReportOptions& options, std::ostream& out, std::ostream& 
     return exit_usage;
   }
   fs::create_directories(out_dir);
+  if (is_ensemble(series))
+    return write_ensemble_report(options, out_dir, std::move(series), out, err);
   std::vector<std::string> problems;
   FigureInputs figures{&series, {}};
   try {
@@ -215,11 +229,7 @@ int write_report(const ReportOptions& options, std::ostream& out, std::ostream& 
            "quasi-static reference. p: volume-mean pressure at the peak (docs/engine.md §5.7).\n\n"
         << "## Checks (issue 7)\n\n"
         << checks_markdown(checks) << "\n## Figures\n\n";
-  for (const std::string& png : pngs) index << "![" << png << "](" << png << ")\n\n";
-  if (!problems.empty()) {
-    index << "## Problems\n\n";
-    for (const std::string& p : problems) index << "- " << p << "\n";
-  }
+  index << figures_markdown(pngs, problems);
   write_file_atomically(out_dir / "README.md", index.str());
 
   int holding = 0;

@@ -29,6 +29,10 @@ struct ReportOptions {
 // listed and make it exit_run_failed after everything else is written.
 int write_report(const ReportOptions& options, std::ostream& out, std::ostream& err);
 
+// The end of a report's README.md: every figure, then the problems if any.
+std::string figures_markdown(const std::vector<std::string>& pngs,
+                             const std::vector<std::string>& problems);
+
 std::string fragments_csv(const std::vector<TestSeries>& series);
 
 // A finding of the paper (docs/engine.md §5.6) as issue 7 states it, measured on the runs.

@@ -15,20 +15,17 @@
 
 namespace rockfrac::app {
 namespace fs = std::filesystem;
-namespace {
 
-constexpr int tile_width = 360;  // [px] frame tiles of the sequence figures [DEFAULT]
+// ---- shared with the ensemble figures (report_figures.h) -----------------------------------
 
-// ---- small text helpers -------------------------------------------------------------------
-
-std::string number(double v) {
+std::string gp_number(double v) {
   if (!std::isfinite(v)) return "NaN";
   std::ostringstream s;
   s << std::setprecision(8) << v;
   return s.str();
 }
 
-std::string quoted(const fs::path& p) {
+std::string gp_quoted(const fs::path& p) {
   std::string q(1, '\'');  // built by appending: GCC 12 warns falsely on "'" + string
   q += p.string();
   q += '\'';
@@ -39,6 +36,42 @@ std::string quoted(const fs::path& p) {
 double stress_per_force(const RunResult& r) {
   return r.test == "brazilian" ? 2.0 / (M_PI * r.loaded_width) : 1.0 / r.loaded_width;
 }
+
+std::string gp_terminal(const fs::path& png, int width, int height) {
+  std::ostringstream s;
+  s << "set terminal pngcairo size " << width << "," << height
+    << " font 'DejaVu Sans,11' enhanced\nset output " << gp_quoted(png) << "\n"
+    << "set datafile missing 'NaN'\nset grid lc rgb '#dddddd'\n"
+    << "set key outside bottom center horizontal maxrows 1\n";
+  return s.str();
+}
+
+// Writes the script and runs gnuplot on it; "" or what went wrong.
+std::string gp_plot(const std::string& script, const fs::path& gp, const fs::path& log) {
+  write_file_atomically(gp, script);
+  std::string error;
+  const int code = run_process({"gnuplot", gp.string()}, log, error);
+  if (code == -1) return "gnuplot could not be started (" + error + "); install gnuplot-nox";
+  if (code != 0)
+    return "gnuplot exited with " + std::to_string(code) + " on " + gp.string() + " (see " +
+           log.string() + ")";
+  return "";
+}
+
+fs::path write_experiment_data(const std::vector<ExperimentPoint>& points, const fs::path& data) {
+  std::ostringstream s;
+  s << "# rate_per_s dif (dynamic / static strength as published)\n";
+  for (const ExperimentPoint& p : points) s << gp_number(p.strain_rate) << ' ' << gp_number(p.dif) << '\n';
+  const fs::path file = data / "experiments_tensile.dat";
+  write_file_atomically(file, s.str());
+  return file;
+}
+
+namespace {
+
+constexpr int tile_width = 360;  // [px] frame tiles of the sequence figures [DEFAULT]
+
+// ---- small text helpers -------------------------------------------------------------------
 
 // ---- data files -----------------------------------------------------------------------------
 
@@ -55,11 +88,11 @@ void write_curve_data(const ReportRun& run, const fs::path& data) {
     << ": time_us displacement_mm strain_1e-3 Ptop_kN_per_m Pbot Pavg stress_top_MPa "
        "stress_bot stress_avg\n";
   for (const CurveRow& c : run.curves)
-    s << number(c.time * 1e6) << ' ' << number(c.platen_displacement * 1e3) << ' '
-      << number(c.nominal_strain * 1e3) << ' ' << number(c.force_top * 1e-3) << ' '
-      << number(c.force_bottom * 1e-3) << ' ' << number(c.force_average * 1e-3) << ' '
-      << number(c.force_top * k * 1e-6) << ' ' << number(c.force_bottom * k * 1e-6) << ' '
-      << number(c.force_average * k * 1e-6) << '\n';
+    s << gp_number(c.time * 1e6) << ' ' << gp_number(c.platen_displacement * 1e3) << ' '
+      << gp_number(c.nominal_strain * 1e3) << ' ' << gp_number(c.force_top * 1e-3) << ' '
+      << gp_number(c.force_bottom * 1e-3) << ' ' << gp_number(c.force_average * 1e-3) << ' '
+      << gp_number(c.force_top * k * 1e-6) << ' ' << gp_number(c.force_bottom * k * 1e-6) << ' '
+      << gp_number(c.force_average * k * 1e-6) << '\n';
   write_file_atomically(curve_file(run, data), s.str());
 }
 
@@ -75,8 +108,8 @@ fs::path write_marker_data(const ReportRun& run, const fs::path& data) {
                                 [](const CurveRow& c, double t) { return c.time < t; });
     if (row == run.curves.end()) row = run.curves.end() - 1;
     const double p = force_at(run.curves, f.time);
-    s << number(row->platen_displacement * 1e3) << ' ' << number(row->nominal_strain * 1e3) << ' '
-      << number(p * 1e-3) << ' ' << number(p * k * 1e-6) << ' ' << f.index << '\n';
+    s << gp_number(row->platen_displacement * 1e3) << ' ' << gp_number(row->nominal_strain * 1e3) << ' '
+      << gp_number(p * 1e-3) << ' ' << gp_number(p * k * 1e-6) << ' ' << f.index << '\n';
   }
   const fs::path file = data / (run.summary.scenario + "_markers.dat");
   write_file_atomically(file, s.str());
@@ -92,20 +125,11 @@ fs::path write_dif_data(const TestSeries& series, const fs::path& data) {
        "pressure_dif_by_reference\n";
   for (const ReportRun* run : series.all_runs()) {
     const DifValues d = dif_of(series, *run);
-    s << number(run->summary.strain_rate) << ' ' << number(run->summary.strength * 1e-6) << ' '
-      << number(d.strength_by_lowest) << ' ' << number(d.strength_by_reference) << ' '
-      << number(d.pressure_by_lowest) << ' ' << number(d.pressure_by_reference) << '\n';
+    s << gp_number(run->summary.strain_rate) << ' ' << gp_number(run->summary.strength * 1e-6) << ' '
+      << gp_number(d.strength_by_lowest) << ' ' << gp_number(d.strength_by_reference) << ' '
+      << gp_number(d.pressure_by_lowest) << ' ' << gp_number(d.pressure_by_reference) << '\n';
   }
   const fs::path file = data / ("dif_" + series.test + ".dat");
-  write_file_atomically(file, s.str());
-  return file;
-}
-
-fs::path write_experiment_data(const std::vector<ExperimentPoint>& points, const fs::path& data) {
-  std::ostringstream s;
-  s << "# rate_per_s dif (dynamic / static strength as published)\n";
-  for (const ExperimentPoint& p : points) s << number(p.strain_rate) << ' ' << number(p.dif) << '\n';
-  const fs::path file = data / "experiments_tensile.dat";
   write_file_atomically(file, s.str());
   return file;
 }
@@ -154,15 +178,6 @@ fs::path write_tile(const ReportRun& run, const RunFrame& frame, const fs::path&
 
 // ---- gnuplot scripts ------------------------------------------------------------------------
 
-std::string terminal(const fs::path& png, int width, int height) {
-  std::ostringstream s;
-  s << "set terminal pngcairo size " << width << "," << height
-    << " font 'DejaVu Sans,11' enhanced\nset output " << quoted(png) << "\n"
-    << "set datafile missing 'NaN'\nset grid lc rgb '#dddddd'\n"
-    << "set key outside bottom center horizontal maxrows 1\n";
-  return s.str();
-}
-
 // Text for a single-quoted string of an enhanced-text terminal: '_' and '^' literal.
 std::string literal(const std::string& text) {
   std::string out;
@@ -185,7 +200,7 @@ std::string curves_script(const TestSeries& series, const fs::path& png, const f
   const int cols = std::min<int>(3, static_cast<int>(runs.size()));
   const int rows = (static_cast<int>(runs.size()) + cols - 1) / cols;
   std::ostringstream s;
-  s << terminal(png, 520 * cols, 360 * rows + 40);
+  s << gp_terminal(png, 520 * cols, 360 * rows + 40);
   s << "set multiplot layout " << rows << "," << cols << " title \""
     << (disc ? "Brazilian disc: platen force against platen displacement (paper Fig. 6)"
              : "Compression block: platen stress against nominal strain (paper Fig. 10)")
@@ -200,10 +215,10 @@ std::string curves_script(const TestSeries& series, const fs::path& png, const f
     const fs::path curve = curve_file(*run, data);
     const fs::path markers = write_marker_data(*run, data);
     s << "set title '" << run_title(*run) << "'\n"
-      << "plot " << quoted(curve) << " u " << x << ":" << top
+      << "plot " << gp_quoted(curve) << " u " << x << ":" << top
       << " w l lw 1.5 lc rgb '#d62728', '' u " << x << ":" << top + 1
       << " w l lw 1.5 lc rgb '#1f77b4', '' u " << x << ":" << top + 2
-      << " w l lw 2 lc rgb 'black', " << quoted(markers) << " u " << (disc ? 1 : 2) << ":"
+      << " w l lw 2 lc rgb 'black', " << gp_quoted(markers) << " u " << (disc ? 1 : 2) << ":"
       << marker_y << " w p pt 7 ps 1.3 lc rgb '#2ca02c'\n";
   }
   s << "unset multiplot\n";
@@ -213,13 +228,13 @@ std::string curves_script(const TestSeries& series, const fs::path& png, const f
 // fig12: every average stress-strain curve of the block in one plot.
 std::string all_curves_script(const TestSeries& series, const fs::path& png, const fs::path& data) {
   std::ostringstream s;
-  s << terminal(png, 900, 600)
+  s << gp_terminal(png, 900, 600)
     << "set title 'Compression block: average stress against nominal strain, all rates (paper "
        "Fig. 12)'\nset xlabel 'nominal strain [10^{-3}]'\nset ylabel 'stress [MPa]'\n"
        "set key inside top right\nplot ";
   bool first = true;
   for (const ReportRun* run : series.all_runs()) {
-    s << (first ? "" : ", ") << quoted(curve_file(*run, data))
+    s << (first ? "" : ", ") << gp_quoted(curve_file(*run, data))
       << " u 3:9 w l lw 2 t '" << rate_text(run->summary.strain_rate) << "'";
     first = false;
   }
@@ -242,7 +257,7 @@ std::string tiles_script(const std::vector<TileRow>& rows, const std::string& ti
   std::ostringstream s;
   s << "set terminal pngcairo size " << cell_w * cols + 120 << ","
     << cell_h * rows.size() + 50 << " font 'DejaVu Sans,10' enhanced\n"
-    << "set output " << quoted(png) << "\nunset border\nunset tics\nunset key\n"
+    << "set output " << gp_quoted(png) << "\nunset border\nunset tics\nunset key\n"
     << "set size ratio -1\nset lmargin 0\nset rmargin 0\nset tmargin 1.5\nset bmargin 0\n";
   s << "set multiplot title '" << title << "' font ',13'\n";
   const double width = 1.0 / (static_cast<double>(cols) + 0.4);
@@ -250,12 +265,12 @@ std::string tiles_script(const std::vector<TileRow>& rows, const std::string& ti
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const double y = 1.0 - 50.0 / (cell_h * rows.size() + 50) - (r + 1) * height;
     s << "set label 1 '" << rows[r].label << "' at screen 0.005, screen "
-      << number(y + 0.5 * height) << " font ',11'\n";
+      << gp_number(y + 0.5 * height) << " font ',11'\n";
     for (std::size_t c = 0; c < rows[r].tiles.size(); ++c) {
-      s << "set origin " << number(0.4 * width + c * width) << "," << number(y) << "\n"
-        << "set size " << number(0.96 * width) << "," << number(height) << "\n"
+      s << "set origin " << gp_number(0.4 * width + c * width) << "," << gp_number(y) << "\n"
+        << "set size " << gp_number(0.96 * width) << "," << gp_number(height) << "\n"
         << "set title '" << rows[r].tiles[c].second << "'\n"
-        << "plot " << quoted(rows[r].tiles[c].first) << " binary filetype=png with rgbimage\n";
+        << "plot " << gp_quoted(rows[r].tiles[c].first) << " binary filetype=png with rgbimage\n";
       s << "unset label 1\n";
     }
   }
@@ -325,12 +340,12 @@ std::string dif_script(const FigureInputs& in, const fs::path& png, const fs::pa
     if (base) fcs = base->summary.strength * 1e-6;
   }
   std::ostringstream s;
-  s << terminal(png, 1400, 620) << "set key inside top left font ',10' box opaque\n"
+  s << gp_terminal(png, 1400, 620) << "set key inside top left font ',10' box opaque\n"
        "set yrange [0:*]\nset multiplot layout 1,2 title 'Dynamic increase factors "
        "(paper Fig. 14)' font ',14'\nset logscale x\nset xrange [0.05:400]\n"
        "set xlabel 'strain rate [1/s]'\nset ylabel 'DIF'\n";
   if (fcs > 0)
-    s << "fcs = " << number(fcs)
+    s << "fcs = " << gp_number(fcs)
       << "\nda = 1.0/(5 + 9*fcs/10.0); g = 10**(6.156*da - 2)\n"
          "dt = 1.0/(10 + 6*fcs/10.0); b = 10**(7.11*dt - 2.33)\n"
          "cebc(e) = e <= 30 ? (e/30e-6)**(1.026*da) : g*(e/30e-6)**(1.0/3)\n"
@@ -347,19 +362,19 @@ std::string dif_script(const FigureInputs& in, const fs::path& png, const fs::pa
       << "'\nplot ";
     std::vector<std::string> items;
     if (disc) {
-      items.push_back(quoted(disc_file) + " u 1:" + std::to_string(strength_col) +
+      items.push_back(gp_quoted(disc_file) + " u 1:" + std::to_string(strength_col) +
                       " w lp pt 7 lw 2 lc rgb '#d62728' t 'tensile strength (Brazilian)'");
-      items.push_back(quoted(disc_file) + " u 1:" + std::to_string(strength_col + 2) +
+      items.push_back(gp_quoted(disc_file) + " u 1:" + std::to_string(strength_col + 2) +
                       " w lp pt 6 dt 2 lc rgb '#d62728' t 'mean pressure at peak (Brazilian)'");
     }
     if (block) {
-      items.push_back(quoted(block_file) + " u 1:" + std::to_string(strength_col) +
+      items.push_back(gp_quoted(block_file) + " u 1:" + std::to_string(strength_col) +
                       " w lp pt 5 lw 2 lc rgb '#1f77b4' t 'compressive strength (UCS)'");
-      items.push_back(quoted(block_file) + " u 1:" + std::to_string(strength_col + 2) +
+      items.push_back(gp_quoted(block_file) + " u 1:" + std::to_string(strength_col + 2) +
                       " w lp pt 4 dt 2 lc rgb '#1f77b4' t 'mean pressure at peak (UCS)'");
     }
     if (!in.tensile_experiments.empty())
-      items.push_back(quoted(exp_file) +
+      items.push_back(gp_quoted(exp_file) +
                       " u 1:2 w p pt 9 ps 1.5 lc rgb '#2ca02c' t 'granite tension, experiments "
                       "(DIF vs static)'");
     if (fcs > 0) {
@@ -376,7 +391,7 @@ std::string dif_script(const FigureInputs& in, const fs::path& png, const fs::pa
 std::string fragments_script(const std::vector<TestSeries>& all, const fs::path& png,
                              const fs::path& data) {
   std::ostringstream s;
-  s << terminal(png, 1200, 500) << "set multiplot layout 1," << all.size()
+  s << gp_terminal(png, 1200, 500) << "set multiplot layout 1," << all.size()
     << " title 'Fragment sizes of the final state (particles, fragments of at least the minimum "
        "size)' font ',13'\nset logscale y\nset xlabel 'fragment rank'\nset ylabel 'particles'\n"
        "set key top right\n";
@@ -384,7 +399,7 @@ std::string fragments_script(const std::vector<TestSeries>& all, const fs::path&
     s << "set title '" << series.test << "'\nplot ";
     bool first = true;
     for (const ReportRun* run : series.all_runs()) {
-      s << (first ? "" : ", ") << quoted(write_fragment_data(*run, data)) << " u 1:2 w lp pt 7 t '"
+      s << (first ? "" : ", ") << gp_quoted(write_fragment_data(*run, data)) << " u 1:2 w lp pt 7 t '"
         << rate_text(run->summary.strain_rate) << "'";
       first = false;
     }
@@ -392,18 +407,6 @@ std::string fragments_script(const std::vector<TestSeries>& all, const fs::path&
   }
   s << "unset multiplot\n";
   return s.str();
-}
-
-// Writes the script and runs gnuplot on it; "" or what went wrong.
-std::string plot(const std::string& script, const fs::path& gp, const fs::path& log) {
-  write_file_atomically(gp, script);
-  std::string error;
-  const int code = run_process({"gnuplot", gp.string()}, log, error);
-  if (code == -1) return "gnuplot could not be started (" + error + "); install gnuplot-nox";
-  if (code != 0)
-    return "gnuplot exited with " + std::to_string(code) + " on " + gp.string() + " (see " +
-           log.string() + ")";
-  return "";
 }
 
 std::vector<std::string> split_csv_line(const std::string& line) {
@@ -449,8 +452,8 @@ std::vector<ExperimentPoint> read_experiment_points(const fs::path& csv) {
 
 std::vector<std::string> write_figures(const FigureInputs& in, const fs::path& out_dir,
                                        std::vector<std::string>& problems) {
-  const fs::path data = out_dir / "data", tiles = out_dir / "tiles", scripts = out_dir / "figures";
-  for (const fs::path& p : {data, tiles, scripts}) fs::create_directories(p);
+  const fs::path data = out_dir / "data", tiles = out_dir / "tiles";
+  for (const fs::path& p : {data, tiles}) fs::create_directories(p);
   std::vector<std::pair<std::string, std::string>> figures;  // name, script
   auto png = [&](const std::string& name) { return out_dir / (name + ".png"); };
   auto add = [&](const std::string& name, const std::function<std::string(const fs::path&)>& make) {
@@ -473,10 +476,17 @@ std::vector<std::string> write_figures(const FigureInputs& in, const fs::path& o
   add("fig14_dif", [&](const fs::path& p) { return dif_script(in, p, data); });
   add("fragments", [&](const fs::path& p) { return fragments_script(all, p, data); });
 
+  return plot_figures(figures, out_dir, problems);
+}
+
+std::vector<std::string> plot_figures(const std::vector<std::pair<std::string, std::string>>& figures,
+                                      const fs::path& out_dir, std::vector<std::string>& problems) {
+  const fs::path scripts = out_dir / "figures";
+  fs::create_directories(scripts);
   std::vector<std::string> made;
   for (const auto& [name, script] : figures) {
-    const std::string problem = plot(script, scripts / (name + ".gp"), scripts / "gnuplot.log");
-    if (problem.empty()) made.push_back(png(name).filename().string());
+    const std::string problem = gp_plot(script, scripts / (name + ".gp"), scripts / "gnuplot.log");
+    if (problem.empty()) made.push_back(name + ".png");
     else problems.push_back(name + ": " + problem);
   }
   return made;

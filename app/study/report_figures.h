@@ -17,6 +17,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/study/report_runs.h"
@@ -46,5 +47,28 @@ struct FigureInputs {
 // report goes on without it).
 std::vector<std::string> write_figures(const FigureInputs& in, const std::filesystem::path& out_dir,
                                        std::vector<std::string>& problems);
+
+// ---- the pieces of a figure, shared with the ensemble figures (app/study/ensemble_figures.h)
+
+// A number as gnuplot reads it (8 significant digits; "NaN", the missing value, when unknown).
+std::string gp_number(double v);
+// A path in single quotes.
+std::string gp_quoted(const std::filesystem::path& p);
+// The pngcairo terminal, the output file and the common settings of every figure.
+std::string gp_terminal(const std::filesystem::path& png, int width, int height);
+// Writes `script` to `gp` and runs gnuplot on it (its output appended to `log`); "" or what
+// went wrong.
+std::string gp_plot(const std::string& script, const std::filesystem::path& gp,
+                    const std::filesystem::path& log);
+// Writes each (name, script) to out_dir/figures/<name>.gp and runs gnuplot on it; the PNG
+// names made (out_dir/<name>.png), what failed in `problems`.
+std::vector<std::string> plot_figures(const std::vector<std::pair<std::string, std::string>>& figures,
+                                      const std::filesystem::path& out_dir,
+                                      std::vector<std::string>& problems);
+// Strength per unit force: 2 / (pi D) for the disc (Eq. 8), 1 / W for the block [1/m].
+double stress_per_force(const RunResult& r);
+// data/experiments_tensile.dat: rate_per_s dif.
+std::filesystem::path write_experiment_data(const std::vector<ExperimentPoint>& points,
+                                            const std::filesystem::path& data);
 
 }  // namespace rockfrac::app

@@ -121,8 +121,8 @@ ReportRun load_run(const fs::path& dir) {
                              "the final state from it)");
   RunCheckpoint cp = read_checkpoint(checkpoint);
   run.curves = std::move(cp.curves);
-  const ScenarioConfig config =
-      load_scenario_text(run.summary.config_toml, (dir / "summary.json").string()).config;
+  run.config = load_scenario_text(run.summary.config_toml, (dir / "summary.json").string()).config;
+  const ScenarioConfig& config = run.config;
   // The specimen is built again (seconds at most) for the exact frame geometry.
   const Model model = build_model(config.simulation, build_specimen(config.simulation));
   run.tile_area = specimen_pixels(model, config.output);
@@ -145,22 +145,24 @@ std::vector<TestSeries> load_report_runs(const fs::path& dir) {
     throw std::runtime_error(dir.string() + ": no run folders (summary.json) found up to two "
                              "levels below it");
   std::vector<TestSeries> series;
-  for (auto& [test, runs] : by_test) {
-    std::sort(runs.begin(), runs.end(), [](const ReportRun& a, const ReportRun& b) {
-      return a.summary.strain_rate < b.summary.strain_rate;
-    });
-    TestSeries s;
-    s.test = test;
-    std::size_t first_dynamic = 0;
-    if (runs.size() >= 2 &&
-        runs[0].summary.strain_rate <= 0.1 * runs[1].summary.strain_rate * (1 + 1e-9)) {
-      s.reference = std::move(runs[0]);
-      first_dynamic = 1;
-    }
-    for (std::size_t k = first_dynamic; k < runs.size(); ++k) s.dynamic.push_back(std::move(runs[k]));
-    series.push_back(std::move(s));
-  }
+  for (auto& [test, runs] : by_test) series.push_back(make_series(test, std::move(runs)));
   return series;
+}
+
+TestSeries make_series(const std::string& test, std::vector<ReportRun> runs) {
+  std::stable_sort(runs.begin(), runs.end(), [](const ReportRun& a, const ReportRun& b) {
+    return a.summary.strain_rate < b.summary.strain_rate;
+  });
+  TestSeries s;
+  s.test = test;
+  std::size_t first_dynamic = 0;
+  if (runs.size() >= 2 &&
+      runs[0].summary.strain_rate <= 0.1 * runs[1].summary.strain_rate * (1 + 1e-9)) {
+    s.reference = std::move(runs[0]);
+    first_dynamic = 1;
+  }
+  for (std::size_t k = first_dynamic; k < runs.size(); ++k) s.dynamic.push_back(std::move(runs[k]));
+  return s;
 }
 
 std::vector<const ReportRun*> TestSeries::all_runs() const {

@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "app/config/scenario_config.h"
 #include "app/run/curves.h"
 #include "app/run/run_summary.h"
 #include "render/view.h"
@@ -49,6 +50,7 @@ struct RunFrame {
 struct ReportRun {
   std::filesystem::path dir;
   RunResult summary;
+  ScenarioConfig config;                // the run's configuration (summary.json)
   std::vector<CurveRow> curves;
   std::vector<RunFrame> damage_frames;  // frames/damage_NNNNN.png in order
   render::PixelRect tile_area;          // the specimen's pixels in its frames (frame_views.h)
@@ -84,6 +86,10 @@ struct DifValues {
   double pressure_by_lowest = NAN, pressure_by_reference = NAN;
 };
 DifValues dif_of(const TestSeries& series, const ReportRun& run);
+
+// A test's series of `runs` (any order): by increasing rate, the lowest the quasi-static
+// reference when its rate is at most a tenth of the next one.
+TestSeries make_series(const std::string& test, std::vector<ReportRun> runs);
 
 // Every run folder (holding summary.json and checkpoint.bin) at most two levels below `dir`,
 // grouped by test. Runs whose status is not "complete" are kept and reported as such.
