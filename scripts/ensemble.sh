@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# The ensembles of issue 15 (docs/reproduction.md "Ensembles"): both tests over several
+# The ensembles of issue 15 (docs/reproduction.md "Ensembles over microstructures"): both tests over several
 # microstructures (polycrystal.seed), then the report with means and 95 % intervals.
 #
-#   bash scripts/ensemble.sh --small       # 4 seeds x 10, 50 /s at dx = 0.8 mm (16 runs, ~1/2 h here)
+#   bash scripts/ensemble.sh --small       # 4 seeds x 10, 50 /s at dx = 0.8 mm (16 runs, 14 min here)
 #   bash scripts/ensemble.sh               # 8 seeds x 1, 50 /s at paper resolution (32 runs;
-#                                          # docs/scaling.md: ~5 h on 2 cores)
+#                                          # docs/scaling.md: 81 min on 2 quiet cores)
 #   bash scripts/ensemble.sh --mpi 8       # the same under `mpirun -np 8` (a machine or a cluster)
 #   bash scripts/ensemble.sh --out DIR --jobs N
 # Run again after an interruption: complete runs are skipped, checkpoints resumed.
@@ -21,7 +21,7 @@ while [ $# -gt 0 ]; do
     --out) out="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --mpi) ranks="$2"; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "ensemble.sh: unknown option '$1' (--help lists them)" >&2; exit 2 ;;
   esac
 done

@@ -77,8 +77,9 @@ int write_ensemble_report(const ReportOptions& options, const fs::path& out_dir,
   index << "# rockfrac report of the ensemble in " << options.runs_dir.string() << "\n\n"
         << members.size() << " microstructures (polycrystal.seed";
   for (const EnsembleMember& m : members) index << " " << m.seed;
-  index << "). Per test and rate: the mean over the seeds -+ half its 95 % interval (Student t), "
-           "and the standard deviation s; docs/reproduction.md (\"Ensembles\") defines them.\n\n"
+  index << "). Per test and rate: the mean over the seeds ± half its 95 % interval (Student t), "
+           "and the standard deviation s; docs/reproduction.md (\"Ensembles over "
+           "microstructures\") defines them.\n\n"
         << "## Strengths over the seeds\n\n" << ensemble_markdown(rows)
         << "\n## Every run\n\n" << strengths_markdown(runs) << "\n## Checks (issue 7), per seed\n\n"
         << checks_markdown(checks) << "\n## Figures\n\n";

@@ -178,6 +178,45 @@ TEST(ReportCommand, MakesEveryTableAndFigureOfASmallStudy) {
   EXPECT_TRUE(fs::exists(report / "fragments.csv"));
 }
 
+// An ensemble (issue 15): the block at dx = 2 mm, 3 seeds x 2 rates; the report aggregates the
+// seeds per rate (app/study/ensemble_report.h) and keeps the first seed's own figures.
+TEST(ReportCommand, AggregatesAnEnsembleOverSeeds) {
+  ScratchDir dir;
+  const fs::path sweep = dir.write(
+      "ensemble.toml",
+      "schema_version = 1\n[sweep]\nbase = \"" +
+          (test::source_dir() / "scenarios/base/compression_block.toml").string() +
+          "\"\nrun_name = \"ucs_{loading.strain_rate}_seed{polycrystal.seed}\"\n[set]\n"
+          "lattice.spacing = \"2 mm\"\noutput.image_width = 400\noutput.image_height = 400\n"
+          "output.frame_strain_interval = 2e-4\noutput.animation = false\n"
+          "stop.nominal_strain = 0.02\n[vary]\nloading.strain_rate = [\"40 /s\", \"400 /s\"]\n"
+          "polycrystal.seed = [1, 2, 3]\n");
+  const CliResult run = rockfrac({"sweep", sweep.string(), "--out", (dir.path() / "ucs").string(),
+                                  "--jobs", "2"});
+  ASSERT_EQ(run.code, exit_ok) << run.err << run.out;
+  const CliResult r = rockfrac({"report", dir.path().string()});
+  ASSERT_EQ(r.code, exit_ok) << r.err << r.out;
+  EXPECT_NE(r.out.find("an ensemble of 3 seeds, 2 rows"), std::string::npos) << r.out;
+  const fs::path report = dir.path() / "report";
+  const auto rows = test::read_csv(report / "strengths.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0][4], "strength_Pa_mean");
+  for (std::size_t i : {1u, 2u}) {
+    EXPECT_EQ(rows[i][3], "3") << "seeds";
+    const double mean = std::stod(rows[i][4]), low = std::stod(rows[i][6]), high = std::stod(rows[i][7]);
+    EXPECT_GT(std::stod(rows[i][5]), 0.0) << "the seeds give different strengths";
+    EXPECT_LT(low, mean);
+    EXPECT_NEAR(high - mean, mean - low, 1e-6 * mean);
+  }
+  EXPECT_EQ(test::read_csv(report / "runs.csv").size(), 7u);
+  for (const char* png : {"fig14_dif_ensemble", "fig10_ucs_curves_ensemble",
+                          "seed_1/fig10_ucs_stress_strain"}) {
+    const render::Image image = render::read_png((report / (std::string(png) + ".png")).string());
+    EXPECT_GT(image.width, 600) << png;
+  }
+  EXPECT_NE(test::read_text(report / "checks.md").find("of 3 seeds]"), std::string::npos);
+}
+
 TEST(ReportCommand, RefusesAFolderWithoutRunsNamingIt) {
   ScratchDir dir;
   const CliResult none = rockfrac({"report", (dir.path() / "nothing").string()});
