@@ -28,15 +28,21 @@ std::vector<fs::path> scenario_files() {
 // Every file in scenarios/ loads and validates; sweeps load all their runs.
 TEST(Scenarios, EveryFileLoadsAndValidates) {
   const std::vector<fs::path> files = scenario_files();
-  // 4 bases, the main job, 2 x 5 rates, tension_50, 2 quasi-static, n1, 4 fast, 6 sweeps.
-  EXPECT_EQ(files.size(), 29u);
+  // 4 bases, the main job, 2 x 5 rates, tension_50, 2 quasi-static, n1, 4 fast, 6 rate sweeps,
+  // 4 ensemble sweeps.
+  EXPECT_EQ(files.size(), 33u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     try {
       if (is_sweep_file(file)) {
-        // the five default rates; the reproduction sweeps add the quasi-static reference
-        const bool reproduction = file.stem().string().ends_with("_reproduction");
-        EXPECT_EQ(load_sweep(file).runs.size(), reproduction ? 6u : 5u);
+        // the five default rates; the reproduction sweeps add the quasi-static reference; the
+        // ensembles: 8 seeds x 2 rates (paper resolution), 4 seeds x 2 rates (dx = 0.8 mm)
+        const std::string stem = file.stem().string();
+        const std::size_t runs = stem.starts_with("ensemble_small_") ? 8u
+                                 : stem.starts_with("ensemble_")     ? 16u
+                                 : stem.ends_with("_reproduction")   ? 6u
+                                                                     : 5u;
+        EXPECT_EQ(load_sweep(file).runs.size(), runs);
       } else {
         const LoadedScenario s = load_scenario(file);
         EXPECT_EQ(s.config.scenario.name, file.stem().string());
