@@ -6,8 +6,11 @@
 
 namespace rockfrac::render {
 
-AsyncFrameWriter::AsyncFrameWriter(std::size_t queue_capacity)
-    : capacity_(queue_capacity > 0 ? queue_capacity : 1), worker_([this] { run(); }) {}
+AsyncFrameWriter::AsyncFrameWriter(std::size_t queue_capacity, std::size_t workers)
+    : capacity_(queue_capacity > 0 ? queue_capacity : 1) {
+  workers_.reserve(workers);
+  for (std::size_t k = 0; k < workers; ++k) workers_.emplace_back([this] { run(); });
+}
 
 AsyncFrameWriter::~AsyncFrameWriter() {
   {
@@ -15,19 +18,25 @@ AsyncFrameWriter::~AsyncFrameWriter() {
     stopping_ = true;
   }
   changed_.notify_all();
-  worker_.join();
+  for (std::thread& worker : workers_) worker.join();
 }
 
 void AsyncFrameWriter::submit(std::string path, Image image) {
   std::unique_lock lock(mutex_);
+  Job job{submitted_++, std::move(path), std::move(image)};
+  if (workers_.empty()) {
+    lock.unlock();
+    encode(job);
+    return;
+  }
   changed_.wait(lock, [this] { return queue_.size() < capacity_; });
-  queue_.push_back({std::move(path), std::move(image)});
+  queue_.push_back(std::move(job));
   changed_.notify_all();
 }
 
 void AsyncFrameWriter::flush() {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return queue_.empty() && !busy_; });
+  changed_.wait(lock, [this] { return queue_.empty() && busy_ == 0; });
   if (!first_error_.empty()) {
     const std::string error = std::move(first_error_);
     first_error_.clear();
@@ -40,26 +49,37 @@ std::size_t AsyncFrameWriter::frames_written() const {
   return written_;
 }
 
+std::size_t AsyncFrameWriter::workers() const { return workers_.size(); }
+
+void AsyncFrameWriter::encode(const Job& job) {
+  std::string error;
+  try {
+    write_png(job.path, job.image);
+  } catch (const std::exception& failure) {
+    error = failure.what();
+  }
+  std::lock_guard lock(mutex_);
+  if (error.empty()) {
+    ++written_;
+  } else if (first_error_.empty() || job.sequence < first_error_sequence_) {
+    first_error_ = std::move(error);
+    first_error_sequence_ = job.sequence;
+  }
+}
+
 void AsyncFrameWriter::run() {
   std::unique_lock lock(mutex_);
   while (true) {
     changed_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
     if (queue_.empty()) return;  // stopping, and everything is written
-    Job job = std::move(queue_.front());
+    const Job job = std::move(queue_.front());
     queue_.pop_front();
-    busy_ = true;
+    ++busy_;
     changed_.notify_all();  // a slot is free for submit()
     lock.unlock();
-    std::string error;
-    try {
-      write_png(job.path, job.image);
-    } catch (const std::exception& failure) {
-      error = failure.what();
-    }
+    encode(job);
     lock.lock();
-    busy_ = false;
-    if (error.empty()) ++written_;
-    if (!error.empty() && first_error_.empty()) first_error_ = error;
+    --busy_;
     changed_.notify_all();
   }
 }

@@ -54,8 +54,12 @@ bool encode_png(PngWriteJob* job) {
     return false;
   }
   png_set_write_fn(png, job, append_png_bytes, flush_nothing);
+  // Level 1 and no row filter: the frames are flat colour fields and text, which deflate's
+  // matches already catch; on the main job's 1024 x 1024 frames NONE encodes about 20 % and
+  // decodes (ffmpeg, rockfrac diff) about 2 times faster than SUB at the same size
+  // (docs/performance.md "Frames"). tooling.md's SUB was chosen on a noisy test frame.
   png_set_compression_level(png, 1);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_set_IHDR(png, info, static_cast<png_uint_32>(job->image->width),
                static_cast<png_uint_32>(job->image->height), 8, PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);

@@ -1,5 +1,6 @@
-// PNG files: fast deterministic writing (zlib level 1, SUB filter, RGB8, no time chunk;
-// tooling.md section 2) and reading of any PNG as RGB8 for image diffs.
+// PNG files: fast deterministic writing (zlib level 1, no row filter, RGB8, no time chunk;
+// tooling.md section 2, docs/performance.md "Frames") and reading of any PNG as RGB8 for
+// image diffs.
 #pragma once
 
 #include <cstdint>
