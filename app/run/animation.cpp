@@ -1,6 +1,8 @@
 #include "app/run/animation.h"
 
+#include <algorithm>
 #include <system_error>
+#include <thread>
 
 #include "app/sys/atomic_file.h"
 #include "app/sys/process.h"
@@ -24,44 +26,111 @@ int frame_count(const fs::path& frames, const std::string& field) {
   return n;
 }
 
-// Runs ffmpeg into a temporary file and renames it onto `target`; "" or the failure
-// (kInterrupted when `interrupted` stopped it).
-const std::string kInterrupted = "interrupted";
+// One file an encoder writes: its name in the run folder, ffmpeg's filter chain from the
+// decoded frames to it, and its output options.
+struct Output {
+  std::string target;
+  std::string chain;
+  std::vector<std::string> options;
+};
 
-std::string encode(const std::string& ffmpeg, const fs::path& dir, const std::string& field,
-                   double fps, const std::vector<std::string>& output_args,
-                   const std::string& format, const std::string& target,
-                   const std::function<bool()>& interrupted) {
-  const fs::path final_path = dir / target;
-  const fs::path temporary = temporary_path(final_path);
-  std::vector<std::string> argv = {ffmpeg,
-                                   "-y",
-                                   "-loglevel",
-                                   "error",
-                                   "-framerate",
-                                   format_number(fps),
-                                   "-pattern_type",
-                                   "glob",
-                                   "-i",
-                                   (dir / "frames" / (field + "_*.png")).string()};
-  argv.insert(argv.end(), output_args.begin(), output_args.end());
-  argv.insert(argv.end(), {"-f", format, temporary.string()});
-  std::string error;
-  const int code = run_process(argv, dir / "ffmpeg.log", error, interrupted);
+// H.264 at CRF 18, padded to even sizes for yuv420p even if the frames were not (ffmpeg
+// would crop silently). Preset superfast: on the main job's frames about 20 % less CPU than
+// veryfast and a higher SSIM against the frames (0.99955 against 0.99912) at CRF 18, in a
+// file twice as large (0.38 against 0.20 MB; docs/performance.md "Frames").
+Output mp4_output(std::string target) {
+  return {std::move(target),
+          "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+          {"-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "18", "-preset", "superfast",
+           "-movflags", "+faststart", "-f", "mp4"}};
+}
+
+// At most 480 px wide (area averaging: the box filter of a downscale, cheaper than lanczos and
+// as sharp at this ratio), one palette for the whole animation, ordered (Bayer) dithering, which
+// does not flicker from frame to frame as error diffusion does (docs/performance.md "Frames").
+Output gif_output(std::string target) {
+  return {std::move(target),
+          "scale='min(480,iw)':-2:flags=area,split[a][b];[a]palettegen[p];"
+          "[b][p]paletteuse=dither=bayer:bayer_scale=5",
+          {"-f", "gif"}};
+}
+
+// One ffmpeg process: the frames of one field decoded once, split to every output.
+struct EncodeJob {
+  std::string field;
+  std::vector<Output> outputs;
+};
+
+std::vector<std::string> encode_command(const std::string& ffmpeg, const fs::path& dir,
+                                        double fps, const EncodeJob& job) {
+  std::vector<std::string> argv = {ffmpeg,       "-y",    "-loglevel",
+                                   "error",      "-framerate", format_number(fps),
+                                   "-pattern_type", "glob", "-i",
+                                   (dir / "frames" / (job.field + "_*.png")).string()};
+  const std::size_t n = job.outputs.size();
+  std::string graph = "[0:v]";
+  if (n > 1) {
+    graph += "split=" + std::to_string(n);
+    for (std::size_t k = 0; k < n; ++k) graph += "[in" + std::to_string(k) + "]";
+    graph += ";";
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (n > 1) graph += "[in" + std::to_string(k) + "]";
+    graph += job.outputs[k].chain + "[out" + std::to_string(k) + "]";
+    if (k + 1 < n) graph += ";";
+  }
+  argv.insert(argv.end(), {"-filter_complex", graph});
+  for (std::size_t k = 0; k < n; ++k) {
+    argv.insert(argv.end(), {"-map", "[out" + std::to_string(k) + "]"});
+    argv.insert(argv.end(), job.outputs[k].options.begin(), job.outputs[k].options.end());
+    argv.push_back(temporary_path(dir / job.outputs[k].target).string());
+  }
+  return argv;
+}
+
+// The first field gives animation.mp4 and animation.gif (one process), every other field
+// with at least two frames animation_<field>.mp4.
+std::vector<EncodeJob> encode_jobs(const fs::path& dir, const std::vector<std::string>& fields) {
+  std::vector<EncodeJob> jobs;
+  bool first = true;
+  for (const std::string& field : fields) {
+    if (frame_count(dir / "frames", field) < 2) continue;
+    if (first)
+      jobs.push_back({field, {mp4_output("animation.mp4"), gif_output("animation.gif")}});
+    else
+      jobs.push_back({field, {mp4_output("animation_" + field + ".mp4")}});
+    first = false;
+  }
+  return jobs;
+}
+
+// Renames a finished job's temporaries onto their names, or removes them; what went wrong
+// into `problems`.
+void settle(const fs::path& dir, const EncodeJob& job, int code, const std::string& start_error,
+            AnimationResult& result, std::vector<std::string>& problems) {
   std::error_code ec;
-  if (code != 0) {
+  for (const Output& out : job.outputs) {
+    const fs::path final_path = dir / out.target;
+    const fs::path temporary = temporary_path(final_path);
+    if (code != 0) {
+      fs::remove(temporary, ec);
+      continue;
+    }
+    fs::rename(temporary, final_path, ec);
+    if (!ec) {
+      result.written.push_back(out.target);
+      continue;
+    }
+    problems.push_back("cannot rename " + temporary.string() + ": " + ec.message());
     fs::remove(temporary, ec);
-    if (code == process_stopped) return kInterrupted;
-    return code < 0 ? error
-                    : "ffmpeg exited with " + std::to_string(code) + " for " + target + " (see " +
-                          (dir / "ffmpeg.log").string() + ")";
   }
-  fs::rename(temporary, final_path, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    return "cannot rename " + temporary.string() + ": " + ec.message();
-  }
-  return "";
+  if (code == process_stopped) result.interrupted = true;
+  if (code == 0 || code == process_stopped) return;
+  std::string targets;
+  for (const Output& out : job.outputs) targets += (targets.empty() ? "" : " and ") + out.target;
+  problems.push_back(code < 0 ? start_error
+                              : "ffmpeg exited with " + std::to_string(code) + " for " +
+                                    targets + " (see " + (dir / "ffmpeg.log").string() + ")");
 }
 
 }  // namespace
@@ -86,40 +155,18 @@ AnimationResult make_animations(const fs::path& dir, const std::vector<std::stri
                   (dir / "frames").string();
     return result;
   }
-  // even sizes for yuv420p even if the frames were not (ffmpeg would crop silently)
-  const std::vector<std::string> mp4 = {"-vf",       "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                                        "-c:v",      "libx264",
-                                        "-pix_fmt",  "yuv420p",
-                                        "-crf",      "18",
-                                        "-preset",   "veryfast",
-                                        "-movflags", "+faststart"};
-  const std::vector<std::string> gif = {
-      "-vf", "scale='min(480,iw)':-2:flags=lanczos,split[a][b];[a]palettegen[p];[b][p]paletteuse"};
+  const std::vector<EncodeJob> jobs = encode_jobs(dir, fields);
+  std::vector<std::vector<std::string>> commands;
+  for (const EncodeJob& job : jobs) commands.push_back(encode_command(ffmpeg, dir, fps, job));
+  // side by side, one per core: the solver is done, and one encoder alone leaves a core idle
+  // for much of its time (docs/performance.md "Frames")
+  const std::size_t parallel = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::string> start_errors;
+  const std::vector<int> codes =
+      run_processes(commands, dir / "ffmpeg.log", parallel, start_errors, interrupted);
   std::vector<std::string> problems;
-  bool first = true;
-  for (const std::string& field : fields) {
-    if (frame_count(dir / "frames", field) < 2) continue;
-    std::vector<std::pair<std::string, std::string>> jobs;  // target, format
-    if (first) {
-      jobs = {{"animation.mp4", "mp4"}, {"animation.gif", "gif"}};
-    } else {
-      jobs = {{"animation_" + field + ".mp4", "mp4"}};
-    }
-    first = false;
-    if (result.interrupted) break;
-    for (const auto& [target, format] : jobs) {
-      const std::string problem =
-          encode(ffmpeg, dir, field, fps, format == "gif" ? gif : mp4, format, target, interrupted);
-      if (problem == kInterrupted) {
-        result.interrupted = true;
-        break;
-      }
-      if (problem.empty())
-        result.written.push_back(target);
-      else
-        problems.push_back(problem);
-    }
-  }
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    settle(dir, jobs[i], codes[i], start_errors[i], result, problems);
   for (const std::string& p : problems) result.note += (result.note.empty() ? "" : "; ") + p;
   return result;
 }

@@ -1,9 +1,11 @@
 // animation.mp4 / animation.gif from the PNG frames, with ffmpeg when it is installed
 // (tooling.md section 6): H.264, yuv420p (frame sizes are even by the schema), CRF 18; the
-// GIF is scaled to at most 480 px wide with a palette of its own. The first field of
-// output.fields gives animation.mp4 and animation.gif, every other field animation_<field>.mp4.
-// Encoders write to a temporary name that is renamed when complete; an interrupt kills the
-// encoder and removes its temporary, so an animation under its final name is always whole.
+// GIF is scaled to at most 480 px wide (area averaging) with a palette of its own and ordered
+// dithering. The first field of output.fields gives animation.mp4 and animation.gif (one
+// ffmpeg process decodes its frames once for both), every other field animation_<field>.mp4;
+// the processes run side by side, one per core. Encoders write to temporary names that are
+// renamed when complete; an interrupt kills every running encoder and removes its temporaries,
+// so an animation under its final name is always whole.
 #pragma once
 
 #include <filesystem>
@@ -21,8 +23,9 @@ struct AnimationResult {
 
 // `fields` in output order; frames are frames/<field>_NNNNN.png in `run_dir`. ffmpeg's
 // output goes to run_dir/ffmpeg.log. `interrupted` is asked every 20 ms while ffmpeg runs
-// (app/sys/process.h run_process); once it says true, ffmpeg is killed, its temporary removed
-// and no further animation started (those already renamed stay: they are complete).
+// (app/sys/process.h run_processes); once it says true, the running encoders are killed,
+// their temporaries removed and no further one started (animations an encoder finished
+// before stay: they are complete).
 // Never throws: problems are reported in the note.
 AnimationResult make_animations(const std::filesystem::path& run_dir,
                                 const std::vector<std::string>& fields, double fps,

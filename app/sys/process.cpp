@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -118,6 +119,53 @@ int run_process(const std::vector<std::string>& argv, const std::filesystem::pat
   const pid_t pid = start_process(argv, log, static_cast<bool>(stop), error);
   if (pid < 0) return -1;
   return stop ? wait_process_unless(pid, stop) : wait_process(pid);
+}
+
+namespace {
+
+struct Running {
+  std::size_t index;  // into the command list
+  pid_t pid;
+};
+
+// Reaps the children of `running` that have ended (their result into codes); keeps the rest.
+void reap_finished(std::vector<Running>& running, std::vector<int>& codes) {
+  std::erase_if(running, [&](const Running& r) {
+    int status = 0;
+    const pid_t done = waitpid(r.pid, &status, WNOHANG);
+    if (done == 0 || (done < 0 && errno == EINTR)) return false;  // still running
+    codes[r.index] = done == r.pid ? exit_code_of(status) : -1;
+    return true;
+  });
+}
+
+}  // namespace
+
+std::vector<int> run_processes(const std::vector<std::vector<std::string>>& commands,
+                               const std::filesystem::path& log, std::size_t parallel,
+                               std::vector<std::string>& errors,
+                               const std::function<bool()>& stop) {
+  std::vector<int> codes(commands.size(), process_stopped);
+  errors.assign(commands.size(), "");
+  std::vector<Running> running;
+  std::size_t next = 0;
+  for (;;) {
+    reap_finished(running, codes);
+    if (stop && stop()) {
+      for (const Running& r : running) kill(-r.pid, SIGKILL);  // process groups: helpers too
+      for (const Running& r : running) wait_process(r.pid);    // their codes stay stopped
+      return codes;
+    }
+    for (; next < commands.size() && running.size() < std::max<std::size_t>(parallel, 1); ++next) {
+      const pid_t pid = start_process(commands[next], log, static_cast<bool>(stop), errors[next]);
+      if (pid < 0)
+        codes[next] = -1;
+      else
+        running.push_back({next, pid});
+    }
+    if (running.empty() && next == commands.size()) return codes;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 }  // namespace rockfrac::app

@@ -59,4 +59,14 @@ inline constexpr int process_stopped = -2;
 int run_process(const std::vector<std::string>& argv, const std::filesystem::path& log,
                 std::string& error, const std::function<bool()>& stop = nullptr);
 
+// Several run_process side by side: at most `parallel` (>= 1) children at a time, started in
+// list order, each in its own process group when `stop` is given. Returns one result per
+// command, as run_process's: the exit code, -1 with errors[i] set when it could not start,
+// process_stopped when `stop` said true while it ran (it and every other running child are
+// killed and reaped) or before it started (it never starts). `stop` is asked every 20 ms.
+std::vector<int> run_processes(const std::vector<std::vector<std::string>>& commands,
+                               const std::filesystem::path& log, std::size_t parallel,
+                               std::vector<std::string>& errors,
+                               const std::function<bool()>& stop = nullptr);
+
 }  // namespace rockfrac::app

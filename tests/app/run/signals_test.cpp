@@ -32,18 +32,24 @@ fs::path small_disc(const ScratchDir& dir) {
                                         "output.checkpoint_every=0", "run.threads=1"});
 }
 
-// A stand-in for ffmpeg: `-version` works; an encoding writes part of its output file (the
-// last argument), marks that it started, and then either hangs (`hang`) or completes it.
+// A stand-in for ffmpeg: `-version` works; an encoding writes part of each output file (the
+// argument after `-f FORMAT`: one process may write an mp4 and a gif), marks that it started,
+// and then either hangs (`hang`) or completes them.
 fs::path fake_ffmpeg(const ScratchDir& dir, const std::string& name, bool hang) {
   const fs::path started = dir.path() / (name + ".started");
   const std::string script =
       "#!/bin/sh\n"
       "[ \"$1\" = -version ] && exit 0\n"
-      "for last; do :; done\n"
-      "printf 'partial' > \"$last\"\n"
+      "before=; previous=\n"
+      "for a; do\n"
+      "  if [ \"$before\" = -f ]; then\n"
+      "    printf 'partial' > \"$a\"\n" +
+      std::string(hang ? "" : "    printf ' and whole' >> \"$a\"\n") +
+      "  fi\n"
+      "  before=$previous; previous=$a\n"
+      "done\n"
       "touch " +
-      started.string() + "\n" +
-      (hang ? "sleep 60\nexit 0\n" : "printf ' and whole' >> \"$last\"\nexit 0\n");
+      started.string() + "\n" + (hang ? "sleep 60\n" : "") + "exit 0\n";
   const fs::path file = dir.write(name, script);
   fs::permissions(file, fs::perms::owner_all);
   return file;
