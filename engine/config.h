@@ -122,6 +122,33 @@ struct PolycrystalConfig {
   bool operator==(const PolycrystalConfig&) const = default;
 };
 
+// The tensile (mode I) crack channel of the material "utss_tensile_damage" (docs/materials.md §7).
+// The per-mineral tensile strength sigma_t and fracture energy G_f set its onset and softening.
+enum class CrackModel {
+  directional,  // a fixed crack normal n (set at onset): only sigma_nn (and the shear on the
+                // crack plane) is degraded [DEFAULT]
+  isotropic,    // rotating crack: the whole stress tensor is scaled down (Benz-Asphaug-like)
+};
+enum class CrackDriver {
+  stress,  // the largest in-plane principal stress sigma_1: a Rankine crack band
+           // [DEFAULT; L: Bazant & Oh 1983; docs/materials.md §7.5 has the evidence]
+  strain,  // the largest in-plane principal elastic extension, E eps_1 = sigma_1 - nu sigma_2
+           // (the extension criterion; L: Grady & Kipp 1980, Benz & Asphaug 1995, Stacey 1981)
+};
+struct CrackConfig {
+  CrackModel model = CrackModel::directional;
+  CrackDriver driver = CrackDriver::stress;
+  // Friction coefficient of a closed crack: |sigma_nt| <= (1 - d_t) sigma_t + mu <-sigma_nn>
+  // [DEFAULT; L: Byerlee 1978, mu = 0.6 for most rocks].
+  double friction = 0.6;
+  // The UTSS shear/crushing channel of utss_tensile_damage is built with sigma_t,s = this *
+  // sigma_t (alpha_s = sigma_t,s / sigma_c), sigma_c unchanged: a composite Rankine + shear
+  // surface whose shear part does not cut the tension side before the crack does. 1 = the
+  // UTSS of utss_damage. [DEFAULT; docs/materials.md §7.4]
+  double shear_tension_factor = 1.0;
+  bool operator==(const CrackConfig&) const = default;
+};
+
 // Numerical parameters of the SPH solver (docs/engine.md §3).
 struct SolverConfig {
   double smoothing_length_ratio = 1.0;  // h/dx [P: h = dx = 0.4 mm]
@@ -131,7 +158,8 @@ struct SolverConfig {
   double av_beta = 2.0;                 // Monaghan quadratic AV coefficient [DEFAULT; L:S5]
   double av_eta2 = 0.01;                // eta^2 / h^2 in mu_ij [L]
   double smoothing = 0.05;              // conservative smoothing alpha_cs, 0 = off [DEFAULT]
-  std::string material = "elastic";     // material model by name: elastic | utss_damage
+  std::string material = "elastic";     // by name: elastic | utss_damage | utss_tensile_damage
+  CrackConfig crack;                    // the tensile channel of utss_tensile_damage
   // Randles-Libersky (1996) normalisation of the velocity gradient, L_i <- L_i M_i^-1 with
   // M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij: exact for linear fields, also at free edges.
   // Off: the paper's uncorrected SPH [P]. The momentum and energy sums stay uncorrected.

@@ -39,6 +39,8 @@ struct MaterialInputs {
   const std::vector<double>* strength_scale = nullptr;  // Weibull w per particle
   const std::vector<double>* youngs_modulus = nullptr;  // E_i per particle [Pa]
   double smoothing_length = 0.0;                        // h [m] (crack-band width 2h)
+  const std::vector<double>* poisson_ratio = nullptr;   // nu_i per particle [-] (tensile channel)
+  CrackConfig crack;                                    // the tensile channel's options
 };
 
 class Material {
@@ -47,15 +49,15 @@ class Material {
   virtual std::string_view name() const = 0;
 
   // Predictor (section 6, stage 0): return the predicted stress to the current strength
-  // surface with damage frozen. `damage` is the per-particle D of the state.
-  virtual void project(const double* damage, StressSpan stress, Range range) const = 0;
+  // surface with damage frozen; `state` holds the damage (and crack) fields, not the stress.
+  virtual void project(const State& state, StressSpan stress, Range range) const = 0;
 
   // Corrector (section 6, stage 6): strength check of the trial stress in `state`, return
   // mapping, damage and plastic strain update.
   virtual void update(State& state, Range range) const = 0;
 };
 
-// Build the material registered under `name` ("elastic", "utss_damage"). Throws
+// Build the material registered under `name` ("elastic", "utss_damage", "utss_tensile_damage"). Throws
 // std::invalid_argument listing the registered names if `name` is unknown.
 std::shared_ptr<const Material> make_material(std::string_view name, const MaterialInputs& in);
 

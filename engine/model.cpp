@@ -175,7 +175,9 @@ Model build_model(const SimulationConfig& config, const Specimen& specimen) {
   inputs.mineral = &m.mineral;
   inputs.strength_scale = &m.strength_scale;
   inputs.youngs_modulus = &m.youngs_modulus;
+  inputs.poisson_ratio = &m.poisson_ratio;
   inputs.smoothing_length = m.smoothing_length;
+  inputs.crack = config.solver.crack;
   m.material = make_material(config.solver.material, inputs);
   m.specimen = std::make_shared<const Specimen>(specimen);
   return m;

@@ -56,7 +56,7 @@ void predict_to_full_step(const Model& m, const State& s, Scratch& w) {
       p.syy[i] = s.syy[i] + half_dt * s.rate_syy[i];
       p.sxy[i] = s.sxy[i] + half_dt * s.rate_sxy[i];
     }
-    m.material->project(s.damage.data(), StressSpan{p.sxx.data(), p.syy.data(), p.sxy.data()}, r);
+    m.material->project(s, StressSpan{p.sxx.data(), p.syy.data(), p.sxy.data()}, r);
     for (int i = r.begin; i < r.end; ++i) {
       const double inv_rho2 = 1.0 / (p.rho[i] * p.rho[i]);
       p.sxx_rho2[i] = p.sxx[i] * inv_rho2;

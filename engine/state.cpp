@@ -21,11 +21,21 @@ void State::resize(std::size_t n) {
 
 const std::vector<StateFieldInfo>& state_fields() {
   static const std::vector<StateFieldInfo> fields = {
-#define ROCKFRAC_FIELD_INFO(name, unit, doc) {#name, unit, doc, &State::name},
+#define ROCKFRAC_FIELD_INFO(name, unit, doc) {#name, unit, doc, &State::name, false},
       ROCKFRAC_STATE_FIELDS(ROCKFRAC_FIELD_INFO)
 #undef ROCKFRAC_FIELD_INFO
   };
-  return fields;
+  // The tensile channel's fields are hashed only where some value is non-zero.
+  static const std::vector<StateFieldInfo> marked = [] {
+    std::vector<StateFieldInfo> all = fields;
+#define ROCKFRAC_MARK_CHANNEL_FIELD(name, unit, doc) \
+  for (auto& f : all)                                \
+    if (f.member == &State::name) f.hashed_only_when_nonzero = true;
+    ROCKFRAC_TENSILE_CHANNEL_FIELDS(ROCKFRAC_MARK_CHANNEL_FIELD)
+#undef ROCKFRAC_MARK_CHANNEL_FIELD
+    return all;
+  }();
+  return marked;
 }
 
 namespace {
@@ -54,6 +64,8 @@ std::uint64_t state_hash(const State& s) {
   h.add(s.platen_y);
   for (const auto& f : state_fields()) {
     const auto& v = s.*f.member;
+    if (f.hashed_only_when_nonzero && std::all_of(v.begin(), v.end(), [](double x) { return x == 0.0; }))
+      continue;
     h.add_bytes(v.data(), v.size() * sizeof(double));
   }
   return h.value();
@@ -119,7 +131,9 @@ struct FieldRange {
 FieldRange field_range(const std::string& name) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   if (name == "rho") return {0.0, inf, true};              // rho > 0 [kg/m^3]
-  if (name == "damage") return {0.0, 1.0, false};          // D in [0, 1]
+  if (name == "damage" || name == "shear_damage" || name == "tensile_damage")
+    return {0.0, 1.0, false};                              // D, D_s, d_t in [0, 1]
+  if (name == "crack_normal_x" || name == "crack_normal_y") return {-1.0, 1.0, false};
   if (name == "plastic_strain") return {0.0, inf, false};  // accumulated: never negative
   return {-inf, inf, false};
 }

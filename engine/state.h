@@ -34,6 +34,9 @@ struct StateFieldInfo {
   const char* unit;
   const char* description;
   std::vector<double> State::*member;
+  // The tensile channel's fields (ROCKFRAC_TENSILE_CHANNEL_FIELDS): 0 under every other
+  // material, and then left out of state_hash.
+  bool hashed_only_when_nonzero = false;
 };
 const std::vector<StateFieldInfo>& state_fields();
 
@@ -41,7 +44,9 @@ const std::vector<StateFieldInfo>& state_fields();
 // density, zero stress, energy and damage, platens at their start planes.
 State initial_state(const Model& model);
 
-// FNV-1a 64-bit hash of every byte of the state (scalars and all fields, in table order).
+// FNV-1a 64-bit hash of every byte of the state (scalars and all fields, in table order),
+// except a field marked hashed_only_when_nonzero whose values are all 0: a state of a model
+// without the tensile channel hashes as it did before the channel's fields existed.
 std::uint64_t state_hash(const State& state);
 std::string hash_hex(std::uint64_t hash);
 

@@ -30,4 +30,15 @@
   X(rate_sxx, "Pa/s", "leap-frog rate R^{n-1}: dsxx/dt")                              \
   X(rate_syy, "Pa/s", "leap-frog rate R^{n-1}: dsyy/dt")                              \
   X(rate_sxy, "Pa/s", "leap-frog rate R^{n-1}: dsxy/dt")                              \
-  X(rate_e, "J/kg/s", "leap-frog rate R^{n-1}: de/dt")
+  X(rate_e, "J/kg/s", "leap-frog rate R^{n-1}: de/dt")                                \
+  ROCKFRAC_TENSILE_CHANNEL_FIELDS(X)
+
+// The fields of the tensile (mode I) crack channel of "utss_tensile_damage" (docs/materials.md
+// §7). Every other material leaves them 0, and a field that is 0 at every particle does not
+// enter state_hash (state.h), so the hashes of the older models are those they had before the
+// channel existed.
+#define ROCKFRAC_TENSILE_CHANNEL_FIELDS(X)                                                  \
+  X(shear_damage, "-", "UTSS (shear/crushing) damage D_s of utss_tensile_damage")           \
+  X(tensile_damage, "-", "tensile (mode I) damage d_t = kappa / eps_u, crack-band softening") \
+  X(crack_normal_x, "-", "crack normal n_x (0, 0 = no crack)")                             \
+  X(crack_normal_y, "-", "crack normal n_y")

@@ -20,10 +20,12 @@ const std::vector<OptionSpec>& material_point_options() {
       {"--mineral", "NAME", "feldspar, quartz or biotite (default feldspar)"},
       {"--scenario", "FILE", "take the minerals (and --set overrides) from a scenario file"},
       {"--set", "KEY=VALUE", "override a scenario key (with or without --scenario)"},
-      {"--material", "NAME", "registered material (default utss_damage)"},
+      {"--material", "NAME", "registered material (default utss_damage; utss_tensile_damage "
+       "takes solver.crack.* from the scenario or --set)"},
       {"--path", "NAME",
-       "uniaxial_tension, uniaxial_compression (default), biaxial_compression, pure_shear, "
-       "strain_increments, total_strains"},
+       "uniaxial_tension, uniaxial_compression (default), biaxial_compression, "
+       "biaxial_tension, pure_shear, strain_increments, total_strains"},
+      {"--free-lateral", "", "uniaxial paths: solve the lateral strain so that syy = 0"},
       {"--final-strain", "X",
        "leading strain component at the end of a standard path (default 0.01)"},
       {"--increments", "N", "equal increments of a standard path (default 2000)"},
@@ -44,8 +46,8 @@ void print_usage(std::ostream& out) {
       "neighbours; engine/materials/material_point.h) and print one CSV row per increment.",
       material_point_options(),
       "columns: increment, exx, eyy, exy, sxx_Pa, syy_Pa, sxy_Pa, pressure_Pa, sqrt_j2_Pa, "
-      "damage,\nplastic_strain, dissipation_increment_J_per_m3, dissipation_J_per_m3 "
-      "(docs/materials.md).\n");
+      "damage,\nplastic_strain, dissipation_increment_J_per_m3, dissipation_J_per_m3, "
+      "tensile_damage,\ncrack_normal_x, crack_normal_y (docs/materials.md).\n");
 }
 
 // The driver's configuration from the parsed options.
@@ -59,6 +61,7 @@ MaterialPointConfig config_of(const ParsedArgs& args) {
   config.initial_damage = real_option(args, "--initial-damage", config.initial_damage);
   config.strength_scale = real_option(args, "--strength-scale", config.strength_scale);
   config.smoothing_length = real_option(args, "--smoothing-length", config.smoothing_length);
+  config.free_lateral = args.has("--free-lateral");
   return config;
 }
 
@@ -94,6 +97,7 @@ int material_point_command(int argc, char** argv, std::ostream& out, std::ostrea
     if (found == minerals.end())
       throw UsageError{"--mineral " + mineral + ": not a mineral of the table"};
     config.mineral = *found;
+    config.crack = scenario.simulation.solver.crack;
     if (!table_file.empty()) {
       std::ifstream in(table_file);
       if (!in) throw UsageError{"--table " + table_file + ": cannot read the file"};

@@ -4,5 +4,7 @@ target_sources(rockfrac_engine PRIVATE
   elastic.cpp
   utss.cpp
   utss_damage.cpp
+  tensile_crack.cpp
+  utss_tensile_damage.cpp
   material_point.cpp
 )

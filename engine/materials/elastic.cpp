@@ -9,7 +9,7 @@ namespace {
 class ElasticMaterial final : public Material {
  public:
   std::string_view name() const override { return "elastic"; }
-  void project(const double*, StressSpan, Range) const override {}
+  void project(const State&, StressSpan, Range) const override {}
   void update(State&, Range) const override {}
 };
 

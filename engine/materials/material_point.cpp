@@ -33,10 +33,11 @@ struct PlaneStressElasticity {
   }
 };
 
-constexpr std::array<std::pair<MaterialPointPath, std::string_view>, 6> kPathNames = {{
+constexpr std::array<std::pair<MaterialPointPath, std::string_view>, 7> kPathNames = {{
     {MaterialPointPath::uniaxial_tension, "uniaxial_tension"},
     {MaterialPointPath::uniaxial_compression, "uniaxial_compression"},
     {MaterialPointPath::biaxial_compression, "biaxial_compression"},
+    {MaterialPointPath::biaxial_tension, "biaxial_tension"},
     {MaterialPointPath::pure_shear, "pure_shear"},
     {MaterialPointPath::strain_increments, "strain_increments"},
     {MaterialPointPath::total_strains, "total_strains"},
@@ -74,6 +75,9 @@ void validate(const MaterialPointConfig& c) {
           "poisson_ratio must lie in (" + format_number(limits::min_poisson_ratio) + ", " +
               format_number(limits::max_poisson_ratio) + ")");
   require(c.initial_damage >= 0.0 && c.initial_damage <= 1.0, "initial_damage must lie in [0, 1]");
+  require(!c.free_lateral || c.path == MaterialPointPath::uniaxial_tension ||
+              c.path == MaterialPointPath::uniaxial_compression,
+          "free_lateral needs the uniaxial_tension or uniaxial_compression path");
   if (is_table_path(c.path)) {
     require(!c.table.empty(), "a table path needs at least one row");
   } else {
@@ -93,6 +97,9 @@ MaterialPointRow make_row(int increment, const PlaneStrain& strain, const State&
   row.pressure = utss::pressure(principal);
   row.sqrt_j2 = std::sqrt(utss::second_invariant(principal));
   row.damage = s.damage[0];
+  row.tensile_damage = s.tensile_damage[0];
+  row.crack_normal_x = s.crack_normal_x[0];
+  row.crack_normal_y = s.crack_normal_y[0];
   row.plastic_strain = s.plastic_strain[0];
   return row;
 }
@@ -107,6 +114,8 @@ PlaneStrain path_stress_direction(MaterialPointPath path) {
       return {-1.0, 0.0, 0.0};
     case MaterialPointPath::biaxial_compression:
       return {-1.0, -1.0, 0.0};
+    case MaterialPointPath::biaxial_tension:
+      return {1.0, 1.0, 0.0};
     case MaterialPointPath::pure_shear:
       return {0.0, 0.0, 1.0};
     case MaterialPointPath::strain_increments:
@@ -123,14 +132,54 @@ PlaneStrain path_strain_direction(MaterialPointPath path, double poisson_ratio) 
   return {e.xx / leading, e.yy / leading, e.xy / leading};
 }
 
+namespace {
+
+// One increment: the Hooke trial from `before` plus the material's update, into `after`.
+void apply_increment(const Material& material, const PlaneStressElasticity& elasticity,
+                     const State& before, const PlaneStrain& de, State& after) {
+  after = before;
+  const utss::PlaneStress increment = elasticity.stress(de);
+  after.sxx[0] += increment.sxx;
+  after.syy[0] += increment.syy;
+  after.sxy[0] += increment.sxy;
+  material.update(after, Range{0, 1});
+}
+
+// free_lateral: the secant method on syy(deyy) = 0 from the elastic guess de.yy; `de` is
+// updated to the increment found.
+void apply_free_lateral_increment(const Material& material,
+                                  const PlaneStressElasticity& elasticity, const State& before,
+                                  PlaneStrain& de, State& after) {
+  const double plane_modulus = elasticity.E / (1.0 - elasticity.nu * elasticity.nu);
+  apply_increment(material, elasticity, before, de, after);
+  double previous_eyy = de.yy, previous_syy = after.syy[0];
+  de.yy -= previous_syy / plane_modulus;  // first correction on the elastic slope
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    apply_increment(material, elasticity, before, de, after);
+    const double syy = after.syy[0];
+    if (std::abs(syy) <= 1e-9 * std::abs(after.sxx[0]) + 1e-3) return;
+    const double slope = (syy - previous_syy) / (de.yy - previous_eyy);
+    previous_eyy = de.yy;
+    previous_syy = syy;
+    de.yy -= syy / (std::isfinite(slope) && slope > 0.0 ? slope : plane_modulus);
+  }
+  throw std::runtime_error("material point: the free lateral strain did not converge (syy = " +
+                           format_number(after.syy[0]) + " Pa)");
+}
+
+}  // namespace
+
 MaterialPointResult run_material_point(const MaterialPointConfig& config) {
   validate(config);
   const std::vector<MineralProperties> minerals = {config.mineral};
   const std::vector<int> mineral = {0};
   const std::vector<double> strength_scale = {config.strength_scale};
   const std::vector<double> youngs_modulus = {config.mineral.youngs_modulus};
-  const MaterialInputs inputs{&minerals, &mineral, &strength_scale, &youngs_modulus,
-                              config.smoothing_length};
+  const std::vector<double> poisson_ratio = {config.mineral.poisson_ratio};
+  const MaterialInputs inputs{&minerals,      &mineral,
+                              &strength_scale, &youngs_modulus,
+                              config.smoothing_length, &poisson_ratio,
+                              config.crack};
   const std::shared_ptr<const Material> material = make_material(config.material, inputs);
   const PlaneStressElasticity elasticity{config.mineral.youngs_modulus,
                                          config.mineral.poisson_ratio};
@@ -138,6 +187,7 @@ MaterialPointResult run_material_point(const MaterialPointConfig& config) {
   State state;
   state.resize(1);
   state.damage[0] = config.initial_damage;
+  State next = state;
   const std::vector<PlaneStrain> steps = strain_increments(config);
 
   MaterialPointResult result;
@@ -145,15 +195,16 @@ MaterialPointResult run_material_point(const MaterialPointConfig& config) {
   PlaneStrain strain;
   result.rows.push_back(make_row(0, strain, state));
   for (std::size_t n = 0; n < steps.size(); ++n) {
-    const PlaneStrain& de = steps[n];
+    PlaneStrain de = steps[n];
+    if (config.free_lateral)
+      apply_free_lateral_increment(*material, elasticity, state, de, next);
+    else
+      apply_increment(*material, elasticity, state, de, next);
     strain = {strain.xx + de.xx, strain.yy + de.yy, strain.xy + de.xy};
     const utss::PlaneStress increment = elasticity.stress(de);
     const utss::PlaneStress trial{state.sxx[0] + increment.sxx, state.syy[0] + increment.syy,
                                   state.sxy[0] + increment.sxy};
-    state.sxx[0] = trial.sxx;
-    state.syy[0] = trial.syy;
-    state.sxy[0] = trial.sxy;
-    material->update(state, Range{0, 1});
+    std::swap(state, next);
 
     const PlaneStrain plastic = elasticity.strain(
         {trial.sxx - state.sxx[0], trial.syy - state.syy[0], trial.sxy - state.sxy[0]});
@@ -168,13 +219,15 @@ MaterialPointResult run_material_point(const MaterialPointConfig& config) {
 
 void write_material_point_csv(std::ostream& out, const MaterialPointResult& result) {
   out << "increment,exx,eyy,exy,sxx_Pa,syy_Pa,sxy_Pa,pressure_Pa,sqrt_j2_Pa,damage,"
-         "plastic_strain,dissipation_increment_J_per_m3,dissipation_J_per_m3\n";
+         "plastic_strain,dissipation_increment_J_per_m3,dissipation_J_per_m3,tensile_damage,"
+         "crack_normal_x,crack_normal_y\n";
   const auto old_precision = out.precision(10);
   for (const MaterialPointRow& r : result.rows) {
     out << r.increment << ',' << r.strain.xx << ',' << r.strain.yy << ',' << r.strain.xy << ','
         << r.sxx << ',' << r.syy << ',' << r.sxy << ',' << r.pressure << ',' << r.sqrt_j2 << ','
         << r.damage << ',' << r.plastic_strain << ',' << r.dissipation_increment << ','
-        << r.dissipation << '\n';
+        << r.dissipation << ',' << r.tensile_damage << ',' << r.crack_normal_x << ','
+        << r.crack_normal_y << '\n';
   }
   out.precision(old_precision);
 }

@@ -9,6 +9,9 @@
 // plane-stress stiffness). The proportional return keeps the stress parallel to d, so a
 // uniaxial path stays exactly uniaxial before and after the peak.
 //
+// With free_lateral, the yy strain increment of a uniaxial path is found by the secant method
+// on syy(deyy) = 0 (to |syy| <= 1e-9 |sxx| + 1e-3 Pa), each try from the state before the increment.
+//
 // Dissipation per increment is sigma_{n+1} : d_eps_p with d_eps_p = C^-1 (sigma_trial -
 // sigma_{n+1}) [J/m^3]: the work of the returned stress on the strain the return removed
 // (backward-Euler plastic work; the tension cut at D = 1 is included).
@@ -34,6 +37,7 @@ enum class MaterialPointPath {
   uniaxial_tension,      // stress direction (sxx, syy, sxy) = (1, 0, 0)
   uniaxial_compression,  // (-1, 0, 0)
   biaxial_compression,   // (-1, -1, 0): equal biaxial
+  biaxial_tension,       // (1, 1, 0): equal biaxial tension
   pure_shear,            // (0, 0, 1): principal (tau, 0, -tau)
   strain_increments,     // table rows are strain increments
   total_strains,         // table rows are total strains (from an unstrained start)
@@ -45,6 +49,12 @@ struct MaterialPointConfig {
   double strength_scale = 1.0;           // Weibull w of the particle [-]
   double smoothing_length = 0.4e-3;      // h [m] (crack band eps_f_min, utss.h) [P]
   double initial_damage = 0.0;           // D at the start, in [0, 1]
+  CrackConfig crack;                     // options of utss_tensile_damage's tensile channel
+  // Uniaxial paths only: the lateral (yy) strain increment is solved for, each increment, so
+  // that syy = 0 after the update (free lateral extension, as at the free sides of a block or
+  // across a crack band). false: the strain follows C^-1 d, which keeps syy = 0 only while the
+  // return is proportional.
+  bool free_lateral = false;
   MaterialPointPath path = MaterialPointPath::uniaxial_compression;
   // Standard paths: magnitude of the leading strain component (exx for the uniaxial and
   // biaxial paths, exy for pure shear) at the end of the path [-].
@@ -60,6 +70,8 @@ struct MaterialPointRow {
   double pressure = 0.0;                   // p_c = -(sxx + syy)/3 [Pa]
   double sqrt_j2 = 0.0;                    // [Pa]
   double damage = 0.0;                     // D [-]
+  double tensile_damage = 0.0;             // d_t of utss_tensile_damage [-]
+  double crack_normal_x = 0.0, crack_normal_y = 0.0;  // its crack normal (0, 0 = none)
   double plastic_strain = 0.0;             // accumulated equivalent plastic strain [-]
   double dissipation_increment = 0.0;      // sigma_{n+1} : d_eps_p of this increment [J/m^3]
   double dissipation = 0.0;                // accumulated [J/m^3]

@@ -9,6 +9,7 @@ namespace rockfrac {
 
 std::shared_ptr<const Material> make_elastic_material(const MaterialInputs& in);
 std::shared_ptr<const Material> make_utss_damage_material(const MaterialInputs& in);
+std::shared_ptr<const Material> make_utss_tensile_damage_material(const MaterialInputs& in);
 
 namespace {
 
@@ -21,6 +22,7 @@ const std::vector<Registration>& registry() {
   static const std::vector<Registration> list = {
       {"elastic", make_elastic_material},
       {"utss_damage", make_utss_damage_material},
+      {"utss_tensile_damage", make_utss_tensile_damage_material},
   };
   return list;
 }

@@ -3,11 +3,8 @@
 // damage interpolation (4.4, JH-2-like [DEFAULT]), damage from plastic strain over a
 // pressure-dependent failure strain with a crack-band floor (4.5 [DEFAULT]), no tension at
 // D = 1 (4.6 [DEFAULT]), proportional return in plane stress (4.7 [DEFAULT]). The equations
-// are in engine/materials/utss.h; parameters and provenance in docs/materials.md.
-//
-// Per particle i of mineral k with Weibull scale w_i:
-//   sigma_t,i = w_i sigma_t,k,  sigma_c,i = w_i sigma_c,k,  alpha_k = sigma_t,k / sigma_c,k,
-//   eps_f_min,i = G_f,k / (2 A(alpha_k) sigma_t,i h), A the softening area (utss.h).
+// are in engine/materials/utss.h, the per-particle constants in utss_channel.h; parameters and
+// provenance in docs/materials.md.
 // Elastic moduli are not degraded: damage only shrinks the strength surface.
 #include <cmath>
 #include <stdexcept>
@@ -15,23 +12,53 @@
 
 #include "engine/limits.h"
 #include "engine/material.h"
-#include "engine/materials/utss.h"
+#include "engine/materials/utss_channel.h"
 #include "engine/state.h"
 
 namespace rockfrac {
 
-namespace {
+UtssChannel::UtssChannel(const MaterialInputs& in, std::string who) : who_(std::move(who)) {
+  require(in.minerals && !in.minerals->empty(), "no minerals given");
+  require(in.mineral && in.strength_scale && in.youngs_modulus,
+          "mineral, strength_scale and youngs_modulus are required");
+  const std::size_t n = in.mineral->size();
+  require(in.strength_scale->size() == n && in.youngs_modulus->size() == n,
+          "mineral, strength_scale and youngs_modulus must have one entry per particle");
+  require(in.smoothing_length > 0.0, "smoothing_length must be > 0");
+  for (const auto& k : *in.minerals) laws_.push_back(mineral_law(k));
 
-struct MineralLaw {
-  utss::Surfaces surfaces;
-  utss::DamageLaw damage;
-};
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("utss_damage: " + what);
+  mineral_ = *in.mineral;
+  strength_.resize(n);
+  min_failure_strain_.resize(n);
+  youngs_modulus_ = *in.youngs_modulus;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int k = mineral_[i];
+    require(k >= 0 && k < static_cast<int>(laws_.size()),
+            "particle " + std::to_string(i) + " has mineral index " + std::to_string(k));
+    const double w = (*in.strength_scale)[i];
+    require(w > 0.0 && std::isfinite(w),
+            "particle " + std::to_string(i) + " has strength scale " + std::to_string(w));
+    require(youngs_modulus_[i] > 0.0, "particle " + std::to_string(i) + " has E <= 0");
+    const MineralProperties& props = (*in.minerals)[k];
+    strength_[i] = {w * props.tensile_strength, w * props.compressive_strength};
+    min_failure_strain_[i] = utss::crack_band_failure_strain(
+        props.fracture_energy, strength_[i].sigma_t, in.smoothing_length,
+        props.tensile_strength / props.compressive_strength);
+  }
 }
 
-MineralLaw mineral_law(const MineralProperties& k) {
+void UtssChannel::require(bool ok, const std::string& what) const {
+  if (!ok) throw std::invalid_argument(who_ + ": " + what);
+}
+
+void UtssChannel::check(Range range) const {
+  if (range.begin < 0 || range.end > size() || range.begin > range.end)
+    throw std::out_of_range(who_ + ": particle range [" + std::to_string(range.begin) + ", " +
+                            std::to_string(range.end) + ") outside the " +
+                            std::to_string(size()) + " particles");
+}
+
+UtssChannel::MineralLaw UtssChannel::mineral_law(const MineralProperties& k) const {
   const std::string who = "mineral '" + k.name + "': ";
   require(k.tensile_strength > 0.0, who + "tensile_strength must be > 0");
   require(k.compressive_strength >= k.tensile_strength,
@@ -51,44 +78,20 @@ MineralLaw mineral_law(const MineralProperties& k) {
   return law;
 }
 
+namespace {
+
 class UtssDamageMaterial final : public Material {
  public:
-  explicit UtssDamageMaterial(const MaterialInputs& in) {
-    require(in.minerals && !in.minerals->empty(), "no minerals given");
-    require(in.mineral && in.strength_scale && in.youngs_modulus,
-            "mineral, strength_scale and youngs_modulus are required");
-    const std::size_t n = in.mineral->size();
-    require(in.strength_scale->size() == n && in.youngs_modulus->size() == n,
-            "mineral, strength_scale and youngs_modulus must have one entry per particle");
-    require(in.smoothing_length > 0.0, "smoothing_length must be > 0");
-    for (const auto& k : *in.minerals) laws_.push_back(mineral_law(k));
-
-    mineral_ = *in.mineral;
-    strength_.resize(n);
-    min_failure_strain_.resize(n);
-    youngs_modulus_ = *in.youngs_modulus;
-    for (std::size_t i = 0; i < n; ++i) {
-      const int k = mineral_[i];
-      require(k >= 0 && k < static_cast<int>(laws_.size()),
-              "particle " + std::to_string(i) + " has mineral index " + std::to_string(k));
-      const double w = (*in.strength_scale)[i];
-      require(w > 0.0 && std::isfinite(w),
-              "particle " + std::to_string(i) + " has strength scale " + std::to_string(w));
-      require(youngs_modulus_[i] > 0.0, "particle " + std::to_string(i) + " has E <= 0");
-      const MineralProperties& props = (*in.minerals)[k];
-      strength_[i] = {w * props.tensile_strength, w * props.compressive_strength};
-      min_failure_strain_[i] = utss::crack_band_failure_strain(
-          props.fracture_energy, strength_[i].sigma_t, in.smoothing_length,
-          props.tensile_strength / props.compressive_strength);
-    }
-  }
+  explicit UtssDamageMaterial(const MaterialInputs& in) : channel_(in, "utss_damage") {}
 
   std::string_view name() const override { return "utss_damage"; }
 
-  void project(const double* damage, StressSpan stress, Range range) const override {
-    check(range);
+  void project(const State& state, StressSpan stress, Range range) const override {
+    channel_.check(range);
+    const double* damage = state.damage.data();
     for (int i = range.begin; i < range.end; ++i) {
-      const utss::ReturnResult r = return_particle(i, damage[i], stress);
+      const utss::ReturnResult r =
+          channel_.return_particle(i, damage[i], {stress.sxx[i], stress.syy[i], stress.sxy[i]});
       stress.sxx[i] = r.stress.sxx;
       stress.syy[i] = r.stress.syy;
       stress.sxy[i] = r.stress.sxy;
@@ -96,45 +99,27 @@ class UtssDamageMaterial final : public Material {
   }
 
   void update(State& state, Range range) const override {
-    check(range);
-    require(state.size() >= static_cast<std::size_t>(range.end), "state smaller than range");
-    const StressSpan stress{state.sxx.data(), state.syy.data(), state.sxy.data()};
+    channel_.check(range);
+    // The message is built only on failure: step() allocates nothing.
+    if (state.size() < static_cast<std::size_t>(range.end))
+      channel_.require(false, "state smaller than range");
     double* damage = state.damage.data();
     double* plastic_strain = state.plastic_strain.data();
     for (int i = range.begin; i < range.end; ++i) {
-      const utss::ReturnResult r = return_particle(i, damage[i], stress);
+      const utss::ReturnResult r =
+          channel_.return_particle(i, damage[i], {state.sxx[i], state.syy[i], state.sxy[i]});
       // The stress is written even when admissible: at D = 1 the tension cut may have changed it.
-      stress.sxx[i] = r.stress.sxx;
-      stress.syy[i] = r.stress.syy;
-      stress.sxy[i] = r.stress.sxy;
+      state.sxx[i] = r.stress.sxx;
+      state.syy[i] = r.stress.syy;
+      state.sxy[i] = r.stress.sxy;
       if (r.plastic_strain_increment <= 0.0) continue;  // no return: damage unchanged
       plastic_strain[i] += r.plastic_strain_increment;
-      const int k = mineral_[i];
-      const double eps_f =
-          utss::failure_strain(laws_[k].damage, strength_[i], min_failure_strain_[i], r.pressure);
-      damage[i] = std::min(1.0, damage[i] + r.plastic_strain_increment / eps_f);
+      damage[i] = channel_.damage_after(i, damage[i], r);
     }
   }
 
  private:
-  utss::ReturnResult return_particle(int i, double damage, const StressSpan& stress) const {
-    return utss::return_to_surface(laws_[mineral_[i]].surfaces, strength_[i], damage,
-                                   youngs_modulus_[i],
-                                   {stress.sxx[i], stress.syy[i], stress.sxy[i]});
-  }
-
-  void check(Range range) const {
-    if (range.begin < 0 || range.end > static_cast<int>(mineral_.size()) || range.begin > range.end)
-      throw std::out_of_range("utss_damage: particle range [" + std::to_string(range.begin) + ", " +
-                              std::to_string(range.end) + ") outside the " +
-                              std::to_string(mineral_.size()) + " particles");
-  }
-
-  std::vector<MineralLaw> laws_;               // per mineral
-  std::vector<int> mineral_;                   // per particle
-  std::vector<utss::PointStrength> strength_;  // sigma_t,i, sigma_c,i [Pa]
-  std::vector<double> min_failure_strain_;     // eps_f_min,i [-]
-  std::vector<double> youngs_modulus_;         // E_i [Pa]
+  UtssChannel channel_;
 };
 
 }  // namespace

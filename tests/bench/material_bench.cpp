@@ -71,7 +71,7 @@ State make_states(const Material& material, std::mt19937_64& rng, double lo, dou
     s.syy[i] = 1e12 * d.syy;
     s.sxy[i] = 1e12 * d.sxy;
   }
-  material.project(s.damage.data(), StressSpan{s.sxx.data(), s.syy.data(), s.sxy.data()},
+  material.project(s, StressSpan{s.sxx.data(), s.syy.data(), s.sxy.data()},
                    Range{0, kParticles});
   for (int i = 0; i < kParticles; ++i) {
     const double f = fraction(rng);

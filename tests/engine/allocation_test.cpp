@@ -51,5 +51,21 @@ TEST(StepAllocations, LoadedDiscStepsAllocateNothing) {
   EXPECT_EQ(sim.scratch.neighbours.regrowths, 0);
 }
 
+// The damage materials too, past the onset of damage (the tensile channel of
+// utss_tensile_damage cracks the disc within these steps at 1 mm).
+TEST(StepAllocations, DamageMaterialsAllocateNothing) {
+  for (const char* material : {"utss_damage", "utss_tensile_damage"}) {
+    SimulationConfig c = testing::homogeneous_config(SampleShape::disc, LoadingTest::brazilian);
+    c.loading.strain_rate = 200.0;
+    c.lattice.spacing = 1e-3;
+    c.solver.material = material;
+    testing::Simulation sim(c);
+    sim.run(1);
+    const long before = allocations.load();
+    sim.run(1000);
+    EXPECT_EQ(allocations.load() - before, 0) << material;
+  }
+}
+
 }  // namespace
 }  // namespace rockfrac

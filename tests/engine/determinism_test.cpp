@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 
+#include "engine/hash.h"
 #include "engine/stages.h"
 #include "tests/engine/engine_fixtures.h"
 
@@ -95,6 +97,56 @@ TEST(Determinism, StateDoesNotDependOnTheVerletSkin) {
   EXPECT_EQ(hash_hex(hashes[0]), hash_hex(hashes[2]));
   EXPECT_EQ(rebuilds[0], 600);
   EXPECT_LT(rebuilds[1], 60);  // the point of the skin
+}
+
+// utss_tensile_damage (docs/materials.md §7): the same bits on 1 and 2 threads and after a
+// checkpoint round trip of its channel fields, on a disc loaded hard enough to crack.
+TEST(Determinism, TensileChannelIsIndependentOfThreadCountAndCheckpoints) {
+  SimulationConfig c = testing::homogeneous_config(SampleShape::disc, LoadingTest::brazilian);
+  c.loading.strain_rate = 200.0;
+  c.lattice.spacing = 1e-3;
+  c.solver.material = "utss_tensile_damage";
+  const int default_threads = omp_get_max_threads();
+  std::uint64_t hashes[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    omp_set_num_threads(threads);
+    testing::Simulation sim(c);
+    sim.run(1000);
+    hashes[threads - 1] = state_hash(sim.state);
+    if (threads == 1) continue;
+    EXPECT_GT(*std::max_element(sim.state.tensile_damage.begin(), sim.state.tensile_damage.end()),
+              0.0) << "the test should load the disc until the tensile channel acts";
+    std::stringstream file;
+    write_state(file, sim.state);
+    EXPECT_EQ(hash_hex(state_hash(read_state(file))), hash_hex(hashes[1]));
+  }
+  omp_set_num_threads(default_threads);
+  EXPECT_EQ(hash_hex(hashes[0]), hash_hex(hashes[1]));
+}
+
+// The tensile channel's fields enter the hash only where they are non-zero, so the older
+// models hash as before the fields existed (the default run's e9e7ed21fa6cc4a2).
+TEST(Determinism, TensileChannelFieldsEnterTheHashOnlyWhenNonZero) {
+  State s;
+  s.resize(4);
+  s.rho.assign(4, 2600.0);
+  std::uint64_t expected;
+  {
+    Fnv1a h;  // the hash without the channel's fields
+    h.add(s.time);
+    h.add(s.step);
+    h.add(s.platen_y);
+    for (const auto& f : state_fields())
+      if (!f.hashed_only_when_nonzero)
+        h.add_bytes((s.*f.member).data(), s.size() * sizeof(double));
+    expected = h.value();
+  }
+  EXPECT_EQ(hash_hex(state_hash(s)), hash_hex(expected));
+  int marked = 0;
+  for (const auto& f : state_fields()) marked += f.hashed_only_when_nonzero;
+  EXPECT_EQ(marked, 4);
+  s.tensile_damage[2] = 0.25;
+  EXPECT_NE(hash_hex(state_hash(s)), hash_hex(expected));
 }
 
 TEST(Determinism, CorruptCheckpointIsRejectedWithAMessage) {

@@ -96,7 +96,7 @@ TEST(UtssDamageMaterial, ProjectReturnsLikeUpdateButLeavesDamageUntouched) {
 
   State projected = state_with(trials, 0.4);
   const std::vector<double> damage_before = projected.damage;
-  material->project(projected.damage.data(),
+  material->project(projected,
                     StressSpan{projected.sxx.data(), projected.syy.data(), projected.sxy.data()},
                     Range{0, 3});
   EXPECT_EQ(projected.damage, damage_before);

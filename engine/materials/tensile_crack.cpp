@@ -1,0 +1,104 @@
+// The tensile crack channel (see tensile_crack.h for the equations, docs/materials.md §7).
+#include "engine/materials/tensile_crack.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rockfrac::crack {
+
+namespace {
+
+// Stress components in the frame (n, t), t = (-n_y, n_x).
+struct CrackFrameStress {
+  double nn, tt, nt;
+};
+
+CrackFrameStress to_crack_frame(const utss::PlaneStress& s, double nx, double ny) {
+  return {nx * nx * s.sxx + ny * ny * s.syy + 2.0 * nx * ny * s.sxy,
+          ny * ny * s.sxx + nx * nx * s.syy - 2.0 * nx * ny * s.sxy,
+          nx * ny * (s.syy - s.sxx) + (nx * nx - ny * ny) * s.sxy};
+}
+
+utss::PlaneStress from_crack_frame(const CrackFrameStress& c, double nx, double ny) {
+  return {c.nn * nx * nx + c.tt * ny * ny - 2.0 * c.nt * nx * ny,
+          c.nn * ny * ny + c.tt * nx * nx + 2.0 * c.nt * nx * ny,
+          (c.nn - c.tt) * nx * ny + c.nt * (nx * nx - ny * ny)};
+}
+
+// Unit vector of the largest in-plane principal stress (x for an isotropic stress).
+void principal_direction(const utss::PlaneStress& s, double& nx, double& ny) {
+  const double angle = 0.5 * std::atan2(2.0 * s.sxy, s.sxx - s.syy);
+  nx = std::cos(angle);
+  ny = std::sin(angle);
+}
+
+double driving_stress(CrackDriver driver, double normal, double tangential, double nu) {
+  return driver == CrackDriver::strain ? normal - nu * tangential : normal;
+}
+
+// d_kappa of 7.3 for an excess s_hat > S(kappa), and the new d_t.
+double crack_strain_increment(const CrackPoint& p, double s_hat, double damage, double stiffness,
+                              bool evolve, double& new_damage) {
+  const double softening_modulus = p.tensile_strength / p.ultimate_strain;  // f_t / eps_u [Pa]
+  const double strength = p.tensile_strength * (1.0 - damage);             // S(kappa) [Pa]
+  new_damage = damage;
+  if (!evolve) return (s_hat - strength) / stiffness;
+  const double increment = (s_hat - strength) / (stiffness - softening_modulus);
+  new_damage = damage + increment / p.ultimate_strain;
+  if (new_damage < 1.0) return increment;
+  new_damage = 1.0;
+  return s_hat / stiffness;  // S = 0
+}
+
+CrackReturn directional_return(const CrackConfig& o, const CrackPoint& p, CrackState state,
+                               const utss::PlaneStress& trial, bool evolve) {
+  double nx = state.nx, ny = state.ny;
+  if (!state.cracked()) principal_direction(trial, nx, ny);
+  CrackFrameStress c = to_crack_frame(trial, nx, ny);
+  const double nu = p.poisson_ratio;
+  const double s_hat = driving_stress(o.driver, c.nn, c.tt, nu);
+  const double strength = p.tensile_strength * (1.0 - state.damage);
+  if (!state.cracked() && s_hat <= strength) return {trial, state};  // intact, below onset
+  if (s_hat > strength) {
+    const double plane_modulus = p.youngs_modulus / (1.0 - nu * nu);  // E'
+    const double stiffness = o.driver == CrackDriver::strain ? p.youngs_modulus : plane_modulus;
+    double new_damage = state.damage;
+    const double kappa = crack_strain_increment(p, s_hat, state.damage, stiffness, evolve,
+                                                new_damage);
+    c.nn -= plane_modulus * kappa;
+    c.tt -= nu * plane_modulus * kappa;
+    if (evolve) state = {new_damage, nx, ny};
+  }
+  const double shear_cap =
+      (1.0 - state.damage) * p.tensile_strength + o.friction * std::max(0.0, -c.nn);
+  c.nt = std::clamp(c.nt, -shear_cap, shear_cap);
+  return {from_crack_frame(c, nx, ny), state};
+}
+
+CrackReturn isotropic_return(const CrackConfig& o, const CrackPoint& p, CrackState state,
+                             const utss::PlaneStress& trial, bool evolve) {
+  const double centre = utss::mohr_centre(trial), radius = utss::mohr_radius(trial);
+  const double s_hat = driving_stress(o.driver, centre + radius, centre - radius, p.poisson_ratio);
+  const double strength = p.tensile_strength * (1.0 - state.damage);
+  if (s_hat <= strength) return {trial, state};
+  double new_damage = state.damage;
+  const double kappa =
+      crack_strain_increment(p, s_hat, state.damage, p.youngs_modulus, evolve, new_damage);
+  const double k = (s_hat - p.youngs_modulus * kappa) / s_hat;
+  if (evolve) {
+    principal_direction(trial, state.nx, state.ny);
+    state.damage = new_damage;
+  }
+  return {utss::scaled(trial, std::max(0.0, k)), state};
+}
+
+}  // namespace
+
+CrackReturn tensile_return(const CrackConfig& options, const CrackPoint& point,
+                           const CrackState& state, const utss::PlaneStress& trial, bool evolve) {
+  if (options.model == CrackModel::isotropic)
+    return isotropic_return(options, point, state, trial, evolve);
+  return directional_return(options, point, state, trial, evolve);
+}
+
+}  // namespace rockfrac::crack

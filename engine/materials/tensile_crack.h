@@ -1,0 +1,65 @@
+// The tensile (mode I) crack channel of "utss_tensile_damage" (docs/materials.md §7): a smeared
+// crack with linear crack-band softening, driven by the largest in-plane principal extension
+// (or stress), directional (fixed crack normal) or isotropic (rotating, whole tensor scaled).
+//
+// Per particle with tensile strength f_t = sigma_t,i [Pa], E, nu and G_f of its mineral:
+//   7.1 driving stress  s_hat = sigma_1 - nu sigma_2 = E eps_1 (strain driver: the largest
+//       in-plane principal elastic extension of plane stress) or s_hat = sigma_1 (stress driver),
+//       sigma_1 >= sigma_2 the in-plane principal stresses; on a fixed crack n (directional)
+//       s_hat = sigma_nn - nu sigma_tt (strain) or sigma_nn (stress), t = (-n_y, n_x).
+//   7.2 softening  s_hat <= S(kappa) = f_t (1 - kappa / eps_u), kappa the crack (opening) strain,
+//       eps_u = 2 G_f / (f_t w), w = 2h the crack band: the work per unit volume to S = 0 is
+//       f_t eps_u / 2 = G_f / w, so a band of width w dissipates G_f per unit crack area,
+//       whatever h (Bazant & Oh 1983). d_t = kappa / eps_u in [0, 1] is the tensile damage.
+//   7.3 return (backward Euler, exact for the linear law): where s_hat > S(kappa),
+//       d_kappa = (s_hat - S(kappa)) / (E_d - f_t / eps_u), so that s_hat - E_d d_kappa =
+//       S(kappa + d_kappa); kappa = eps_u (d_t = 1) at most, where S = 0.
+//       Directional: the crack strain d_kappa n (x) n is removed elastically,
+//       sigma_nn -= E' d_kappa, sigma_tt -= nu E' d_kappa, E' = E / (1 - nu^2), which lowers
+//       s_hat by E_d d_kappa with E_d = E (strain) or E' (stress). Then the shear on the crack
+//       plane is capped, |sigma_nt| <= (1 - d_t) f_t + mu <-sigma_nn>.
+//       Isotropic: sigma <- k sigma with k = S(kappa + d_kappa) / s_hat, E_d = E.
+//   The crack normal is set once, to the sigma_1 direction at onset (directional); it is the
+//   current sigma_1 direction under the isotropic model. A crack never heals.
+#pragma once
+
+#include <cmath>
+
+#include "engine/config.h"
+#include "engine/materials/utss.h"
+
+namespace rockfrac::crack {
+
+// One particle's constants of the channel.
+struct CrackPoint {
+  double tensile_strength = 10.0e6;  // f_t [Pa]
+  double ultimate_strain = 1.0e-3;   // eps_u = 2 G_f / (f_t w) [-]
+  double youngs_modulus = 69.0e9;    // E [Pa]
+  double poisson_ratio = 0.25;       // nu [-]
+};
+
+// eps_u = 2 G_f / (f_t w) for a band w = 2h [-] (7.2).
+inline double ultimate_crack_strain(double fracture_energy, double tensile_strength,
+                                    double smoothing_length) {
+  return 2.0 * fracture_energy / (tensile_strength * 2.0 * smoothing_length);
+}
+
+// The per-particle history of the channel.
+struct CrackState {
+  double damage = 0.0;  // d_t = kappa / eps_u [-]
+  double nx = 0.0;      // crack normal; (0, 0) = no crack yet
+  double ny = 0.0;
+  bool cracked() const { return nx != 0.0 || ny != 0.0; }
+};
+
+struct CrackReturn {
+  utss::PlaneStress stress;  // [Pa]
+  CrackState state;
+};
+
+// 7.1-7.3 on one trial stress. evolve = false freezes kappa (the predictor, stage 0): the stress
+// is capped at S(kappa) without softening and the returned state equals the given one.
+CrackReturn tensile_return(const CrackConfig& options, const CrackPoint& point,
+                           const CrackState& state, const utss::PlaneStress& trial, bool evolve);
+
+}  // namespace rockfrac::crack

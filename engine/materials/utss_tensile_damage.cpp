@@ -1,0 +1,142 @@
+// "utss_tensile_damage": the UTSS shear/crushing channel of "utss_damage" (docs/materials.md §1)
+// with a tensile (mode I) crack channel before it (docs/materials.md §7, tensile_crack.h).
+//
+// Per particle and step: the tensile return (7.3) on the trial stress, then the UTSS return
+// (4.6-4.7) on its result with the shear damage D_s; D_s grows from the plastic strain (4.5) as
+// in utss_damage, d_t from the crack strain. The reported damage is D = max(D_s, d_t), so
+// frames, crack detection and fragments read one field whatever the mechanism.
+// Neither return can undo the other: the UTSS return scales the stress by k in (0, 1], which
+// keeps s_hat <= S(kappa) (s_hat is linear in the stress, S >= 0) and the shear cap.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "engine/material.h"
+#include "engine/materials/tensile_crack.h"
+#include "engine/materials/utss_channel.h"
+#include "engine/state.h"
+
+namespace rockfrac {
+
+namespace {
+
+constexpr const char* kName = "utss_tensile_damage";
+
+class UtssTensileDamageMaterial final : public Material {
+ public:
+  explicit UtssTensileDamageMaterial(const MaterialInputs& in)
+      : shear_minerals_(shear_channel_minerals(in)),
+        utss_(shear_channel_inputs(in, shear_minerals_), kName),
+        options_(in.crack) {
+    utss_.require(in.poisson_ratio && in.poisson_ratio->size() == in.mineral->size(),
+                  "poisson_ratio must have one entry per particle");
+    utss_.require(options_.friction >= 0.0 && std::isfinite(options_.friction),
+                  "crack friction must be >= 0");
+    // A fixed crack cannot relax a Poisson extension: under uniaxial compression with free
+    // sides, sigma_nn - nu sigma_tt <= S would need a crack strain along the load, which
+    // n (x) n does not have, and the return has no solution (docs/materials.md §7.5).
+    utss_.require(!(options_.driver == CrackDriver::strain &&
+                    options_.model == CrackModel::directional),
+                  "solver.crack.driver = strain needs solver.crack.model = isotropic (a fixed "
+                  "crack cannot relax a Poisson extension; docs/materials.md §7.5)");
+    points_.resize(in.mineral->size());
+    for (int i = 0; i < utss_.size(); ++i) points_[i] = crack_point(in, i);
+  }
+
+  std::string_view name() const override { return kName; }
+
+  void project(const State& state, StressSpan stress, Range range) const override {
+    utss_.check(range);
+    for (int i = range.begin; i < range.end; ++i) {
+      const crack::CrackReturn t = tensile_return(state, i, stress, false);
+      const utss::ReturnResult r = utss_.return_particle(i, state.shear_damage[i], t.stress);
+      stress.sxx[i] = r.stress.sxx;
+      stress.syy[i] = r.stress.syy;
+      stress.sxy[i] = r.stress.sxy;
+    }
+  }
+
+  void update(State& state, Range range) const override {
+    utss_.check(range);
+    // The message is built only on failure: step() allocates nothing.
+    if (state.size() < static_cast<std::size_t>(range.end))
+      utss_.require(false, "state smaller than range");
+    const StressSpan stress{state.sxx.data(), state.syy.data(), state.sxy.data()};
+    for (int i = range.begin; i < range.end; ++i) {
+      const crack::CrackReturn t = tensile_return(state, i, stress, true);
+      state.tensile_damage[i] = t.state.damage;
+      state.crack_normal_x[i] = t.state.nx;
+      state.crack_normal_y[i] = t.state.ny;
+      const utss::ReturnResult r = utss_.return_particle(i, state.shear_damage[i], t.stress);
+      state.sxx[i] = r.stress.sxx;
+      state.syy[i] = r.stress.syy;
+      state.sxy[i] = r.stress.sxy;
+      if (r.plastic_strain_increment > 0.0) {
+        state.plastic_strain[i] += r.plastic_strain_increment;
+        state.shear_damage[i] = utss_.damage_after(i, state.shear_damage[i], r);
+      }
+      state.damage[i] = std::max(state.shear_damage[i], state.tensile_damage[i]);
+    }
+  }
+
+ private:
+  // 7.4: the minerals of the shear channel, sigma_t,s = factor sigma_t (<= sigma_c).
+  static std::vector<MineralProperties> shear_channel_minerals(const MaterialInputs& in) {
+    if (!in.minerals) return {};
+    const double factor = in.crack.shear_tension_factor;
+    if (!(factor >= 1.0 && std::isfinite(factor)))
+      throw std::invalid_argument(std::string(kName) + ": crack shear_tension_factor must be >= 1");
+    std::vector<MineralProperties> minerals = *in.minerals;
+    for (MineralProperties& k : minerals)
+      k.tensile_strength = std::min(k.compressive_strength, factor * k.tensile_strength);
+    return minerals;
+  }
+  static MaterialInputs shear_channel_inputs(MaterialInputs in,
+                                             const std::vector<MineralProperties>& minerals) {
+    if (in.minerals) in.minerals = &minerals;
+    return in;
+  }
+
+  crack::CrackPoint crack_point(const MaterialInputs& in, int i) const {
+    const MineralProperties& k = (*in.minerals)[utss_.mineral(i)];
+    crack::CrackPoint p;
+    p.tensile_strength = (*in.strength_scale)[i] * k.tensile_strength;  // w_i sigma_t,k
+    p.ultimate_strain =
+        crack::ultimate_crack_strain(k.fracture_energy, p.tensile_strength, in.smoothing_length);
+    p.youngs_modulus = (*in.youngs_modulus)[i];
+    p.poisson_ratio = (*in.poisson_ratio)[i];
+    // Snap-back: the softening modulus f_t / eps_u must stay below E, i.e. the band
+    // w = 2h below 2 l_ch = 2 E G_f / f_t^2 (docs/materials.md §7.2).
+    const double band = 2.0 * in.smoothing_length;
+    const double limit = 2.0 * p.youngs_modulus * k.fracture_energy /
+                         (p.tensile_strength * p.tensile_strength);
+    utss_.require(p.tensile_strength / p.ultimate_strain < p.youngs_modulus,
+                  "mineral '" + k.name + "', particle " + std::to_string(i) +
+                      ": crack band 2h = " + std::to_string(band) +
+                      " m is wider than 2 E G_f / sigma_t^2 = " + std::to_string(limit) +
+                      " m (snap-back); lower h or raise fracture_energy");
+    return p;
+  }
+
+  crack::CrackReturn tensile_return(const State& state, int i, const StressSpan& stress,
+                                    bool evolve) const {
+    const crack::CrackState c{state.tensile_damage[i], state.crack_normal_x[i],
+                              state.crack_normal_y[i]};
+    return crack::tensile_return(options_, points_[i], c,
+                                 {stress.sxx[i], stress.syy[i], stress.sxy[i]}, evolve);
+  }
+
+  std::vector<MineralProperties> shear_minerals_;  // the shear channel's (7.4)
+  UtssChannel utss_;
+  CrackConfig options_;
+  std::vector<crack::CrackPoint> points_;  // per particle
+};
+
+}  // namespace
+
+std::shared_ptr<const Material> make_utss_tensile_damage_material(const MaterialInputs& in) {
+  return std::make_shared<UtssTensileDamageMaterial>(in);
+}
+
+}  // namespace rockfrac

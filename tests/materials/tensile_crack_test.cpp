@@ -1,0 +1,229 @@
+// The tensile (mode I) crack channel of utss_tensile_damage (docs/materials.md §7; issue 11,
+// acceptance 6): crack-band softening that dissipates G_f per crack area at any h, its opening
+// under compression with free sides, and what the directional crack degrades.
+#include "engine/materials/tensile_crack.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/material.h"
+#include "engine/materials/material_point.h"
+#include "engine/state.h"
+
+namespace rockfrac {
+namespace {
+
+constexpr double kMPa = 1.0e6;
+
+MaterialPointConfig tensile_point(const MineralProperties& k, MaterialPointPath path,
+                                  double smoothing_length, const CrackConfig& crack) {
+  MaterialPointConfig c;
+  c.material = "utss_tensile_damage";
+  c.mineral = k;
+  c.path = path;
+  c.smoothing_length = smoothing_length;
+  c.crack = crack;
+  c.free_lateral = true;
+  c.increments = 4000;
+  return c;
+}
+
+std::vector<CrackConfig> well_posed_options() {
+  CrackConfig directional_stress;
+  CrackConfig isotropic_stress;
+  isotropic_stress.model = CrackModel::isotropic;
+  CrackConfig isotropic_strain = isotropic_stress;
+  isotropic_strain.driver = CrackDriver::strain;
+  return {directional_stress, isotropic_stress, isotropic_strain};
+}
+
+// Acceptance 6: uniaxial tension with free sides past the end of the softening curve, at
+// h = 0.4 mm (the paper's) and 0.2 mm, for every mineral: the band w = 2h dissipates G_f per
+// unit area within 5 %, the peak is sigma_t, and the point ends fully cracked and stress-free.
+TEST(TensileCrack, SofteningCurveDissipatesTheFractureEnergyAtTwoResolutions) {
+  for (const CrackConfig& crack : well_posed_options()) {
+    for (const MineralProperties& k : default_granite_minerals()) {
+      for (const double h : {0.4e-3, 0.2e-3}) {
+        SCOPED_TRACE(k.name + ", h = " + std::to_string(h) + ", " +
+                     (crack.model == CrackModel::isotropic ? "isotropic" : "directional") +
+                     (crack.driver == CrackDriver::strain ? " strain" : " stress"));
+        MaterialPointConfig c = tensile_point(k, MaterialPointPath::uniaxial_tension, h, crack);
+        const double ultimate = crack::ultimate_crack_strain(k.fracture_energy,
+                                                             k.tensile_strength, h);
+        c.final_strain = 1.2 * ultimate + k.tensile_strength / k.youngs_modulus;
+        const MaterialPointResult r = run_material_point(c);
+        double peak = 0.0;
+        for (const auto& row : r.rows) peak = std::max(peak, row.sxx);
+        const MaterialPointRow& last = r.rows.back();
+        EXPECT_NEAR(peak, k.tensile_strength, 0.01 * k.tensile_strength);
+        EXPECT_NEAR(last.dissipation * 2.0 * h, k.fracture_energy, 0.05 * k.fracture_energy);
+        EXPECT_EQ(last.tensile_damage, 1.0);
+        EXPECT_NEAR(last.sxx, 0.0, 1e-6 * k.tensile_strength);
+        EXPECT_EQ(last.plastic_strain, 0.0) << "the UTSS channel must not take the tension";
+      }
+    }
+  }
+}
+
+// The softening is linear in the crack strain: halfway through it, the stress is sigma_t / 2.
+TEST(TensileCrack, SofteningIsLinearInTheCrackStrain) {
+  const MineralProperties k = default_granite_minerals()[0];
+  MaterialPointConfig c = tensile_point(k, MaterialPointPath::uniaxial_tension, 0.4e-3, {});
+  const double ultimate = crack::ultimate_crack_strain(k.fracture_energy, k.tensile_strength,
+                                                       0.4e-3);
+  c.final_strain = 2.0 * ultimate;
+  for (const auto& row : run_material_point(c).rows) {
+    if (row.tensile_damage <= 0.0 || row.tensile_damage >= 1.0) continue;
+    ASSERT_NEAR(row.sxx, k.tensile_strength * (1.0 - row.tensile_damage), 1e-6 * kMPa);
+  }
+}
+
+// Uniaxial compression with free sides: the extension criterion (strain driver) opens a crack
+// parallel to the load (normal along the free lateral y) at nu |sigma_xx| = sigma_t; the
+// Rankine crack (stress driver) stays closed at a homogeneous point (syy = 0 < sigma_t) and the
+// point fails on the UTSS surface at sigma_c, as utss_damage does (docs/materials.md §7.5).
+TEST(TensileCrack, CompressionWithFreeSidesOpensTheExtensionCrackOnly) {
+  const MineralProperties k = default_granite_minerals()[0];
+  CrackConfig extension;
+  extension.model = CrackModel::isotropic;
+  extension.driver = CrackDriver::strain;
+  MaterialPointConfig c =
+      tensile_point(k, MaterialPointPath::uniaxial_compression, 0.4e-3, extension);
+  c.final_strain = 0.01;
+  const MaterialPointResult opened = run_material_point(c);
+  double onset = 0.0;
+  for (const auto& row : opened.rows) {
+    ASSERT_NEAR(row.syy, 0.0, 1e-3 + 1e-9 * std::abs(row.sxx));
+    if (row.tensile_damage > 0.0 && onset == 0.0) {
+      onset = -row.sxx;
+      EXPECT_NEAR(std::abs(row.crack_normal_y), 1.0, 1e-12);
+    }
+  }
+  EXPECT_NEAR(onset, k.tensile_strength / k.poisson_ratio, 0.01 * onset);
+  EXPECT_GT(opened.rows.back().tensile_damage, 0.3);
+  EXPECT_GT(opened.rows.back().strain.yy, k.poisson_ratio * 0.01) << "the sides open";
+
+  c.crack = CrackConfig{};
+  const MaterialPointResult closed = run_material_point(c);
+  double peak = 0.0;
+  for (const auto& row : closed.rows) {
+    ASSERT_EQ(row.tensile_damage, 0.0);
+    peak = std::max(peak, -row.sxx);
+  }
+  EXPECT_NEAR(peak, k.compressive_strength, 0.01 * k.compressive_strength);
+}
+
+crack::CrackPoint feldspar_point() {
+  const MineralProperties k = default_granite_minerals()[0];
+  return {k.tensile_strength,
+          crack::ultimate_crack_strain(k.fracture_energy, k.tensile_strength, 0.4e-3),
+          k.youngs_modulus, k.poisson_ratio};
+}
+
+// A fully open crack with normal x under a trial stress (5, -50, 2) MPa: the directional crack
+// removes sigma_nn = sxx (its crack strain n (x) n lowers syy by the Poisson coupling nu sxx of
+// plane stress, nothing else) and keeps the shear below mu <-sigma_nn> = 0; the isotropic crack
+// scales the whole tensor, the -50 MPa along the crack included, to 0.
+TEST(TensileCrack, DirectionalCrackDegradesOnlyTheNormalStress) {
+  const crack::CrackPoint p = feldspar_point();
+  const crack::CrackState open_x{1.0, 1.0, 0.0};
+  const utss::PlaneStress trial{5 * kMPa, -50 * kMPa, 0.0};
+  const crack::CrackReturn d = crack::tensile_return(CrackConfig{}, p, open_x, trial, true);
+  EXPECT_NEAR(d.stress.sxx, 0.0, 1e-6);
+  EXPECT_NEAR(d.stress.syy, -50 * kMPa - p.poisson_ratio * 5 * kMPa, 1e-6);
+  EXPECT_EQ(d.stress.sxy, 0.0);
+  EXPECT_EQ(d.state.nx, 1.0);
+
+  CrackConfig isotropic;
+  isotropic.model = CrackModel::isotropic;
+  const crack::CrackReturn i = crack::tensile_return(isotropic, p, open_x, trial, true);
+  EXPECT_EQ(i.stress.sxx, 0.0);
+  EXPECT_EQ(i.stress.syy, 0.0);
+
+  // A crack in compression (closed) carries the compression and friction-limited shear.
+  const utss::PlaneStress closed{-20 * kMPa, -50 * kMPa, 30 * kMPa};
+  const crack::CrackReturn c = crack::tensile_return(CrackConfig{}, p, open_x, closed, true);
+  EXPECT_EQ(c.stress.sxx, closed.sxx);
+  EXPECT_EQ(c.stress.syy, closed.syy);
+  EXPECT_NEAR(c.stress.sxy, 0.6 * 20 * kMPa, 1e-6);
+}
+
+// The crack normal is set at onset to the sigma_1 direction and kept (directional); the
+// predictor (evolve = false) changes no state.
+TEST(TensileCrack, CrackNormalIsFixedAtOnset) {
+  const crack::CrackPoint p = feldspar_point();
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  const double sigma = 10.5 * kMPa;  // uniaxial along (c, s), above sigma_t
+  const utss::PlaneStress trial{sigma * c * c, sigma * s * s, sigma * c * s};
+  const crack::CrackReturn onset = crack::tensile_return(CrackConfig{}, p, {}, trial, true);
+  EXPECT_NEAR(onset.state.nx, c, 1e-12);
+  EXPECT_NEAR(onset.state.ny, s, 1e-12);
+  EXPECT_GT(onset.state.damage, 0.0);
+  const crack::CrackReturn frozen = crack::tensile_return(CrackConfig{}, p, {}, trial, false);
+  EXPECT_EQ(frozen.state.damage, 0.0);
+  EXPECT_EQ(frozen.state.nx, 0.0);
+  const utss::PlaneStress& f = frozen.stress;
+  EXPECT_NEAR(c * c * f.sxx + s * s * f.syy + 2.0 * c * s * f.sxy, p.tensile_strength, 1e-3);
+  // Tension along y afterwards opens nothing on the x-ish crack beyond its normal component.
+  const utss::PlaneStress along_y{0.0, 4 * kMPa, 0.0};
+  const crack::CrackReturn later =
+      crack::tensile_return(CrackConfig{}, p, onset.state, along_y, true);
+  EXPECT_EQ(later.state.nx, onset.state.nx);
+}
+
+MaterialInputs one_feldspar(const std::vector<MineralProperties>& minerals,
+                            const std::vector<int>& mineral, const std::vector<double>& w,
+                            const std::vector<double>& E, const std::vector<double>& nu,
+                            double h, const CrackConfig& crack) {
+  return {&minerals, &mineral, &w, &E, h, &nu, crack};
+}
+
+TEST(TensileCrack, RejectsIllPosedOptions) {
+  const std::vector<MineralProperties> minerals = default_granite_minerals();
+  const std::vector<int> mineral = {0};
+  const std::vector<double> w = {1.0}, E = {minerals[0].youngs_modulus},
+                            nu = {minerals[0].poisson_ratio};
+  EXPECT_NO_THROW(make_material("utss_tensile_damage",
+                                one_feldspar(minerals, mineral, w, E, nu, 0.4e-3, {})));
+  CrackConfig strain_directional;
+  strain_directional.driver = CrackDriver::strain;
+  EXPECT_THROW(make_material("utss_tensile_damage", one_feldspar(minerals, mineral, w, E, nu,
+                                                                 0.4e-3, strain_directional)),
+               std::invalid_argument);
+  // 2h = 60 mm is wider than 2 E G_f / sigma_t^2 = 41 mm: snap-back.
+  EXPECT_THROW(make_material("utss_tensile_damage",
+                             one_feldspar(minerals, mineral, w, E, nu, 30e-3, {})),
+               std::invalid_argument);
+  const std::vector<double> no_nu;
+  EXPECT_THROW(make_material("utss_tensile_damage",
+                             one_feldspar(minerals, mineral, w, E, no_nu, 0.4e-3, {})),
+               std::invalid_argument);
+}
+
+// D = max(D_s, d_t) is what the state reports; the channel's fields are the only ones it adds.
+TEST(TensileCrack, ReportedDamageIsTheLargerOfTheTwoChannels) {
+  const std::vector<MineralProperties> minerals = default_granite_minerals();
+  const std::vector<int> mineral = {0, 0};
+  const std::vector<double> w = {1.0, 1.0}, E(2, minerals[0].youngs_modulus),
+                            nu(2, minerals[0].poisson_ratio);
+  const auto material = make_material("utss_tensile_damage",
+                                      one_feldspar(minerals, mineral, w, E, nu, 0.4e-3, {}));
+  State s;
+  s.resize(2);
+  s.sxx = {10.2 * kMPa, -300 * kMPa};  // tension past sigma_t; compression past sigma_c
+  material->update(s, Range{0, 2});
+  EXPECT_GT(s.tensile_damage[0], 0.0);
+  EXPECT_EQ(s.shear_damage[0], 0.0);
+  EXPECT_EQ(s.damage[0], s.tensile_damage[0]);
+  EXPECT_GT(s.shear_damage[1], 0.0);
+  EXPECT_EQ(s.tensile_damage[1], 0.0);
+  EXPECT_EQ(s.damage[1], s.shear_damage[1]);
+}
+
+}  // namespace
+}  // namespace rockfrac
