@@ -118,6 +118,42 @@ TEST(TensileCrack, CompressionWithFreeSidesOpensTheExtensionCrackOnly) {
   EXPECT_NEAR(peak, k.compressive_strength, 0.01 * k.compressive_strength);
 }
 
+// Biaxial cases. Equal biaxial compression has no tension: with factor 1 the material is
+// utss_damage bit for bit. Equal biaxial tension opens one crack (normal x, the first principal
+// direction) at sigma_t; the other direction is carried by the shear channel (one crack per
+// particle, docs/materials.md §7.8) up to its UTSS tension side.
+TEST(TensileCrack, BiaxialPaths) {
+  const MineralProperties k = default_granite_minerals()[0];
+  MaterialPointConfig c = tensile_point(k, MaterialPointPath::biaxial_compression, 0.4e-3, {});
+  c.free_lateral = false;
+  c.final_strain = 0.01;
+  const MaterialPointResult with_crack = run_material_point(c);
+  c.material = "utss_damage";
+  const MaterialPointResult without = run_material_point(c);
+  ASSERT_EQ(with_crack.rows.size(), without.rows.size());
+  for (std::size_t n = 0; n < without.rows.size(); ++n) {
+    ASSERT_EQ(with_crack.rows[n].sxx, without.rows[n].sxx) << n;
+    ASSERT_EQ(with_crack.rows[n].damage, without.rows[n].damage) << n;
+    ASSERT_EQ(with_crack.rows[n].tensile_damage, 0.0);
+  }
+
+  c = tensile_point(k, MaterialPointPath::biaxial_tension, 0.4e-3, {});
+  c.free_lateral = false;
+  c.final_strain = 4.0 * k.tensile_strength / k.youngs_modulus;
+  double peak_xx = 0.0;
+  bool opened = false;
+  for (const auto& row : run_material_point(c).rows) {
+    peak_xx = std::max(peak_xx, row.sxx);
+    if (row.tensile_damage > 0.0) {
+      opened = true;
+      EXPECT_EQ(row.crack_normal_x, 1.0);
+      EXPECT_LE(row.sxx, k.tensile_strength * (1.0 - row.tensile_damage) + 1e-6);
+    }
+  }
+  EXPECT_TRUE(opened);
+  EXPECT_NEAR(peak_xx, k.tensile_strength, 0.01 * k.tensile_strength);
+}
+
 crack::CrackPoint feldspar_point() {
   const MineralProperties k = default_granite_minerals()[0];
   return {k.tensile_strength,
