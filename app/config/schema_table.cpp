@@ -257,27 +257,6 @@ void add_solver_keys(std::vector<Param>& t) {
       "Constitutive model by name: elastic, utss_damage (UTSS strength, damage; "
       "docs/materials.md §1), or utss_tensile_damage (utss_damage with a tensile crack "
       "channel; docs/materials.md §7)."));
-  t.push_back(choice<CrackModel>(
-      "solver.crack.model", FIELD(simulation.solver.crack.model),
-      {{"directional", CrackModel::directional}, {"isotropic", CrackModel::isotropic}},
-      Reload::restart, "[DEFAULT]",
-      "utss_tensile_damage: a fixed crack degrades the stress normal to itself (directional) "
-      "or the whole tensor (isotropic; docs/materials.md §7)."));
-  t.push_back(choice<CrackDriver>(
-      "solver.crack.driver", FIELD(simulation.solver.crack.driver),
-      {{"stress", CrackDriver::stress}, {"strain", CrackDriver::strain}}, Reload::restart,
-      "[DEFAULT; L: Bazant & Oh 1983; strain: Grady & Kipp 1980, Benz & Asphaug 1995]",
-      "utss_tensile_damage: crack onset and softening on sigma_1 (stress, Rankine) or on the "
-      "largest principal extension E eps_1 = sigma_1 - nu sigma_2 (strain)."));
-  t.push_back(quantity("solver.crack.friction", FIELD(simulation.solver.crack.friction), "",
-                       closed(0, 10), Reload::restart, "[DEFAULT; L: Byerlee 1978]",
-                       "Friction mu of a closed crack: |sigma_nt| <= (1 - d_t) sigma_t + "
-                       "mu <-sigma_nn> (docs/materials.md §7)."));
-  t.push_back(quantity("solver.crack.shear_tension_factor",
-                       FIELD(simulation.solver.crack.shear_tension_factor), "", closed(1, 100),
-                       Reload::restart, "[DEFAULT]",
-                       "utss_tensile_damage: its UTSS shear channel uses sigma_t,s = factor "
-                       "sigma_t, so the crack, not the shear surface, takes tension (§7.4)."));
   t.push_back(quantity("solver.smoothing_length_ratio",
                        FIELD(simulation.solver.smoothing_length_ratio), "",
                        closed(limits::min_smoothing_length_ratio,
@@ -306,6 +285,27 @@ void add_solver_keys(std::vector<Param>& t) {
                    "Normalise the velocity gradient by M_i^-1, M_i = sum_j V_j (x_j - x_i) (x) "
                    "grad W: exact for linear fields at free edges; momentum and energy sums "
                    "stay uncorrected (docs/discretisation.md)."));
+  t.push_back(choice<CrackModel>(
+      "solver.crack.model", FIELD(simulation.solver.crack.model),
+      {{"directional", CrackModel::directional}, {"isotropic", CrackModel::isotropic}},
+      Reload::restart, "[DEFAULT]",
+      "utss_tensile_damage: a fixed crack degrades the stress normal to itself (directional) "
+      "or the whole tensor (isotropic; docs/materials.md §7)."));
+  t.push_back(choice<CrackDriver>(
+      "solver.crack.driver", FIELD(simulation.solver.crack.driver),
+      {{"stress", CrackDriver::stress}, {"strain", CrackDriver::strain}}, Reload::restart,
+      "[DEFAULT; L: Bazant & Oh 1983; strain: Grady & Kipp 1980, Benz & Asphaug 1995]",
+      "utss_tensile_damage: crack onset and softening on sigma_1 (stress, Rankine) or on the "
+      "largest principal extension E eps_1 = sigma_1 - nu sigma_2 (strain)."));
+  t.push_back(quantity("solver.crack.friction", FIELD(simulation.solver.crack.friction), "",
+                       closed(0, 10), Reload::restart, "[DEFAULT; L: Byerlee 1978]",
+                       "Friction mu of a closed crack: |sigma_nt| <= (1 - d_t) sigma_t + "
+                       "mu <-sigma_nn> (docs/materials.md §7)."));
+  t.push_back(quantity("solver.crack.shear_tension_factor",
+                       FIELD(simulation.solver.crack.shear_tension_factor), "", closed(1, 100),
+                       Reload::restart, "[DEFAULT]",
+                       "utss_tensile_damage: its UTSS shear channel uses sigma_t,s = factor "
+                       "sigma_t, so the crack, not the shear surface, takes tension (§7.4)."));
 }
 
 void add_loading_keys(std::vector<Param>& t) {

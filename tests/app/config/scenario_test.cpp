@@ -28,8 +28,9 @@ std::vector<fs::path> scenario_files() {
 // Every file in scenarios/ loads and validates; sweeps load all their runs.
 TEST(Scenarios, EveryFileLoadsAndValidates) {
   const std::vector<fs::path> files = scenario_files();
-  // 4 bases, the main job, 2 x 5 rates, tension_50, 2 quasi-static, n1, 4 fast, 6 sweeps.
-  EXPECT_EQ(files.size(), 29u);
+  // 4 bases, the main job, 2 x 5 rates, tension_50, 2 quasi-static, n1, 4 fast, 6 sweeps,
+  // 2 tensile-channel presets.
+  EXPECT_EQ(files.size(), 31u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     try {
