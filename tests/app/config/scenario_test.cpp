@@ -29,8 +29,8 @@ std::vector<fs::path> scenario_files() {
 TEST(Scenarios, EveryFileLoadsAndValidates) {
   const std::vector<fs::path> files = scenario_files();
   // 4 bases, the main job, 2 x 5 rates, tension_50, 2 quasi-static, n1, 4 fast, 6 rate sweeps,
-  // 4 ensemble sweeps.
-  EXPECT_EQ(files.size(), 33u);
+  // 4 ensemble sweeps, 2 tensile-channel presets.
+  EXPECT_EQ(files.size(), 35u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     try {
