@@ -56,26 +56,9 @@ Components connected_components(const std::vector<double>& x, const std::vector<
     mx[k] = x[members[k]];
     my[k] = y[members[k]];
   }
-  const auto [x_lo, x_hi] = std::minmax_element(mx.begin(), mx.end());
-  const auto [y_lo, y_hi] = std::minmax_element(my.begin(), my.end());
   const int count = static_cast<int>(members.size());
-  CellGrid grid(*x_lo, *x_hi + radius, *y_lo, *y_hi + radius, radius, count);
-  grid.bin(mx.data(), my.data(), count);
-
   DisjointSets sets(count);
-  const double r2 = radius * radius;
-  for (int a = 0; a < count; ++a) {
-    const int cx = grid.cell_x(mx[a]), cy = grid.cell_y(my[a]);
-    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, grid.ny - 1); ++gy)
-      for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, grid.nx - 1); ++gx) {
-        const int c = gy * grid.nx + gx;
-        for (int s = grid.cell_start[c]; s < grid.cell_start[c + 1]; ++s) {
-          const int b = grid.cell_items[s];
-          const double dx = mx[a] - mx[b], dy = my[a] - my[b];
-          if (b > a && dx * dx + dy * dy < r2) sets.join(a, b);
-        }
-      }
-  }
+  for (const auto& [a, b] : close_pairs(mx, my, radius)) sets.join(a, b);
   std::vector<int> component_of_root(count, -1);
   for (int a = 0; a < count; ++a) {
     const int root = sets.find(a);
@@ -162,6 +145,85 @@ int largest_crack(const Model& m, const State& s, double threshold) {
   for (std::size_t i = 0; i < s.size(); ++i) any |= (cracked[i] = s.damage[i] >= threshold);
   if (!any) return 0;
   return connected_components(s.x, s.y, cracked, crack_reach(m)).largest();
+}
+
+std::vector<std::pair<int, int>> close_pairs(const std::vector<double>& x,
+                                             const std::vector<double>& y, double radius) {
+  const int n = static_cast<int>(x.size());
+  std::vector<std::pair<int, int>> pairs;
+  if (n == 0) return pairs;
+  const auto [x_lo, x_hi] = std::minmax_element(x.begin(), x.end());
+  const auto [y_lo, y_hi] = std::minmax_element(y.begin(), y.end());
+  CellGrid grid(*x_lo, *x_hi + radius, *y_lo, *y_hi + radius, radius, n);
+  grid.bin(x.data(), y.data(), n);
+  const double r2 = radius * radius;
+  for (int a = 0; a < n; ++a) {
+    const int cx = grid.cell_x(x[a]), cy = grid.cell_y(y[a]);
+    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, grid.ny - 1); ++gy)
+      for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, grid.nx - 1); ++gx) {
+        const int c = gy * grid.nx + gx;
+        for (int k = grid.cell_start[c]; k < grid.cell_start[c + 1]; ++k) {
+          const int b = grid.cell_items[k];
+          const double dx = x[a] - x[b], dy = y[a] - y[b];
+          if (b > a && dx * dx + dy * dy < r2) pairs.emplace_back(a, b);
+        }
+      }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+GapSummary find_gaps(const std::vector<double>& x0, const std::vector<double>& y0,
+                     const std::vector<double>& x, const std::vector<double>& y, double spacing,
+                     double opening) {
+  std::vector<double> mx, my;  // reference midpoints of the opened pairs [m]
+  for (const auto& [i, j] : close_pairs(x0, y0, 1.5 * spacing)) {
+    const double now = std::hypot(x[i] - x[j], y[i] - y[j]);
+    const double then = std::hypot(x0[i] - x0[j], y0[i] - y0[j]);
+    if (now - then > opening * spacing) {
+      mx.push_back(0.5 * (x0[i] + x0[j]));
+      my.push_back(0.5 * (y0[i] + y0[j]));
+    }
+  }
+  GapSummary g;
+  g.opened_pairs = static_cast<int>(mx.size());
+  if (mx.empty()) return g;
+  const Components c =
+      connected_components(mx, my, std::vector<char>(mx.size(), 1), bond_length(spacing));
+  g.largest = c.largest();
+  g.sets = c.count();
+  return g;
+}
+
+GapSummary find_gaps(const Model& m, const State& s, double opening) {
+  return find_gaps(m.x0, m.y0, s.x, s.y, m.spacing, opening);
+}
+
+DamageOnset damage_onset(const std::vector<double>& x0, const std::vector<double>& y0,
+                         const std::vector<double>& damage, int count) {
+  DamageOnset o;
+  for (std::size_t i = 0; i < damage.size(); ++i)
+    if (damage[i] > 0.0) {
+      ++o.particles;
+      o.x += x0[i];
+      o.y += y0[i];
+    }
+  o.found = o.particles >= count && o.particles > 0;
+  if (o.particles > 0) {
+    o.x /= o.particles;
+    o.y /= o.particles;
+  }
+  return o;
+}
+
+DamageOnset damage_onset(const Model& m, const State& s, int count) {
+  return damage_onset(m.x0, m.y0, s.damage, count);
+}
+
+double distance_from_centre_over_width(const Model& m, double x, double y) {
+  const Extent& e = m.sample_extent;
+  const double cx = 0.5 * (e.x_min + e.x_max), cy = 0.5 * (e.y_min + e.y_max);
+  return std::hypot(x - cx, y - cy) / m.loaded_width;
 }
 
 }  // namespace rockfrac

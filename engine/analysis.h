@@ -12,6 +12,7 @@
 // apart is broken as well.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "engine/model.h"
@@ -70,5 +71,40 @@ CrackOrientation crack_orientation(const Model& m, const State& s, double thresh
 
 // Particles in the largest 8-connected set with D >= threshold (0 when none is cracked).
 int largest_crack(const Model& m, const State& s, double threshold = 0.99);
+
+// The first gap (issue 11, the paper's "blank areas formed by particle separations"): the
+// neighbour pairs of the reference configuration (reference distance < 1.5 dx: the 8 lattice
+// neighbours) whose separation grew, |x_i - x_j| - |x0_i - x0_j| > opening dx, are "opened";
+// opened pairs whose reference midpoints lie within 1.2 dx of each other are joined (the
+// parallel pairs across one crack, a row apart). `largest` is the largest such set in pairs.
+struct GapSummary {
+  int opened_pairs = 0;  // all opened pairs
+  int largest = 0;       // opened pairs in the largest connected set
+  int sets = 0;          // connected sets of opened pairs
+};
+GapSummary find_gaps(const std::vector<double>& x0, const std::vector<double>& y0,
+                     const std::vector<double>& x, const std::vector<double>& y, double spacing,
+                     double opening);
+GapSummary find_gaps(const Model& m, const State& s, double opening);
+
+// Reference neighbour pairs (i < j, ascending) closer than `radius` [m].
+std::vector<std::pair<int, int>> close_pairs(const std::vector<double>& x,
+                                             const std::vector<double>& y, double radius);
+
+// The damage onset (issue 11 acceptance 3): once at least `count` particles have D > 0, the
+// centroid of their reference positions. Called every step, the first state where it is
+// found holds the first `count` damaged particles (more when several start in the same step).
+struct DamageOnset {
+  bool found = false;
+  int particles = 0;        // particles with D > 0
+  double x = 0.0, y = 0.0;  // centroid of their reference positions [m]
+};
+DamageOnset damage_onset(const std::vector<double>& x0, const std::vector<double>& y0,
+                         const std::vector<double>& damage, int count);
+DamageOnset damage_onset(const Model& m, const State& s, int count);
+
+// Distance of (x, y) from the centre of the sample's reference extent over the loaded width
+// (the disc: the distance from its centre in units of D).
+double distance_from_centre_over_width(const Model& m, double x, double y);
 
 }  // namespace rockfrac

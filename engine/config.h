@@ -150,6 +150,14 @@ enum class LoadingTest {
   tension,
 };
 
+// How the Brazilian disc meets its loading platens (docs/engine.md §5.9).
+enum class BrazilianContact {
+  flat,         // the round disc between flat rigid platens (the paper's set-up) [P]
+  curved_jaws,  // the round disc in rigid curved jaws of radius jaw_radius_ratio R (ISRM 1978) [L]
+  flattened,    // the disc with two parallel flats of loading angle 2 alpha, flat platens
+                // (Wang, Jia, Kou et al. 2004) [L]
+};
+
 // Rigid platens and their velocity ramp (docs/engine.md §5.1-§5.4).
 struct LoadingConfig {
   LoadingTest test = LoadingTest::brazilian;
@@ -163,6 +171,17 @@ struct LoadingConfig {
   double ramp_transit_times = 2.0;
   bool one_platen_moving = false;      // false: both move, eps_dot = 2 v0 / L [DEFAULT]
   bool sticking_platens = false;       // false: free slip [DEFAULT]
+  // The Brazilian contact (docs/engine.md §5.9); only for test = brazilian on a disc.
+  BrazilianContact brazilian_contact = BrazilianContact::flat;  // [P: flat platens]
+  // Radius of the curved jaws over the disc radius R [L: ISRM 1978 suggested methods, 1.5 R].
+  double jaw_radius_ratio = 1.5;
+  // Curved jaws hold a particle fully when its dx/2 reaches the jaw, and not at all from a gap
+  // of this fraction of dx on (engine/jaws.h contact_weight) [DEFAULT: 0.05, about the elastic
+  // closure of one side of the disc at its peak at dx = 0.4 mm].
+  double jaw_contact_gap = 0.05;
+  // Loading angle 2 alpha of the flattened disc: each flat's width is 2 R sin(alpha)
+  // [DEFAULT; L: Wang et al. 2004 recommend 2 alpha >= 20 degrees] [degrees].
+  double flat_loading_angle_degrees = 20.0;
   // Stop when P_avg < this * peak after the peak [DEFAULT; docs/engine.md §5.3 says 0.2]. 0.2 ends
   // the disc at 1 /s at 1.4 x its peak strain, while the grains under the platens still bridge
   // the crack (one fragment); below 0.1 it never falls (the split halves keep ~15 % on the

@@ -52,6 +52,13 @@ inline constexpr double max_poisson_ratio = 0.5;
 inline constexpr double max_utss_b = 1.0;
 inline constexpr double max_fractured_M = 1.0;
 
+// The Brazilian contacts (docs/engine.md §5.9). Curved jaws: R_j / R in [min, max]; the jaw's
+// circle must hold the disc (ratio > 1), and beyond 10 R it is a flat platen in all but name.
+// The flattened disc: 2 alpha in (0, max] degrees; at 60 degrees each flat is a radius wide.
+inline constexpr double min_jaw_radius_ratio = 1.05;
+inline constexpr double max_jaw_radius_ratio = 10.0;
+inline constexpr double max_flat_loading_angle_degrees = 60.0;
+
 // |sum of the target mineral fractions - 1| allowed (docs/specimen.md §5).
 inline constexpr double fraction_sum_tolerance = 1e-9;
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -119,6 +120,46 @@ void fill_particles(Model& m, const SimulationConfig& c, const Specimen& sp,
   m.max_sound_speed = *std::max_element(m.sound_speed.begin(), m.sound_speed.end());
 }
 
+// Wang et al. (2004) flattened-disc factor k(alpha) in sigma_t = k 2 P / (pi D), alpha the half
+// loading angle [rad] (docs/engine.md §5.9):
+//   k = (2 cos^3 a + cos a + sin a / a)^2 / (8 (cos a + sin a / a)) * a / sin a
+// (k -> 1 as a -> 0; 0.960 at 2 alpha = 20 degrees).
+double flattened_disc_factor(double alpha) {
+  const double c = std::cos(alpha), sinc = std::sin(alpha) / alpha;
+  const double numerator = 2.0 * c * c * c + c + sinc;
+  return numerator * numerator / (8.0 * (c + sinc)) / sinc;
+}
+
+// The curved jaws or the flattened disc's strength factor (docs/engine.md §5.9); nothing for
+// the flat platens on the round disc.
+void set_up_brazilian_contact(Model& m, const SimulationConfig& c) {
+  const BrazilianContact contact = c.loading.brazilian_contact;
+  if (contact == BrazilianContact::flat) return;
+  require(c.loading.test == LoadingTest::brazilian && c.sample.shape == SampleShape::disc,
+          "loading.brazilian_contact = curved_jaws or flattened needs loading.test = brazilian "
+          "and sample.shape = disc");
+  const double radius = 0.5 * c.sample.disc_diameter;
+  if (contact == BrazilianContact::flattened) {
+    const double angle = c.loading.flat_loading_angle_degrees;
+    require(angle > 0.0 && angle <= limits::max_flat_loading_angle_degrees,
+            "loading.flat_loading_angle must lie in (0, " +
+                format_number(limits::max_flat_loading_angle_degrees) + "] degrees");
+    m.strength_factor = flattened_disc_factor(0.5 * angle * std::numbers::pi / 180.0);
+    return;
+  }
+  const double ratio = c.loading.jaw_radius_ratio;
+  require(ratio >= limits::min_jaw_radius_ratio && ratio <= limits::max_jaw_radius_ratio,
+          "loading.jaw_radius_ratio must lie in [" + format_number(limits::min_jaw_radius_ratio) +
+              ", " + format_number(limits::max_jaw_radius_ratio) + "]");
+  Platens& p = m.platens;
+  p.curved = true;
+  p.jaw_radius = ratio * radius;
+  p.jaw_centre_x = 0.5 * (m.sample_extent.x_min + m.sample_extent.x_max);
+  require(c.loading.jaw_contact_gap > 0.0 && c.loading.jaw_contact_gap <= 1.0,
+          "loading.jaw_contact_gap must lie in (0, 1] (a fraction of dx)");
+  p.jaw_contact_gap = c.loading.jaw_contact_gap;
+}
+
 void set_up_platens(Model& m, const SimulationConfig& c) {
   m.test = c.loading.test;
   m.nominal_length = m.sample_extent.height() + m.spacing;  // plane to plane at t = 0
@@ -138,6 +179,7 @@ void set_up_platens(Model& m, const SimulationConfig& c) {
   p.speed = platen_speed_for_rate(c.loading, m.nominal_length);
   p.ramp_time = effective_ramp_time(c.loading, m.nominal_length, m.max_sound_speed);
   p.sticking = c.loading.sticking_platens;
+  set_up_brazilian_contact(m, c);
 }
 
 // n zeros into a buffer of Scratch, or into each of a per-platen pair of buffers.

@@ -25,6 +25,20 @@ struct Platens {
   double speed = 0.0;            // v0 of each moving platen after the ramp [m/s] (live)
   double ramp_time = 0.0;        // t0 [s]
   bool sticking = false;         // false: free slip (tangential velocity mirrored as is)
+  // Curved jaws (docs/engine.md §5.9): platen w is then the circle of radius jaw_radius about
+  // (jaw_centre_x, jaw_centre_y(w)), its apex (the point on the vertical through the centre)
+  // at State::platen_y[w]. The top jaw is the part of its circle above the centre, the bottom
+  // jaw the part below. false: flat planes y = platen_y[w].
+  bool curved = false;
+  double jaw_radius = 0.0;       // R_j [m]
+  double jaw_centre_x = 0.0;     // x of both jaw centres [m]
+  double jaw_contact_gap = 0.05; // g: ghosts fade out over a gap of g dx (jaws.h) [-]
+
+  // y of the centre of jaw w's circle when its apex is at apex_y [m]: below the apex for the
+  // top jaw, above it for the bottom one.
+  double jaw_centre_y(int w, double apex_y) const {
+    return w == 0 ? apex_y - jaw_radius : apex_y + jaw_radius;
+  }
 
   // Speed of a moving platen at time t: v0 t/t0 for t < t0, then v0 [m/s] (Eq. 7, DEFAULT
   // linear ramp).
@@ -86,6 +100,9 @@ struct Model {
   double nominal_length = 0.0;  // L along the loading direction [m]
   double loaded_width = 0.0;    // UCS: width W; Brazilian: diameter D [m]
   double max_sound_speed = 0.0; // max_i c_i [m/s]
+  // Brazilian strength sigma_t = strength_factor 2 P / (pi D): 1 for the round disc [L: ISRM],
+  // k(alpha) of Wang et al. (2004) for the flattened disc (docs/engine.md §5.9).
+  double strength_factor = 1.0;
 
   // Specimen the model was built from (positions in specimen order, polycrystal).
   std::shared_ptr<const Specimen> specimen;

@@ -6,7 +6,8 @@ namespace rockfrac {
 
 double stress_from_force(const Model& m, double force) {
   switch (m.test) {
-    case LoadingTest::brazilian: return 2.0 * force / (std::numbers::pi * m.loaded_width);
+    case LoadingTest::brazilian:
+      return m.strength_factor * 2.0 * force / (std::numbers::pi * m.loaded_width);
     case LoadingTest::ucs:
     case LoadingTest::tension: return force / m.loaded_width;
     case LoadingTest::none: return 0.0;

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <string>
 
+#include "engine/jaws.h"
 #include "engine/step.h"
 
 namespace rockfrac::stages {
@@ -69,7 +70,9 @@ void predict_to_full_step(const Model& m, const State& s, Scratch& w) {
 
 namespace {
 
-// Largest particle displacement plus platen travel since the candidate rows were built [m].
+// Largest particle displacement plus platen travel since the candidate rows were built [m];
+// for curved jaws scaled by (1 + k)/2, k the ghosts' stretch (jaws.h ghost_stretch), so that
+// the rebuild test "travel >= skin/2" still bounds every pair's change of distance by the skin.
 double travel_since_rebuild(const Model& m, const State& s, const CandidateRows& c) {
   double moved2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : moved2)
@@ -77,8 +80,10 @@ double travel_since_rebuild(const Model& m, const State& s, const CandidateRows&
     const double dx = s.x[i] - c.x[i], dy = s.y[i] - c.y[i];
     moved2 = std::max(moved2, dx * dx + dy * dy);
   }
-  return std::sqrt(moved2) + std::max(std::abs(s.platen_y[0] - c.platen_y[0]),
-                                      std::abs(s.platen_y[1] - c.platen_y[1]));
+  const double travel = std::sqrt(moved2) + std::max(std::abs(s.platen_y[0] - c.platen_y[0]),
+                                                      std::abs(s.platen_y[1] - c.platen_y[1]));
+  if (!m.platens.curved) return travel;
+  return 0.5 * (1.0 + jaws::ghost_stretch(m, m.kernel.support() + c.skin)) * travel;
 }
 
 // Ghost items of the particles within `reach` of a platen plane, ascending (serial: the list
@@ -87,9 +92,50 @@ void choose_ghosts(const Model& m, const State& s, double reach, WallGhosts& g) 
   g.active.clear();  // keeps its capacity (2n): no allocation
   if (!m.platens.enabled) return;
   const int n = m.particle_count;
+  if (m.platens.curved) {  // within reach of the jaw's arc (jaws.h)
+    const jaws::JawCircle top = jaws::jaw_circle(m, 0, s.platen_y[0]);
+    const jaws::JawCircle bottom = jaws::jaw_circle(m, 1, s.platen_y[1]);
+    for (int i = 0; i < n; ++i) {
+      if (jaws::depth_inside(top, s.x[i], s.y[i]) < reach) g.active.push_back(ghost_item(n, i, 0));
+      if (jaws::depth_inside(bottom, s.x[i], s.y[i]) < reach)
+        g.active.push_back(ghost_item(n, i, 1));
+    }
+    return;
+  }
   for (int i = 0; i < n; ++i) {
     if (s.platen_y[0] - s.y[i] < reach) g.active.push_back(ghost_item(n, i, 0));
     if (s.y[i] - s.platen_y[1] < reach) g.active.push_back(ghost_item(n, i, 1));
+  }
+}
+
+// The ghosts of the curved jaws (jaws.h mirror_in_jaw, contact_weight); the flat planes' are in
+// make_wall_ghosts.
+void mirror_in_jaws(const Model& m, const State& s, Scratch& w) {
+  const int n = m.particle_count;
+  const std::vector<int>& active = w.ghosts.active;
+  PairInputs& p = w.pair;
+  const jaws::JawCircle jaw[2] = {jaws::jaw_circle(m, 0, s.platen_y[0]),
+                                  jaws::jaw_circle(m, 1, s.platen_y[1])};
+  const double wall_vy[2] = {m.platens.velocity(0, s.time), m.platens.velocity(1, s.time)};
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < active.size(); ++k) {
+    const int g = active[k], i = (g - n) / 2, wall = (g - n) % 2;
+    const jaws::Mirror image =
+        jaws::mirror_in_jaw(jaw[wall], m.platens.sticking, wall_vy[wall], p.x[i], p.y[i], p.vx[i],
+                            p.vy[i], p.sxx_rho2[i], p.syy_rho2[i], p.sxy_rho2[i]);
+    p.x[g] = image.x;
+    p.y[g] = image.y;
+    p.vx[g] = image.vx;
+    p.vy[g] = image.vy;
+    p.rho[g] = p.rho[i];
+    p.sxx_rho2[g] = image.sxx;
+    p.syy_rho2[g] = image.syy;
+    p.sxy_rho2[g] = image.sxy;
+    // only the particles touching the jaw are held by it (jaws.h contact_weight)
+    const double weight = jaws::contact_weight(image.depth, m.spacing, m.platens.jaw_contact_gap);
+    p.volume[g] = weight * p.volume[i];
+    p.mass[g] = weight * p.mass[i];
+    p.sound_speed[g] = p.sound_speed[i];
   }
 }
 
@@ -103,6 +149,7 @@ void make_wall_ghosts(const Model& m, const State& s, Scratch& w) {
     c.platen_y[0] = s.platen_y[0];
     c.platen_y[1] = s.platen_y[1];
   }
+  if (m.platens.curved) return mirror_in_jaws(m, s, w);
   const int n = m.particle_count;
   const std::vector<int>& active = w.ghosts.active;
   PairInputs& p = w.pair;
@@ -456,6 +503,26 @@ void smooth_conservatively(const Model& m, State& s, Scratch& w) {
   });
 }
 
+namespace {
+
+// The drift between curved jaws (jaws.h), with the jaws at t_{n+1} already moved.
+void drift_in_jaws(const Model& m, State& s, const double (&wall_vy)[2], double inset) {
+  const jaws::JawCircle jaw[2] = {jaws::jaw_circle(m, 0, s.platen_y[0]),
+                                  jaws::jaw_circle(m, 1, s.platen_y[1])};
+  const double dt = m.dt;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < m.particle_count; ++i) {
+    s.x[i] += dt * s.vx[i];
+    s.y[i] += dt * s.vy[i];
+    for (int wall = 0; wall < 2; ++wall)
+      if (jaws::push_back_into_jaw(jaw[wall], wall_vy[wall], inset, s.x[i], s.y[i], s.vx[i],
+                                   s.vy[i]))
+        break;
+  }
+}
+
+}  // namespace
+
 void drift_and_move_platens(const Model& m, State& s) {
   const int n = m.particle_count;
   const double dt = m.dt;
@@ -469,6 +536,7 @@ void drift_and_move_platens(const Model& m, State& s) {
     }
   }
   const double inset = 0.05 * m.spacing;  // docs/engine.md §5.4 safety
+  if (platens && m.platens.curved) return drift_in_jaws(m, s, wall_vy, inset);
   const double top = s.platen_y[0], bottom = s.platen_y[1];  // the planes at t_{n+1} [m]
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {  // one pass: drift, then the push-back against the moved planes

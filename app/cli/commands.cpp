@@ -120,7 +120,7 @@ int specimen_command(const SpecimenRequest& request, std::ostream& out, std::ost
   try {
     prepare_output_folder(request.out_dir);
     const Specimen n1 = build_n1_specimen(c, progress_monitor(err, "rockfrac specimen"));
-    const Specimen sample = cut_specimen(n1, c.lattice, c.sample);
+    const Specimen sample = cut_specimen(n1, c.lattice, c.sample, disc_flat_angle_degrees(c));
     const std::vector<std::string> names = names_of(c.minerals);
     std::vector<LabelledSpecimen> table = {{"N1", &n1}};
     std::vector<Specimen> cuts;  // the paper's two samples, whatever the scenario's shape

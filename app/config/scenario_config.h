@@ -105,6 +105,15 @@ struct ProbeConfig {
   int crack_check_every = 20;
   double crack_damage = 0.99;       // [docs/materials.md §1.5: D >= 0.99 means cracked]
   int fragment_min_particles = 10;  // fragments of the summary count from this size up
+  // The first gap (the paper's "blank areas formed by particle separations"): a connected set
+  // of gap_pairs neighbour pairs whose separation grew by more than gap_opening dx (engine/
+  // analysis.h find_gaps), checked with the crack. [DEFAULT: 0.1 dx, 20-100 x the elastic
+  // stretch at the peak; P: at least 5]
+  double gap_opening = 0.1;
+  int gap_pairs = 5;
+  // The damage onset: the first onset_particles particles with D > 0 (engine/analysis.h
+  // damage_onset), checked every step until found [DEFAULT: issue 11 acceptance 3].
+  int onset_particles = 50;
   bool operator==(const ProbeConfig&) const = default;
 };
 

@@ -69,6 +69,20 @@ void describe_specimen(std::ostream& out, const SimulationConfig& s) {
   out << "material:  " << s.solver.material << "\n";
 }
 
+// The Brazilian contact when it is not the flat platens (docs/engine.md §5.9).
+std::string contact_text(const LoadingConfig& l) {
+  if (l.test != LoadingTest::brazilian) return "";
+  switch (l.brazilian_contact) {
+    case BrazilianContact::flat:
+      return "";
+    case BrazilianContact::curved_jaws:
+      return ", curved jaws R_j = " + format_number(l.jaw_radius_ratio) + " R";
+    case BrazilianContact::flattened:
+      return ", flattened disc 2 alpha = " + format_number(l.flat_loading_angle_degrees) + " deg";
+  }
+  return "";
+}
+
 void describe_loading(std::ostream& out, const ScenarioConfig& c) {
   const LoadingConfig& l = c.simulation.loading;
   const StopConfig& stop = c.stop;
@@ -92,7 +106,7 @@ void describe_loading(std::ostream& out, const ScenarioConfig& c) {
         << "           platen speed v0 = " << (l.one_platen_moving ? "rate L = " : "rate L / 2 = ")
         << approx(speed, "m/s")
         << (l.one_platen_moving ? " (one platen moves)" : " each (both platens move)") << ", "
-        << (l.sticking_platens ? "sticking" : "free slip") << "\n"
+        << (l.sticking_platens ? "sticking" : "free slip") << contact_text(l) << "\n"
         << "           ramp t0 = "
         << (l.ramp_time > 0 ? "loading.ramp_time = "
                             : "max(0.1 eps_ref / rate, ramp_transit_times L / c_max) = ")

@@ -315,6 +315,29 @@ void add_loading_keys(std::vector<Param>& t) {
                    "false: both platens move, rate = 2 v0 / L; true: one moves, rate = v0 / L."));
   t.push_back(flag("loading.sticking_platens", FIELD(simulation.loading.sticking_platens),
                    Reload::restart, "[DEFAULT]", "false: free-slip platens; true: sticking."));
+  t.push_back(choice<BrazilianContact>(
+      "loading.brazilian_contact", FIELD(simulation.loading.brazilian_contact),
+      {{"flat", BrazilianContact::flat},
+       {"curved_jaws", BrazilianContact::curved_jaws},
+       {"flattened", BrazilianContact::flattened}},
+      Reload::restart, "[P: flat]",
+      "How the Brazilian disc meets the platens: flat (round disc, flat platens), curved_jaws "
+      "(rigid jaws of radius jaw_radius_ratio R, ISRM 1978) or flattened (two flats of loading "
+      "angle flat_loading_angle, flat platens, Wang et al. 2004) (docs/engine.md §5.9)."));
+  t.push_back(quantity("loading.jaw_radius_ratio", FIELD(simulation.loading.jaw_radius_ratio), "",
+                       closed(limits::min_jaw_radius_ratio, limits::max_jaw_radius_ratio),
+                       Reload::restart, "[L: ISRM 1978]",
+                       "Radius of the curved jaws over the disc radius (curved_jaws)."));
+  t.push_back(quantity("loading.jaw_contact_gap", FIELD(simulation.loading.jaw_contact_gap), "",
+                       left_open(0, 1), Reload::restart, "[DEFAULT]",
+                       "Curved jaws: a particle is held fully when its dx/2 reaches the jaw, not "
+                       "at all from a gap of this fraction of dx (docs/engine.md §5.9)."));
+  t.push_back(quantity("loading.flat_loading_angle",
+                       FIELD(simulation.loading.flat_loading_angle_degrees), "",
+                       left_open(0, limits::max_flat_loading_angle_degrees), Reload::restart,
+                       "[DEFAULT; L: Wang et al. 2004]",
+                       "Loading angle 2 alpha of the flattened disc, in degrees: each flat is "
+                       "2 R sin(alpha) wide (flattened)."));
 }
 
 void add_stop_keys(std::vector<Param>& t) {
@@ -401,6 +424,16 @@ void add_probe_keys(std::vector<Param>& t) {
   t.push_back(quantity("probes.crack_damage", FIELD(probes.crack_damage), "", left_open(0, 1),
                        Reload::live, "[P: docs/materials.md §1.5]",
                        "Damage from which a particle counts as cracked."));
+  t.push_back(quantity("probes.gap_opening", FIELD(probes.gap_opening), "", left_open(0, 10),
+                       Reload::live, "[DEFAULT]",
+                       "A neighbour pair has opened when its separation grew by this fraction "
+                       "of dx (the first gap, docs/usage.md \"Probes\")."));
+  t.push_back(integer("probes.gap_pairs", FIELD(probes.gap_pairs), closed(1, 1e9), Reload::live,
+                      "[P: 5]", "The first gap: a connected set of this many opened pairs."));
+  t.push_back(integer("probes.onset_particles", FIELD(probes.onset_particles), closed(1, 1e9),
+                      Reload::live, "[DEFAULT: issue 11]",
+                      "The damage onset: the first this many particles with D > 0 (their "
+                      "centroid in summary.json)."));
   t.push_back(integer("probes.fragment_min_particles", FIELD(probes.fragment_min_particles),
                       closed(1, 1e9), Reload::live, "[DEFAULT]",
                       "Fragments in summary.json count from this many particles up."));

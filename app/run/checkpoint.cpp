@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 #include <streambuf>
+#include <tuple>
 #include <type_traits>
 
 #include "app/sys/atomic_file.h"
@@ -20,9 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Format 3: the header below and a crc32 of the payload. 2: PeakRecord::strain_rate.
+// Format 4: the tracker's first gap, damage onset and platen balance (issue 11). 3: the header
+// below and a crc32 of the payload. 2: PeakRecord::strain_rate.
 constexpr char kMagicPrefix[] = "rockfrac run checkpoint ";
-constexpr int kFormat = 3;
+constexpr int kFormat = 4;
 constexpr std::size_t kHeaderBytes = sizeof kMagicPrefix - 1 + 2 + 8 + 4;  // magic "3\n", size, crc
 
 // Caps of the app's strings: far above any real value, far below what would hurt.
@@ -121,17 +123,29 @@ class MemoryBuffer : public std::streambuf {
   std::size_t unread() const { return static_cast<std::size_t>(egptr() - gptr()); }
 };
 
+void put_crack(Writer& w, const CrackRecord& c) {
+  w.put(static_cast<std::uint8_t>(c.found));
+  for (const double v : {c.time, c.nominal_strain, c.force}) w.put(v);
+  w.put(c.step);
+  w.put(static_cast<std::int32_t>(c.particles));
+}
+
 void put_tracker(Writer& w, const TrackerState& t) {
   const PeakRecord& p = t.peak;
   for (const double v :
        {p.force, p.stress, p.time, p.nominal_strain, p.mean_pressure, p.strain_rate})
     w.put(v);
   w.put(p.step);
-  const CrackRecord& c = t.first_crack;
-  w.put(static_cast<std::uint8_t>(c.found));
-  for (const double v : {c.time, c.nominal_strain, c.force}) w.put(v);
-  w.put(c.step);
-  w.put(static_cast<std::int32_t>(c.particles));
+  put_crack(w, t.first_crack);
+  put_crack(w, t.first_gap);
+  const OnsetRecord& o = t.onset;
+  w.put(static_cast<std::uint8_t>(o.found));
+  for (const double v : {o.time, o.nominal_strain, o.force, o.x, o.y, o.distance_over_width})
+    w.put(v);
+  w.put(o.step);
+  w.put(static_cast<std::int32_t>(o.particles));
+  w.put(t.balance.max_difference);
+  w.put(t.balance.max_difference_to_peak);
   w.put(std::string(stop_reason_name(t.stop)));
 }
 
@@ -143,6 +157,21 @@ StopReason stop_reason(Reader& r) {
   return reason;
 }
 
+bool found_flag(Reader& r, const char* field) {
+  const std::uint8_t found = r.get<std::uint8_t>(field);
+  if (found > 1) fail_field(field, "found flag " + std::to_string(found));
+  return found == 1;
+}
+
+CrackRecord get_crack(Reader& r, const char* field) {
+  CrackRecord c;
+  c.found = found_flag(r, field);
+  for (double* v : {&c.time, &c.nominal_strain, &c.force}) *v = r.finite(field);
+  c.step = r.get<std::int64_t>(field);
+  c.particles = r.get<std::int32_t>(field);
+  return c;
+}
+
 TrackerState get_tracker(Reader& r) {
   TrackerState t;
   PeakRecord& p = t.peak;
@@ -150,13 +179,16 @@ TrackerState get_tracker(Reader& r) {
        {&p.force, &p.stress, &p.time, &p.nominal_strain, &p.mean_pressure, &p.strain_rate})
     *v = r.finite("the peak record");
   p.step = r.get<std::int64_t>("the peak record");
-  CrackRecord& c = t.first_crack;
-  const std::uint8_t found = r.get<std::uint8_t>("the crack record");
-  if (found > 1) fail_field("the crack record", "found flag " + std::to_string(found));
-  c.found = found == 1;
-  for (double* v : {&c.time, &c.nominal_strain, &c.force}) *v = r.finite("the crack record");
-  c.step = r.get<std::int64_t>("the crack record");
-  c.particles = r.get<std::int32_t>("the crack record");
+  t.first_crack = get_crack(r, "the crack record");
+  t.first_gap = get_crack(r, "the gap record");
+  OnsetRecord& o = t.onset;
+  o.found = found_flag(r, "the onset record");
+  for (double* v : {&o.time, &o.nominal_strain, &o.force, &o.x, &o.y, &o.distance_over_width})
+    *v = r.finite("the onset record");
+  o.step = r.get<std::int64_t>("the onset record");
+  o.particles = r.get<std::int32_t>("the onset record");
+  t.balance.max_difference = r.finite("the balance record");
+  t.balance.max_difference_to_peak = r.finite("the balance record");
   t.stop = stop_reason(r);
   return t;
 }
@@ -198,6 +230,15 @@ void check_tracker(const TrackerState& t, const State& s) {
   require(c.particles >= 0 && static_cast<std::size_t>(c.particles) <= s.size(), "the crack record",
           "crack of " + std::to_string(c.particles) + " particles in a state of " +
               std::to_string(s.size()));
+  // a gap counts pairs: at most 4 per particle (the 8 lattice neighbours, each pair once)
+  for (const auto& [step, count, most, field] :
+       {std::tuple{t.first_gap.step, t.first_gap.particles, 4 * s.size(), "the gap record"},
+        std::tuple{t.onset.step, t.onset.particles, s.size(), "the onset record"}}) {
+    require(step >= -1 && step <= s.step, field,
+            "step " + std::to_string(step) + " outside [-1, " + std::to_string(s.step) + "]");
+    require(count >= 0 && static_cast<std::size_t>(count) <= most, field,
+            "count " + std::to_string(count) + " outside [0, " + std::to_string(most) + "]");
+  }
 }
 
 void check_curves(const std::vector<CurveRow>& rows, const State& s) {

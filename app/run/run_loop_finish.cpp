@@ -98,6 +98,17 @@ void RunLoop::Impl::print_result(const std::string& status, const SummaryWrite& 
     out << "  first crack (" << tracker.first_crack.particles
         << " particles) at t = " << short_number(tracker.first_crack.time * 1e6) << " us, "
         << short_number(first_crack_fraction_of_peak(tracker)) << " of the peak force\n";
+  if (tracker.first_gap.found)
+    out << "  first gap (" << tracker.first_gap.particles
+        << " opened pairs) at t = " << short_number(tracker.first_gap.time * 1e6) << " us, "
+        << short_number(first_gap_fraction_of_peak(tracker)) << " of the peak force\n";
+  if (tracker.onset.found)
+    out << "  damage onset (" << tracker.onset.particles << " particles with D > 0) at "
+        << short_number(onset_fraction_of_peak(tracker)) << " of the peak force, centroid "
+        << short_number(tracker.onset.distance_over_width) << " D from the centre\n";
+  if (tracker.peak.step >= 0 && model->test != LoadingTest::none)
+    out << "  platen forces up to the peak: max |P_top - P_bot| = "
+        << short_number(100 * platen_imbalance_to_peak(tracker)) << " % of P_max\n";
   std::string names;
   for (const std::string& name : list_run_outputs(dir)) {
     const bool stale = name == "summary.json" && !summary.written;

@@ -83,6 +83,39 @@ void add_crack_fields(Json& j, const RunSummaryInputs& in) {
                      "cluster size (engine/analysis.h)"}};
 }
 
+// The contact measures of issue 11: the first gap, the damage onset and its centroid, the
+// platen force balance up to the peak, and the Brazilian contact.
+void add_contact_fields(Json& j, const RunSummaryInputs& in) {
+  const ScenarioConfig& c = *in.config;
+  const TrackerState& t = *in.tracker;
+  const bool peak = t.peak.step >= 0;
+  const CrackRecord& gap = t.first_gap;
+  j["first_gap_time_s"] = gap.found ? Json(gap.time) : Json(nullptr);
+  j["first_gap_fraction_of_peak"] = number(first_gap_fraction_of_peak(t));
+  j["first_gap_before_peak"] = gap.found && peak ? Json(gap.step <= t.peak.step) : Json(nullptr);
+  j["first_gap_pairs"] = gap.found ? Json(gap.particles) : Json(nullptr);
+  j["first_gap_criterion"] = {{"pairs", c.probes.gap_pairs},
+                              {"opening_fraction_of_dx", c.probes.gap_opening},
+                              {"check_every_steps", c.probes.crack_check_every}};
+  const OnsetRecord& o = t.onset;
+  j["damage_onset"] = {
+      {"particles", o.found ? Json(o.particles) : Json(nullptr)},
+      {"fraction_of_peak", number(onset_fraction_of_peak(t))},
+      {"time_s", o.found ? Json(o.time) : Json(nullptr)},
+      {"centroid_m", o.found ? Json::array({o.x, o.y}) : Json(nullptr)},
+      {"centroid_distance_over_width", o.found ? Json(o.distance_over_width) : Json(nullptr)},
+      {"definition", "the first step with at least probes.onset_particles (" +
+                         std::to_string(c.probes.onset_particles) +
+                         ") particles with D > 0: the centroid of their reference positions, "
+                         "its distance from the sample centre over the loaded width D"}};
+  j["platen_imbalance_to_peak"] = number(platen_imbalance_to_peak(t));
+  const LoadingConfig& l = c.simulation.loading;
+  j["brazilian_contact"] = l.brazilian_contact == BrazilianContact::curved_jaws ? "curved_jaws"
+                           : l.brazilian_contact == BrazilianContact::flattened ? "flattened"
+                                                                                : "flat";
+  j["strength_factor"] = in.model->strength_factor;
+}
+
 }  // namespace
 
 std::string run_summary_json(const RunSummaryInputs& in, bool compact) {
@@ -107,7 +140,10 @@ std::string run_summary_json(const RunSummaryInputs& in, bool compact) {
   j["frames"] = in.frames;
   j["peak_force_N_per_m"] = peak ? Json(t.peak.force) : Json(nullptr);
   j["strength_Pa"] = peak ? Json(t.peak.stress) : Json(nullptr);
-  j["strength_formula"] = m.test == LoadingTest::brazilian ? "2 P_max / (pi D), D = loaded width"
+  j["strength_formula"] = m.test == LoadingTest::brazilian
+                              ? (m.strength_factor == 1.0 ? "2 P_max / (pi D), D = loaded width"
+                                                          : "k 2 P_max / (pi D), D = loaded "
+                                                            "width, k = strength_factor")
                           : m.test == LoadingTest::ucs || m.test == LoadingTest::tension
                               ? "P_max / W"
                               : "none";
@@ -118,6 +154,7 @@ std::string run_summary_json(const RunSummaryInputs& in, bool compact) {
   j["mean_pressure_at_peak_Pa"] = peak ? Json(t.peak.mean_pressure) : Json(nullptr);
   j["strain_rate_at_peak_per_s"] = peak ? Json(t.peak.strain_rate) : Json(nullptr);
   add_crack_fields(j, in);
+  add_contact_fields(j, in);
   j["damaged_fraction"] = damaged_fraction(*in.state, c.probes.crack_damage);
   j["state_hash"] = hash_hex(state_hash(*in.state));
   j["wall_seconds"] = in.wall_seconds;
@@ -234,6 +271,16 @@ RunResult read_run_summary(const std::filesystem::path& file) {
     r.has_first_crack = !j.at("first_crack_time_s").is_null();
     r.first_crack_before_peak = r.has_first_crack && j.at("first_crack_before_peak").get<bool>();
     r.mean_pressure_at_peak = real("mean_pressure_at_peak_Pa");
+    // issue 11's measures; null in a summary written before them
+    auto optional_real = [&](const Json& object, const char* key) {
+      return object.contains(key) && !object.at(key).is_null() ? object.at(key).get<double>() : NAN;
+    };
+    r.first_gap_fraction = optional_real(j, "first_gap_fraction_of_peak");
+    r.platen_imbalance = optional_real(j, "platen_imbalance_to_peak");
+    if (j.contains("damage_onset")) {
+      r.onset_fraction = optional_real(j.at("damage_onset"), "fraction_of_peak");
+      r.onset_distance = optional_real(j.at("damage_onset"), "centroid_distance_over_width");
+    }
     const Json& fragments = j.at("fragments");
     r.fragments = fragments.at("count").get<int>();
     r.fragment_sizes = fragments.at("sizes").get<std::vector<int>>();

@@ -3,6 +3,7 @@
 // nlohmann/json besides the sweep runner's reader.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -80,6 +81,10 @@ struct RunResult {
   double first_crack_time = 0.0, first_crack_fraction = 0.0, mean_pressure_at_peak = 0.0;
   bool has_first_crack = false;
   bool first_crack_before_peak = false;
+  // issue 11: P_avg / P_max at the first gap and at the damage onset, the onset centroid's
+  // distance from the centre over D, max |P_top - P_bot| / P_max up to the peak (NaN: unknown)
+  double first_gap_fraction = NAN, onset_fraction = NAN, onset_distance = NAN;
+  double platen_imbalance = NAN;
   int fragments = 0;
   std::vector<int> fragment_sizes;  // descending, from fragment_min_particles up
   int fragment_min_particles = 0;

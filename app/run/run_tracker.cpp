@@ -1,5 +1,6 @@
 #include "app/run/run_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/analysis.h"
@@ -30,6 +31,42 @@ void track_crack(const Model& m, const State& s, const PlatenReading& r, const P
   const int largest = largest_crack(m, s, p.crack_damage);
   if (largest < p.crack_particles) return;
   crack = {true, s.time, r.nominal_strain, r.force_average, s.step, largest};
+}
+
+int damaged_count(const State& s) {
+  int damaged = 0;
+  for (const double d : s.damage) damaged += d > 0.0;
+  return damaged;
+}
+
+void track_gap(const Model& m, const State& s, const PlatenReading& r, const ProbeConfig& p,
+               CrackRecord& gap) {
+  if (gap.found || s.step % p.crack_check_every != 0) return;
+  // an opening of 0.1 dx is 20-100 x the elastic stretch: no gap before damage
+  if (damaged_count(s) < p.gap_pairs) return;
+  const GapSummary g = find_gaps(m, s, p.gap_opening);
+  if (g.largest < p.gap_pairs) return;
+  gap = {true, s.time, r.nominal_strain, r.force_average, s.step, g.largest};
+}
+
+void track_onset(const Model& m, const State& s, const PlatenReading& r, const ProbeConfig& p,
+                 OnsetRecord& onset) {
+  if (onset.found || damaged_count(s) < p.onset_particles) return;
+  const DamageOnset o = damage_onset(m, s, p.onset_particles);
+  onset = {true,
+           s.time,
+           r.nominal_strain,
+           r.force_average,
+           s.step,
+           o.particles,
+           o.x,
+           o.y,
+           distance_from_centre_over_width(m, o.x, o.y)};
+}
+
+void track_balance(const PlatenReading& r, bool new_peak, BalanceRecord& b) {
+  b.max_difference = std::max(b.max_difference, std::abs(r.force_top - r.force_bottom));
+  if (new_peak) b.max_difference_to_peak = b.max_difference;
 }
 
 StopReason stop_reason(const Model& m, const State& s, const PlatenReading& r,
@@ -106,14 +143,33 @@ StopReason stop_reason_from_name(const std::string& name) {
 StopReason track_step(const Model& m, const State& s, const Scratch& w, const ScenarioConfig& c,
                       TrackerState& t) {
   const PlatenReading r = read_platens(m, w);
+  const std::int64_t peak_step = t.peak.step;
   track_peak(m, s, r, t.peak);
+  track_balance(r, t.peak.step != peak_step, t.balance);
   track_crack(m, s, r, c.probes, t.first_crack);
+  track_gap(m, s, r, c.probes, t.first_gap);
+  track_onset(m, s, r, c.probes, t.onset);
   return stop_reason(m, s, r, c, t.peak);
 }
 
 double first_crack_fraction_of_peak(const TrackerState& t) {
   if (!t.first_crack.found || !(t.peak.force > 0)) return NAN;
   return t.first_crack.force / t.peak.force;
+}
+
+double first_gap_fraction_of_peak(const TrackerState& t) {
+  if (!t.first_gap.found || !(t.peak.force > 0)) return NAN;
+  return t.first_gap.force / t.peak.force;
+}
+
+double onset_fraction_of_peak(const TrackerState& t) {
+  if (!t.onset.found || !(t.peak.force > 0)) return NAN;
+  return t.onset.force / t.peak.force;
+}
+
+double platen_imbalance_to_peak(const TrackerState& t) {
+  if (!(t.peak.force > 0)) return NAN;
+  return t.balance.max_difference_to_peak / t.peak.force;
 }
 
 }  // namespace rockfrac::app

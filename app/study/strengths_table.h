@@ -8,7 +8,8 @@
 // sweep's table):
 //   test*, run, <varied keys>+, strain_rate_per_s, reference*, peak_force_N_per_m, strength_Pa,
 //   time_of_peak_s, first_crack_time_s, dif_by_lowest*, dif_by_reference*,
-//   first_crack_fraction_of_peak, mean_pressure_at_peak_Pa, pressure_dif_by_lowest*,
+//   first_crack_fraction_of_peak, first_gap_fraction_of_peak, onset_centroid_over_D,
+//   platen_imbalance_to_peak, mean_pressure_at_peak_Pa, pressure_dif_by_lowest*,
 //   pressure_dif_by_reference*, fragments, status, stop_reason, nominal_strain_at_peak*,
 //   strain_rate_at_peak_per_s*, first_crack_before_peak*, damage_onset_fraction_of_peak*,
 //   main_fragments*, largest_fragment*, platen_force_mismatch*, rising_branch_mismatch*,

@@ -1,6 +1,7 @@
 #include "engine/specimen/lattice.h"
 
 #include <cmath>
+#include <numbers>
 #include <utility>
 #include <stdexcept>
 
@@ -43,7 +44,24 @@ Rectangle lattice_rectangle(const Lattice& lattice) {
           lattice.origin_y + lattice.ny * lattice.spacing};
 }
 
-std::vector<int> cut_sample(const Lattice& lattice, const SampleConfig& config) {
+namespace {
+
+// Whether (x, y) of a disc is outside its flats of loading angle 2 alpha (docs/engine.md §5.9).
+bool beyond_flats(double x, double y, const SampleConfig& config, double flat_angle_degrees,
+                  double spacing, double eps) {
+  const double alpha = 0.5 * flat_angle_degrees * std::numbers::pi / 180.0;
+  const double radius = 0.5 * config.disc_diameter;
+  const double offset = std::abs(y - config.disc_centre[1]);  // from the centre line [m]
+  const double flat = radius * std::cos(alpha);               // centre to flat [m]
+  if (offset > flat + eps) return true;
+  return offset > flat - spacing + eps &&
+         std::abs(x - config.disc_centre[0]) > radius * std::sin(alpha) + eps;
+}
+
+}  // namespace
+
+std::vector<int> cut_sample(const Lattice& lattice, const SampleConfig& config,
+                            double flat_angle_degrees) {
   const double eps = 1e-6 * lattice.spacing;  // boundary tolerance [m]
   const double cx = lattice.origin_x + 0.5 * lattice.nx * lattice.spacing;
   const double cy = lattice.origin_y + 0.5 * lattice.ny * lattice.spacing;
@@ -55,7 +73,9 @@ std::vector<int> cut_sample(const Lattice& lattice, const SampleConfig& config) 
       case SampleShape::n1: inside = true; break;
       case SampleShape::disc: {
         const double r = std::hypot(x - config.disc_centre[0], y - config.disc_centre[1]);
-        inside = r <= 0.5 * config.disc_diameter + eps;
+        inside = r <= 0.5 * config.disc_diameter + eps &&
+                 !(flat_angle_degrees > 0.0 &&
+                   beyond_flats(x, y, config, flat_angle_degrees, lattice.spacing, eps));
         break;
       }
       case SampleShape::block:

@@ -47,7 +47,11 @@ Lattice n1_lattice(const LatticeConfig& config, const std::vector<double>& relax
 std::vector<double> relaxation_cuts(const SampleConfig& sample);
 
 // Lattice indices inside the sample of config (ascending order). A point on the cut
-// boundary (within 1e-6 dx) counts as inside.
-std::vector<int> cut_sample(const Lattice& lattice, const SampleConfig& config);
+// boundary (within 1e-6 dx) counts as inside. flat_angle_degrees > 0 cuts two flats into the
+// disc (the flattened Brazilian disc, docs/engine.md §5.9): loading angle 2 alpha, the flats at
+// |y - y_c| = R cos(alpha), and the particles within dx of a flat kept only where
+// |x - x_c| <= R sin(alpha), so that the outermost row is the flat's width 2 R sin(alpha).
+std::vector<int> cut_sample(const Lattice& lattice, const SampleConfig& config,
+                            double flat_angle_degrees = 0.0);
 
 }  // namespace rockfrac

@@ -165,9 +165,10 @@ Specimen build_n1_specimen(const SimulationConfig& config, const WorkMonitor& mo
   return polycrystalline_n1(lattice, config, monitor);
 }
 
-Specimen cut_specimen(const Specimen& n1, const LatticeConfig& lattice, const SampleConfig& sample) {
-  Specimen s =
-      select_particles(n1, cut_sample(lattice_of(n1, lattice), sample), shape_name(sample.shape));
+Specimen cut_specimen(const Specimen& n1, const LatticeConfig& lattice, const SampleConfig& sample,
+                      double flat_angle_degrees) {
+  Specimen s = select_particles(n1, cut_sample(lattice_of(n1, lattice), sample, flat_angle_degrees),
+                                shape_name(sample.shape));
   weaken_nearest_particle(s, sample);
   return cut_notch(s, sample);
 }
@@ -197,8 +198,16 @@ void weaken_nearest_particle(Specimen& specimen, const SampleConfig& sample) {
   specimen.strength_scale[nearest] *= sample.weak_particle_strength_factor;
 }
 
+double disc_flat_angle_degrees(const SimulationConfig& config) {
+  const bool flattened = config.loading.test == LoadingTest::brazilian &&
+                         config.sample.shape == SampleShape::disc &&
+                         config.loading.brazilian_contact == BrazilianContact::flattened;
+  return flattened ? config.loading.flat_loading_angle_degrees : 0.0;
+}
+
 Specimen build_specimen(const SimulationConfig& config, const WorkMonitor& monitor) {
-  return cut_specimen(build_n1_specimen(config, monitor), config.lattice, config.sample);
+  return cut_specimen(build_n1_specimen(config, monitor), config.lattice, config.sample,
+                      disc_flat_angle_degrees(config));
 }
 
 Specimen select_particles(const Specimen& parent, const std::vector<int>& keep,

@@ -68,8 +68,14 @@ struct Specimen {
 Specimen build_n1_specimen(const SimulationConfig& config, const WorkMonitor& monitor = {});
 
 // The sample of `sample` cut from n1 (built from `lattice`), inheriting its particles' data,
-// with its weak particle (weaken_nearest_particle) and notch (cut_notch).
-Specimen cut_specimen(const Specimen& n1, const LatticeConfig& lattice, const SampleConfig& sample);
+// with its weak particle (weaken_nearest_particle) and notch (cut_notch); flat_angle_degrees > 0
+// cuts the flats of the flattened disc (lattice.h cut_sample; disc_flat_angle_degrees).
+Specimen cut_specimen(const Specimen& n1, const LatticeConfig& lattice, const SampleConfig& sample,
+                      double flat_angle_degrees = 0.0);
+
+// The loading angle 2 alpha of the flats the configuration cuts into its disc [degrees]: the
+// loading's flat_loading_angle_degrees for a Brazilian disc with the flattened contact, else 0.
+double disc_flat_angle_degrees(const SimulationConfig& config);
 
 // The particle nearest sample.weak_particle_position (the first of equals) has its strength
 // scale multiplied by sample.weak_particle_strength_factor (nothing when it is 1): the weak

@@ -3,11 +3,11 @@
 rockfrac_add_test(rockfrac_engine_unit_tests
   SOURCES kernel_test.cpp neighbours_test.cpp conservation_test.cpp rotation_test.cpp
           specimen_counts_test.cpp determinism_test.cpp analysis_test.cpp
-          discretisation_test.cpp tension_test.cpp
+          discretisation_test.cpp tension_test.cpp gap_onset_test.cpp
   LIBS rockfrac_engine
   LABELS unit)
 rockfrac_add_test(rockfrac_engine_verification_tests
-  SOURCES wave_test.cpp platen_loading_test.cpp
+  SOURCES wave_test.cpp platen_loading_test.cpp brazilian_contact_test.cpp
   LIBS rockfrac_engine
   LABELS verification)
 # Own executable: it replaces the global operator new.

@@ -64,8 +64,8 @@ TEST(Schema, KeysAreUniqueAndDocumented) {
     }
   }
   // 2 scenario + 7 lattice + 12 sample + 11 polycrystal + 3 x 13 minerals + 9 solver +
-  // 7 loading + 5 stop + 13 output + 7 x 3 colour + 4 probes + 1 run.
-  EXPECT_EQ(schema().size(), 131u);
+  // 11 loading + 5 stop + 13 output + 7 x 3 colour + 7 probes + 1 run.
+  EXPECT_EQ(schema().size(), 138u);
 }
 
 TEST(Schema, EveryMineralPropertyIsAddressedByName) {

@@ -1,4 +1,4 @@
-// checkpoint.bin as bytes (app/run/checkpoint.h): the format 3 header and its crc32 catch every
+// checkpoint.bin as bytes (app/run/checkpoint.h): the format 4 header and its crc32 catch every
 // flipped byte and every truncation, and each field is checked before use, so a corrupt file
 // is refused with CheckpointError naming the field, never resumed (issue 13).
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::ScratchDir;
 
-constexpr std::size_t kHeaderBytes = 38;  // "rockfrac run checkpoint 3\n", size, crc32
+constexpr std::size_t kHeaderBytes = 38;  // "rockfrac run checkpoint 4\n", size, crc32
 
 // A small, valid checkpoint: 3 particles, 2 curve rows, one VTK file.
 RunCheckpoint small_checkpoint() {
@@ -32,6 +32,9 @@ RunCheckpoint small_checkpoint() {
   c.tracker.peak.force = 2e5;
   c.tracker.peak.step = 4;
   c.tracker.first_crack = {true, 1e-6, 1e-4, 1e5, 5, 2};
+  c.tracker.first_gap = {true, 1.5e-6, 1.5e-4, 1.2e5, 6, 7};
+  c.tracker.onset = {true, 0.5e-6, 0.5e-4, 0.6e5, 3, 2, 25e-3, 50.2e-3, 0.0125};
+  c.tracker.balance = {3e3, 2e3};
   c.tracker.stop = StopReason::interrupted;
   c.state.resize(3);
   c.state.time = 2e-6;
@@ -79,7 +82,7 @@ TEST(CheckpointFile, RoundTripsEveryRecord) {
   EXPECT_EQ(r.curves, c.curves);
   EXPECT_EQ(r.vtk_files, c.vtk_files);
   EXPECT_EQ(state_hash(r.state), state_hash(c.state));
-  EXPECT_EQ(encode_checkpoint(c).substr(0, 26), "rockfrac run checkpoint 3\n");
+  EXPECT_EQ(encode_checkpoint(c).substr(0, 26), "rockfrac run checkpoint 4\n");
 }
 
 // Every byte of the file, flipped in all its bits or in its lowest bit: each is refused (the
@@ -119,7 +122,7 @@ TEST(CheckpointFile, AnOldFormatIsNamed) {
   std::string bytes = encode_checkpoint(small_checkpoint());
   bytes[24] = '2';
   const std::string why = rejection(bytes);
-  EXPECT_NE(why.find("checkpoint format '2', this rockfrac reads format 3"), std::string::npos)
+  EXPECT_NE(why.find("checkpoint format '2', this rockfrac reads format 4"), std::string::npos)
       << why;
   EXPECT_NE(rejection("rockfrac run checkpoint 2\nwhatever").find("format '2'"), std::string::npos);
   EXPECT_NE(rejection("not a checkpoint").find("bad magic"), std::string::npos);
@@ -158,6 +161,9 @@ TEST(CheckpointFile, ValuesOutsideTheirRangesAreRefused) {
       {[](RunCheckpoint& c) { c.curves[0].any_damage_fraction = 2; }, "damage fraction 2"},
       {[](RunCheckpoint& c) { c.tracker.peak.step = 7; }, "the peak record: step 7"},
       {[](RunCheckpoint& c) { c.tracker.first_crack.particles = 4; }, "crack of 4 particles"},
+      {[](RunCheckpoint& c) { c.tracker.first_gap.step = 9; }, "the gap record: step 9"},
+      {[](RunCheckpoint& c) { c.tracker.onset.particles = 4; },
+       "the onset record: count 4 outside [0, 3]"},
       {[](RunCheckpoint& c) { c.next_frame = -1; }, "the frame counter: -1"},
       {[](RunCheckpoint& c) { c.next_frame = 0; }, "1 files for 0 frames"},
       {[](RunCheckpoint& c) { c.sessions = 0; }, "the session count: 0"},

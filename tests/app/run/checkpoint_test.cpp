@@ -138,7 +138,7 @@ TEST_F(Checkpoint, ACorruptCheckpointIsRefusedWithExitTwoAndKept) {
       {encode_checkpoint(nan), "the state: field x, particle 7: nan"},
       {flipped, "the checksum: crc32"},
       {good.substr(0, good.size() - 100), "the header: announces"},
-      {old_format, "the header: checkpoint format '2', this rockfrac reads format 3"},
+      {old_format, "the header: checkpoint format '2', this rockfrac reads format 4"},
   };
   for (const auto& [bytes, expected] : cases) {
     write_file_atomically(file, bytes);

@@ -179,23 +179,29 @@ TEST(Strengths, OneRowPerRunWithMissingResultsMarked) {
   done.result.strain_rate = 10;
   done.result.strength = 9.5e6;
   done.result.first_crack_time = NAN;
+  done.result.first_gap_fraction = 0.8;  // issue 11's columns
+  done.result.onset_distance = 0.05;
+  done.result.platen_imbalance = 0.031;
   done.result.status = "complete";
   done.result.stop_reason = "post_peak_fraction";
   const StrengthRow missing{"r2", {{"loading.strain_rate", "50 /s"}}, false, {}};
   const std::string csv = strengths_csv({done, missing});
   // SI values, an unknown (NaN) value as an empty cell
-  EXPECT_NE(csv.find("\nr1,\"10 /s\",10,0,9.5e6,0,,0,0,0,complete,post_peak_fraction\n"),
+  EXPECT_NE(csv.find("\nr1,\"10 /s\",10,0,9.5e6,0,,0,0.8,0.05,0.031,0,0,complete,"
+                     "post_peak_fraction\n"),
             std::string::npos)
       << csv;
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "run,loading.strain_rate,strain_rate_per_s,peak_force_N_per_m,strength_Pa,"
             "time_of_peak_s,first_crack_time_s,first_crack_fraction_of_peak,"
+            "first_gap_fraction_of_peak,onset_centroid_over_D,platen_imbalance_to_peak,"
             "mean_pressure_at_peak_Pa,fragments,status,stop_reason");
-  EXPECT_NE(csv.find("r2,\"50 /s\",,,,,,,,,missing,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("r2,\"50 /s\",,,,,,,,,,,,missing,\n"), std::string::npos) << csv;
   const std::string md = strengths_markdown({done, missing});
   // display units: MPa, us
   EXPECT_NE(
-      md.find("| r1 | 10 /s | 10 | 0 | 9.5 | 0 | - | 0 | 0 | 0 | complete (post_peak_fraction) |"),
+      md.find("| r1 | 10 /s | 10 | 0 | 9.5 | 0 | - | 0 | 0.8 | 0.050 | 3.1 | 0 | 0 | complete "
+              "(post_peak_fraction) |"),
       std::string::npos)
       << md;
 }

@@ -1,6 +1,9 @@
 // The run tracker's stop criteria (app/run/run_tracker.h) on a short real run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "app/run/run_tracker.h"
 #include "engine/probes.h"
 #include "engine/step.h"
@@ -43,6 +46,45 @@ TEST(RunTracker, StopsAtTheConfiguredMultipleOfThePeakStrain) {
   EXPECT_LT(previous, 1.5 * t.peak.nominal_strain);
   // the peak fell after the ramp: its strain rate is the nominal one
   EXPECT_NEAR(t.peak.strain_rate, 50.0, 1e-9);
+}
+
+// The measures of issue 11 against the same quantities computed here from every step.
+TEST(RunTracker, RecordsTheOnsetTheFirstGapAndThePlatenBalanceUpToThePeak) {
+  ScenarioConfig c = coarse_damage_disc();
+  // on until the halves have moved apart (the force stop would end it first)
+  c.simulation.loading.stop_post_peak_fraction = 0.0;
+  c.simulation.loading.stop_post_peak_strain_ratio = 3.0;
+  c.probes.gap_opening = 0.05;  // the default 0.1 dx (0.1 mm here) does not open within 3 x
+  const Model m = build_model(c.simulation, build_specimen(c.simulation));
+  State s = initial_state(m);
+  Scratch w = make_scratch(m);
+  TrackerState t;
+  StopReason stop = StopReason::none;
+  double difference = 0.0, difference_to_peak = 0.0;  // max |P_top - P_bot| [N/m]
+  std::int64_t onset_step = -1;
+  while (stop == StopReason::none && s.step < 20000) {
+    step(m, s, w);
+    const PlatenReading r = read_platens(m, w);
+    const double peak_before = t.peak.force;
+    stop = track_step(m, s, w, c, t);
+    difference = std::max(difference, std::abs(r.force_top - r.force_bottom));
+    if (t.peak.force > peak_before) difference_to_peak = difference;
+    int damaged = 0;
+    for (const double d : s.damage) damaged += d > 0.0;
+    if (onset_step < 0 && damaged >= c.probes.onset_particles) onset_step = s.step;
+  }
+  ASSERT_NE(stop, StopReason::none);
+  EXPECT_EQ(t.balance.max_difference_to_peak, difference_to_peak);
+  EXPECT_NEAR(platen_imbalance_to_peak(t), difference_to_peak / t.peak.force, 1e-15);
+  ASSERT_TRUE(t.onset.found);
+  EXPECT_EQ(t.onset.step, onset_step);
+  EXPECT_GE(t.onset.particles, c.probes.onset_particles);
+  EXPECT_LE(t.onset.distance_over_width, 0.5);  // inside the disc
+  // the disc splits: a gap of at least 5 opened pairs, checked at steps divisible by 20
+  ASSERT_TRUE(t.first_gap.found);
+  EXPECT_GE(t.first_gap.particles, c.probes.gap_pairs);
+  EXPECT_EQ(t.first_gap.step % c.probes.crack_check_every, 0);
+  EXPECT_GT(t.first_gap.step, t.onset.step);  // no gap before damage
 }
 
 TEST(RunTracker, OnlyStopCriteriaCountAsComplete) {

@@ -121,12 +121,14 @@ TEST(ReportStrengths, TheStudyTableHasTheSweepColumnsAndItsOwn) {
   EXPECT_EQ(csv.substr(0, csv.find(",fragments,")),
             "test,run,strain_rate_per_s,reference,peak_force_N_per_m,strength_Pa,time_of_peak_s,"
             "first_crack_time_s,dif_by_lowest,dif_by_reference,first_crack_fraction_of_peak,"
+            "first_gap_fraction_of_peak,onset_centroid_over_D,platen_imbalance_to_peak,"
             "mean_pressure_at_peak_Pa,pressure_dif_by_lowest,pressure_dif_by_reference");
   // the reference first; DIF 1 at the lowest dynamic rate; an SI strength of 6 Pa
-  EXPECT_NE(csv.find("\nbrazilian,disc,0.1,true,1,2,0,5.5e-6,0.5000,1.0000,0.9,1,"),
+  // (issue 11's columns unknown: empty)
+  EXPECT_NE(csv.find("\nbrazilian,disc,0.1,true,1,2,0,5.5e-6,0.5000,1.0000,0.9,,,,1,"),
             std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("\nbrazilian,disc,10,false,1,6,0,5.5e-6,1.5000,3.0000,0.9,3,"),
+  EXPECT_NE(csv.find("\nbrazilian,disc,10,false,1,6,0,5.5e-6,1.5000,3.0000,0.9,,,,3,"),
             std::string::npos)
       << csv;
   const std::string md = strengths_markdown(rows);
