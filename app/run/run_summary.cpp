@@ -103,11 +103,7 @@ void add_contact_fields(Json& j, const RunSummaryInputs& in) {
       {"fraction_of_peak", number(onset_fraction_of_peak(t))},
       {"time_s", o.found ? Json(o.time) : Json(nullptr)},
       {"centroid_m", o.found ? Json::array({o.x, o.y}) : Json(nullptr)},
-      {"centroid_distance_over_width", o.found ? Json(o.distance_over_width) : Json(nullptr)},
-      {"definition", "the first step with at least probes.onset_particles (" +
-                         std::to_string(c.probes.onset_particles) +
-                         ") particles with D > 0: the centroid of their reference positions, "
-                         "its distance from the sample centre over the loaded width D"}};
+      {"centroid_distance_over_width", o.found ? Json(o.distance_over_width) : Json(nullptr)}};
   j["platen_imbalance_to_peak"] = number(platen_imbalance_to_peak(t));
   const LoadingConfig& l = c.simulation.loading;
   j["brazilian_contact"] = l.brazilian_contact == BrazilianContact::curved_jaws ? "curved_jaws"

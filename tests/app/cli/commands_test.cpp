@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "render/png_io.h"
@@ -111,8 +112,10 @@ TEST(SweepCommand, RunsEveryRunAndWritesTheStrengthsTable) {
   EXPECT_EQ(rows[1][0], "disc_50");
   EXPECT_EQ(rows[1][2], "50");
   EXPECT_EQ(rows[2][2], "100");
+  const auto status = std::find(rows[0].begin(), rows[0].end(), "status") - rows[0].begin();
+  ASSERT_LT(status, static_cast<long>(rows[0].size()));
   for (std::size_t i = 1; i < 3; ++i) {
-    EXPECT_EQ(rows[i][10], "complete") << rows[i][0];
+    EXPECT_EQ(rows[i][status], "complete") << rows[i][0];
     EXPECT_GT(std::stod(rows[i][4]), 0.0);  // strength
   }
   // with --jobs 2 each run is single-threaded

@@ -107,8 +107,10 @@ TEST(Faults, MissingScenarioFileIsNamed) {
       << r.err;
 }
 
-// A full disk, simulated with a 16 KiB file-size limit (ulimit -f 16, SIGXFSZ ignored so
-// writes fail with EFBIG): curves.csv outgrows it after a few frames. The run stops naming
+// A full disk, simulated with a 24 KiB file-size limit (ulimit -f 24, SIGXFSZ ignored so
+// writes fail with EFBIG): curves.csv outgrows it after a few frames. (16 KiB until issue 11:
+// a running summary.json, 2 KiB of reserve included, has since grown past 16 KiB, so the
+// first summary would fail before any curve row.) The run stops naming
 // the file; what is on disk is whole.
 TEST(Faults, FullDiskStopsTheRunAndLeavesOnlyCompleteFiles) {
   ScratchDir dir;
@@ -117,7 +119,7 @@ TEST(Faults, FullDiskStopsTheRunAndLeavesOnlyCompleteFiles) {
       {"stop.nominal_strain=2e-3", "output.curve_rows_per_frame=40", "run.threads=1"});
   const fs::path run = dir.path() / "run";
   const test::ExeResult r = test::run_executable({"run", scenario.string(), "--out", run.string()},
-                                                 dir.path(), "ulimit -f 16; trap '' XFSZ;");
+                                                 dir.path(), "ulimit -f 24; trap '' XFSZ;");
   EXPECT_EQ(r.code, exit_run_failed) << r.err;
   EXPECT_NE(r.err.find("cannot append to " + (run / "curves.csv").string() + ": File too large"),
             std::string::npos)
@@ -130,11 +132,11 @@ TEST(Faults, FullDiskStopsTheRunAndLeavesOnlyCompleteFiles) {
   EXPECT_EQ(curves.back(), '\n');
   const auto rows = test::read_csv(run / "curves.csv");
   for (const auto& row : rows) EXPECT_EQ(row.size(), rows[0].size());
-  EXPECT_LE(curves.size(), 16u * 1024u);
+  EXPECT_LE(curves.size(), 24u * 1024u);
   // every frame on disk decodes
   for (const auto& e : fs::directory_iterator(run / "frames"))
     EXPECT_EQ(render::read_png(e.path().string()).height, 256) << e.path();
-  // summary.json fits in 16 KiB: written, and it says the run failed
+  // summary.json fits in 24 KiB: written, and it says the run failed
   if (fs::exists(run / "summary.json")) {
     const nlohmann::json summary = nlohmann::json::parse(test::read_text(run / "summary.json"));
     EXPECT_EQ(summary["status"], "failed");
