@@ -122,6 +122,15 @@ struct PolycrystalConfig {
   bool operator==(const PolycrystalConfig&) const = default;
 };
 
+// Which kernel gradient the pair sums use (docs/discretisation.md, "Kernel-gradient correction").
+enum class KernelCorrection {
+  none,              // grad_i W_ij everywhere [P]
+  randles_libersky,  // C_i grad_i W_ij in the velocity gradient and the density rate only;
+                     // momentum and energy keep grad_i W_ij (Randles and Libersky 1996)
+  bonet_lok,         // C_i grad_i W_ij everywhere, in the variational momentum and energy
+                     // form of Bonet and Lok 1999 (momentum, angular momentum, energy exact)
+};
+
 // Numerical parameters of the SPH solver (docs/engine.md §3).
 struct SolverConfig {
   double smoothing_length_ratio = 1.0;  // h/dx [P: h = dx = 0.4 mm]
@@ -132,10 +141,16 @@ struct SolverConfig {
   double av_eta2 = 0.01;                // eta^2 / h^2 in mu_ij [L]
   double smoothing = 0.05;              // conservative smoothing alpha_cs, 0 = off [DEFAULT]
   std::string material = "elastic";     // material model by name: elastic | utss_damage
-  // Randles-Libersky (1996) normalisation of the velocity gradient, L_i <- L_i M_i^-1 with
-  // M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij: exact for linear fields, also at free edges.
-  // Off: the paper's uncorrected SPH [P]. The momentum and energy sums stay uncorrected.
-  bool gradient_correction = false;
+  // Kernel-gradient correction (docs/discretisation.md, "Kernel-gradient correction"): the
+  // corrected gradient C_i grad_i W_ij with C_i = M_i^-T, M_i = sum_j V_j (x_j - x_i) (x)
+  // grad_i W_ij, exact for linear fields at free edges. none: the paper's uncorrected SPH [P].
+  KernelCorrection kernel_correction = KernelCorrection::none;
+  // Artificial stress of Monaghan (2000) / Gray, Monaghan and Swift (2001) against the tensile
+  // instability: epsilon, 0 = off [P: off]; 0.3 is their typical value. The momentum pair term
+  // gains f_ij^n (R_i + R_j) with R_i = -epsilon (positive principal part of sigma_i / rho_i^2)
+  // and f_ij = W(r_ij) / W(dx).
+  double artificial_stress = 0.0;
+  int artificial_stress_exponent = 4;  // n in f_ij^n [L: Monaghan 2000]
   bool operator==(const SolverConfig&) const = default;
 };
 

@@ -95,7 +95,7 @@ void select_neighbours(const IndexRows& candidates, const double* x, const doubl
                        const CubicSplineKernel& kernel, NeighbourList& list, Range range) {
 #pragma omp parallel for schedule(static)
   for (int i = range.begin; i < range.end; ++i)
-    select_row(candidates, x, y, kernel, list, i, [](int, double, double, double) {});
+    select_row(candidates, x, y, kernel, list, i, [](int, double, double, double, double) {});
 }
 
 }  // namespace rockfrac

@@ -29,7 +29,16 @@ struct Model;
   X(sxy_rho2, "Pa m^6/kg^2", "sigma_xy / rho^2")           \
   X(volume, "m^2", "m / rho (per unit thickness)")         \
   X(mass, "kg/m", "particle mass (copied from the Model)") \
-  X(sound_speed, "m/s", "sound speed (copied from the Model)")
+  X(sound_speed, "m/s", "sound speed (copied from the Model)") \
+  /* solver.artificial_stress only: R = -eps (tensile principal part of sigma / rho^2) */ \
+  X(rxx, "Pa m^6/kg^2", "artificial stress R^xx")            \
+  X(ryy, "Pa m^6/kg^2", "artificial stress R^yy")            \
+  X(rxy, "Pa m^6/kg^2", "artificial stress R^xy")            \
+  /* solver.kernel_correction = bonet_lok only: B = sigma C, C the gradient correction */ \
+  X(bxx, "Pa", "corrected stress B^xx")                      \
+  X(bxy, "Pa", "corrected stress B^xy")                      \
+  X(byx, "Pa", "corrected stress B^yx")                      \
+  X(byy, "Pa", "corrected stress B^yy")
 
 struct PairInputs {
 #define ROCKFRAC_DECLARE_PAIR_FIELD(name, unit, doc) std::vector<double> name;  // [unit] doc
@@ -84,6 +93,11 @@ const char* stage_name(Stage stage);
   X(lxy, , "1/s", "L^xy")                                                               \
   X(lyx, , "1/s", "L^yx")                                                               \
   X(lyy, , "1/s", "L^yy")                                                               \
+  /* kernel-gradient correction C_i = M_i^-T, blended to I where M_i is near singular */ \
+  X(cxx, , "-", "C^xx")                                                                 \
+  X(cxy, , "-", "C^xy")                                                                 \
+  X(cyx, , "-", "C^yx")                                                                 \
+  X(cyy, , "-", "C^yy")                                                                 \
   /* per-particle share of each platen force (summed in index order for determinism) */ \
   X(wall_fx, [2], "N/m", "x force on platen w")                                         \
   X(wall_fy, [2], "N/m", "y force on platen w")                                         \

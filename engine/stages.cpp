@@ -20,6 +20,7 @@
 #include <cmath>
 #include <string>
 
+#include "engine/kernel_correction.h"
 #include "engine/step.h"
 
 namespace rockfrac::stages {
@@ -160,20 +161,6 @@ void find_pair_neighbours(const Model& m, Scratch& w) {
 
 namespace {
 
-// L <- L M^-1 (Randles and Libersky 1996): M = sum_j V_j (x_j - x_i) (x) grad_i W_ij is close
-// to the identity for a full kernel (1.013 I on the square lattice at h = dx) and far from it
-// at a free edge; for a linear velocity field v = G x, L = G M, so L M^-1 = G everywhere. A nearly singular M (|det M| < 1e-3: a particle with
-// almost no neighbours) is left uncorrected.
-void normalise_gradient(double mxx, double mxy, double myx, double myy, double& lxx,
-                        double& lxy, double& lyx, double& lyy) {
-  const double det = mxx * myy - mxy * myx;
-  if (!(std::abs(det) > 1e-3)) return;
-  const double ixx = myy / det, ixy = -mxy / det, iyx = -myx / det, iyy = mxx / det;
-  const double xx = lxx * ixx + lxy * iyx, xy = lxx * ixy + lxy * iyy;
-  const double yx = lyx * ixx + lyy * iyx, yy = lyx * ixy + lyy * iyy;
-  lxx = xx, lxy = xy, lyx = yx, lyy = yy;
-}
-
 // Two doubles, one per lane (GCC/Clang vector extension: SSE2, so any x86-64). Each lane does
 // the operations of the scalar expression it stands for, in the same order (no fused
 // multiply-add: -ffp-contract=off), so its results are bitwise those of the scalar code. Pairing
@@ -183,86 +170,279 @@ using Double2 = double __attribute__((vector_size(16)));
 double lane_sum(Double2 v) { return v[0] + v[1]; }          // v_x + v_y
 Double2 swapped(Double2 v) { return Double2{v[1], v[0]}; }  // (v_y, v_x)
 
-// The pair sums, with (kCorrect) or without the gradient normalisation; without, the
-// arithmetic is exactly that of the uncorrected solver. Vectors are (x, y) pairs: gw =
-// grad_i W_ij, v_ij, acceleration, the rows (L_xx, L_xy) and (L_yx, L_yy) of L and of M.
-// Rows [r) (one thread's share); always inlined into each instruction-set variant below.
-template <bool kCorrect>
-[[gnu::always_inline]] inline void sum_pair_rows(const Model& m, State& s, Scratch& w, Range r) {
-  const int n = m.particle_count;
-  const PairInputs& p = w.pair;
-  NeighbourList& nb = w.neighbours;
-  const double h = m.smoothing_length;
-  const double eta2 = m.solver.av_eta2 * h * h;
-  const double alpha = m.solver.av_alpha, beta = m.solver.av_beta;
+// --- Per-item terms of the options, computed before the pair sums (they are read for the
+// neighbour j, so every item, real or ghost, needs them first). Compiled once, outside the
+// instruction-set variants, so both variants read the same bits.
+
+// B_k = sigma_k C_k [Pa] of item k, the stress times the gradient correction (bonet_lok).
+void store_corrected_stress(PairInputs& p, int k, double sxx, double syy, double sxy,
+                            const Matrix2& c) {
+  p.bxx[k] = sxx * c.xx + sxy * c.yx;
+  p.bxy[k] = sxx * c.xy + sxy * c.yy;
+  p.byx[k] = sxy * c.xx + syy * c.yx;
+  p.byy[k] = sxy * c.xy + syy * c.yy;
+}
+
+// Rows [r) for bonet_lok: select the neighbours within 2h (the main pass then reads the stored
+// rows), sum M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, keep C_i and B_i = sigma_i C_i.
+void correct_rows(const Model& m, Scratch& w, Range r) {
+  PairInputs& p = w.pair;
   for (int i = r.begin; i < r.end; ++i) {
-    const Double2 v_i = {p.vx[i], p.vy[i]};
-    const Double2 s_i = {p.sxx_rho2[i], p.syy_rho2[i]};  // diagonal of sigma_i / rho_i^2
-    const double sxyi = p.sxy_rho2[i], rhoi = p.rho[i], ci = p.sound_speed[i];
-    double drho = 0, de = 0;
-    Double2 accel = {0, 0}, l_x = {0, 0}, l_y = {0, 0};
-    Double2 m_x = {0, 0}, m_y = {0, 0};     // rows of M_i (kCorrect only)
-    Double2 top = {0, 0}, bottom = {0, 0};  // platen reactions / m_i
-    // Neighbours within 2h, selected from the candidate rows as they are summed. The
-    // constants are captured by value: the row's stores cannot alias copies, so they stay in
-    // registers.
-    select_row(
-        w.candidates.rows, p.x.data(), p.y.data(), m.kernel, nb, i,
-        [&, n, h, eta2, alpha, beta, v_i, s_i, sxyi, rhoi,
-         ci ](int j, double dx, double dy, double gradient) __attribute__((always_inline)) {
-          const Double2 d = {dx, dy};  // x_i - x_j
-          const Double2 gw = gradient * d;
-          const Double2 v_ij = v_i - Double2{p.vx[j], p.vy[j]};
-          const double mj = p.mass[j], vj = p.volume[j];
-          const double v_dot_gw = lane_sum(v_ij * gw);
+    Double2 m_x = {0, 0}, m_y = {0, 0};  // rows of M_i
+    select_row(w.candidates.rows, p.x.data(), p.y.data(), m.kernel, w.neighbours, i,
+               [&](int j, double dx, double dy, double, double gradient) {
+                 const Double2 d = {dx, dy};  // x_i - x_j
+                 const Double2 gw = gradient * d;
+                 const Double2 vj_d = p.volume[j] * d;
+                 m_x -= vj_d[0] * gw;
+                 m_y -= vj_d[1] * gw;
+               });
+    const Matrix2 c = gradient_correction(m_x[0], m_x[1], m_y[0], m_y[1]);
+    w.cxx[i] = c.xx, w.cxy[i] = c.xy, w.cyx[i] = c.yx, w.cyy[i] = c.yy;
+    store_corrected_stress(p, i, p.sxx[i], p.syy[i], p.sxy[i], c);
+  }
+}
 
-          drho += mj * v_dot_gw;
-          const Double2 vj_v_ij = vj * v_ij;
-          l_x -= vj_v_ij[0] * gw;    // L_xb -= vj vx_ij gw_b
-          l_y -= vj_v_ij[1] * gw;    // L_yb -= vj vy_ij gw_b
-          if constexpr (kCorrect) {  // x_j - x_i = -(dx, dy)
-            const Double2 vj_d = vj * d;
-            m_x -= vj_d[0] * gw;
-            m_y -= vj_d[1] * gw;
-          }
+// R_k of item k from its sigma / rho^2 (reals and ghosts alike: the ghost stage has set the
+// ghosts' sigma / rho^2, whatever kind of mirror they are).
+void store_artificial_stress(const Model& m, PairInputs& p, int k) {
+  artificial_stress(m.solver.artificial_stress, p.sxx_rho2[k], p.syy_rho2[k], p.sxy_rho2[k],
+                    p.rxx[k], p.ryy[k], p.rxy[k]);
+}
 
-          double visc = 0.0;  // Pi_ij [Pa m^6/kg^2 = m^2/s^2 / (kg/m^3)]
-          const double v_dot_x = lane_sum(v_ij * d);
-          if (v_dot_x < 0.0) {
-            const double mu = h * v_dot_x / (dx * dx + dy * dy + eta2);
-            visc = (-alpha * 0.5 * (ci + p.sound_speed[j]) * mu + beta * mu * mu) /
-                   (0.5 * (rhoi + p.rho[j]));
-          }
-          const Double2 t_diag = s_i + Double2{p.sxx_rho2[j], p.syy_rho2[j]} - visc;  // txx, tyy
-          const double txy = sxyi + p.sxy_rho2[j];
-          // (txx gwx + txy gwy, tyy gwy + txy gwx): the momentum pair term
-          const Double2 f = mj * (t_diag * gw + txy * swapped(gw));
-          accel += f;
-          const Double2 s_v_gw = s_i * v_ij * gw;  // (sxx vx_ij gwx, syy vy_ij gwy)
-          const double shear = sxyi * lane_sum(v_ij * swapped(gw));  // sxy (vx_ij gwy + vy_ij gwx)
-          de += -mj * (s_v_gw[0] + shear + s_v_gw[1]) + 0.5 * mj * visc * v_dot_gw;
-          if (j >= n) {  // a wall ghost (ghost_item): wall (j - n) % 2
-            if ((j - n) % 2 == 0)
-              top += f;
-            else
-              bottom += f;
-          }
-        });
-    s.rate_rho[i] = drho;
-    s.rate_vx[i] = accel[0];
-    s.rate_vy[i] = accel[1];
-    s.rate_e[i] = de;
-    double lxx = l_x[0], lxy = l_x[1], lyx = l_y[0], lyy = l_y[1];
-    if constexpr (kCorrect) normalise_gradient(m_x[0], m_x[1], m_y[0], m_y[1], lxx, lxy, lyx, lyy);
-    w.lxx[i] = lxx;
-    w.lxy[i] = lxy;
-    w.lyx[i] = lyx;
-    w.lyy[i] = lyy;
-    const double mi = m.mass[i];
-    w.wall_fx[0][i] = mi * top[0];
-    w.wall_fy[0][i] = mi * top[1];
-    w.wall_fx[1][i] = mi * bottom[0];
-    w.wall_fy[1][i] = mi * bottom[1];
+// The platen ghosts' correction: item g = n + 2 i + wall (scratch.h ghost_item) is particle i
+// mirrored in a horizontal plane, so its M is Q M_i Q with Q = diag(1, -1), and C_g = Q C_i Q;
+// its B from its own stress sigma_g = (sigma / rho^2)_g rho_g^2 (free slip or sticking).
+void correct_ghost(const Model& m, const Scratch& sc, PairInputs& p, int g) {
+  const int i = (g - m.particle_count) / 2;
+  const Matrix2 c{sc.cxx[i], -sc.cxy[i], -sc.cyx[i], sc.cyy[i]};
+  const double rho2 = p.rho[g] * p.rho[g];
+  store_corrected_stress(p, g, p.sxx_rho2[g] * rho2, p.syy_rho2[g] * rho2,
+                         p.sxy_rho2[g] * rho2, c);
+}
+
+void prepare_pair_terms(const Model& m, Scratch& w) {
+  const bool bonet_lok = m.solver.kernel_correction == KernelCorrection::bonet_lok;
+  const bool stress = m.solver.artificial_stress > 0.0;
+  if (!bonet_lok && !stress) return;
+  for_each_chunk(m.particle_count, [&](Range r) {
+    if (bonet_lok) correct_rows(m, w, r);
+    if (stress)
+      for (int i = r.begin; i < r.end; ++i) store_artificial_stress(m, w.pair, i);
+  });
+  const std::vector<int>& active = w.ghosts.active;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < active.size(); ++k) {
+    if (bonet_lok) correct_ghost(m, w, w.pair, active[k]);
+    if (stress) store_artificial_stress(m, w.pair, active[k]);
+  }
+}
+
+// --- The pair sums.
+
+// Neighbour row i as stored by the pre-pass (bonet_lok), handed to on_pair like select_row.
+template <class OnPair>
+[[gnu::always_inline]] inline void for_each_listed_neighbour(const NeighbourList& nb,
+                                                             const double* x, const double* y,
+                                                             const CubicSplineKernel kernel,
+                                                             int i, OnPair&& on_pair) {
+  const int row = i * nb.stride;
+  for (int k = row; k < row + nb.count[i]; ++k) {
+    const int j = nb.index[k];
+    const double dx = x[i] - x[j], dy = y[i] - y[j];
+    double w, gradient;
+    kernel.evaluate(std::sqrt(dx * dx + dy * dy), w, gradient);
+    on_pair(j, dx, dy, w, gradient);
+  }
+}
+
+// What row i sums over its neighbours. Vectors are (x, y) pairs: the acceleration, the rows
+// (L_xx, L_xy) and (L_yx, L_yy) of L and of M, the platen reactions / m_i.
+struct RowSums {
+  double drho = 0, de = 0;
+  Double2 accel = {0, 0}, l_x = {0, 0}, l_y = {0, 0};
+  Double2 m_x = {0, 0}, m_y = {0, 0};     // rows of M_i (randles_libersky only)
+  Double2 top = {0, 0}, bottom = {0, 0};
+};
+
+// Particle i's own values the pair terms read. s_i: the diagonal of sigma_i / rho_i^2; b_i,
+// b_off_i: (B_xx, B_yy) and (B_xy, B_yx) of bonet_lok; r_i: (R_xx, R_yy) of the artificial
+// stress.
+struct RowOwn {
+  Double2 v_i, s_i, b_i, b_off_i, r_i;
+  double sxyi, rhoi, inv_rhoi, ci, rxyi;
+};
+
+// Per-row constants: h, eta^2 h^2, the viscosity coefficients, 1 / W(dx) and n of the
+// artificial stress.
+struct PairConstants {
+  int n;
+  double h, eta2, alpha, beta, inv_w_dx;
+  int as_exponent;
+};
+
+// One pair (i, j): continuity, velocity gradient, momentum with viscosity and the options,
+// energy, platen reaction. Without options, the arithmetic is exactly that of the
+// uncorrected solver.
+template <KernelCorrection kCorrection, bool kArtificialStress>
+[[gnu::always_inline]] inline void add_pair(RowSums& a, const RowOwn& o, const PairConstants& k,
+                                            const PairInputs& p, int j, double dx, double dy,
+                                            double w_ij, double gradient) {
+  constexpr bool kBonetLok = kCorrection == KernelCorrection::bonet_lok;
+  const Double2 d = {dx, dy};  // x_i - x_j
+  const Double2 gw = gradient * d;
+  const Double2 v_ij = o.v_i - Double2{p.vx[j], p.vy[j]};
+  const double mj = p.mass[j], vj = p.volume[j];
+  const double v_dot_gw = lane_sum(v_ij * gw);
+
+  if constexpr (kCorrection == KernelCorrection::none) a.drho += mj * v_dot_gw;
+  const Double2 vj_v_ij = vj * v_ij;
+  a.l_x -= vj_v_ij[0] * gw;  // L_xb -= vj vx_ij gw_b
+  a.l_y -= vj_v_ij[1] * gw;  // L_yb -= vj vy_ij gw_b
+  if constexpr (kCorrection == KernelCorrection::randles_libersky) {  // x_j - x_i = -(dx, dy)
+    const Double2 vj_d = vj * d;
+    a.m_x -= vj_d[0] * gw;
+    a.m_y -= vj_d[1] * gw;
+  }
+
+  double visc = 0.0;  // Pi_ij [Pa m^6/kg^2 = m^2/s^2 / (kg/m^3)]
+  const double v_dot_x = lane_sum(v_ij * d);
+  if (v_dot_x < 0.0) {
+    const double mu = k.h * v_dot_x / (dx * dx + dy * dy + k.eta2);
+    visc = (-k.alpha * 0.5 * (o.ci + p.sound_speed[j]) * mu + k.beta * mu * mu) /
+           (0.5 * (o.rhoi + p.rho[j]));
+  }
+  Double2 f;
+  if constexpr (kBonetLok) {  // (V_j / rho_i) (B_i + B_j) grad W - m_j Pi grad W
+    const Double2 b_diag = o.b_i + Double2{p.bxx[j], p.byy[j]};
+    const Double2 b_off = o.b_off_i + Double2{p.bxy[j], p.byx[j]};
+    f = (vj * o.inv_rhoi) * (b_diag * gw + b_off * swapped(gw)) - (mj * visc) * gw;
+    a.de += 0.5 * mj * visc * v_dot_gw;  // the stress power sigma_i : L_i / rho_i after the row
+  } else {
+    const Double2 t_diag = o.s_i + Double2{p.sxx_rho2[j], p.syy_rho2[j]} - visc;  // txx, tyy
+    const double txy = o.sxyi + p.sxy_rho2[j];
+    // (txx gwx + txy gwy, tyy gwy + txy gwx): the momentum pair term
+    f = mj * (t_diag * gw + txy * swapped(gw));
+    const Double2 s_v_gw = o.s_i * v_ij * gw;  // (sxx vx_ij gwx, syy vy_ij gwy)
+    const double shear = o.sxyi * lane_sum(v_ij * swapped(gw));  // sxy (vx_ij gwy + vy_ij gwx)
+    a.de += -mj * (s_v_gw[0] + shear + s_v_gw[1]) + 0.5 * mj * visc * v_dot_gw;
+  }
+  if constexpr (kArtificialStress) {  // m_j f_ij^n (R_i + R_j) grad W, its work shared half-half
+    const double fn = integer_power(w_ij * k.inv_w_dx, k.as_exponent);
+    const Double2 r_diag = o.r_i + Double2{p.rxx[j], p.ryy[j]};
+    const double rxy = o.rxyi + p.rxy[j];
+    const Double2 f_as = (mj * fn) * (r_diag * gw + rxy * swapped(gw));
+    f += f_as;
+    a.de -= 0.5 * lane_sum(v_ij * f_as);
+  }
+  a.accel += f;
+  if (j >= k.n) {  // a wall ghost (ghost_item): wall (j - n) % 2
+    if ((j - k.n) % 2 == 0)
+      a.top += f;
+    else
+      a.bottom += f;
+  }
+}
+
+RowOwn row_own(const PairInputs& p, int i) {
+  RowOwn o;
+  o.v_i = Double2{p.vx[i], p.vy[i]};
+  o.s_i = Double2{p.sxx_rho2[i], p.syy_rho2[i]};
+  o.b_i = Double2{p.bxx[i], p.byy[i]};
+  o.b_off_i = Double2{p.bxy[i], p.byx[i]};
+  o.r_i = Double2{p.rxx[i], p.ryy[i]};
+  o.sxyi = p.sxy_rho2[i];
+  o.rhoi = p.rho[i];
+  o.inv_rhoi = 1.0 / p.rho[i];
+  o.ci = p.sound_speed[i];
+  o.rxyi = p.rxy[i];
+  return o;
+}
+
+// Row i's results: the rates, L (corrected: L C_i^T, and the density rate -rho_i tr L), the
+// stress power of bonet_lok, the platen reactions.
+template <KernelCorrection kCorrection>
+[[gnu::always_inline]] inline void store_row(const Model& m, State& s, Scratch& w, int i,
+                                             const RowSums& a, const RowOwn& o) {
+  double lxx = a.l_x[0], lxy = a.l_x[1], lyx = a.l_y[0], lyy = a.l_y[1];
+  double drho = a.drho, de = a.de;
+  if constexpr (kCorrection != KernelCorrection::none) {
+    const Matrix2 c = kCorrection == KernelCorrection::bonet_lok
+                          ? Matrix2{w.cxx[i], w.cxy[i], w.cyx[i], w.cyy[i]}
+                          : gradient_correction(a.m_x[0], a.m_x[1], a.m_y[0], a.m_y[1]);
+    const double xx = lxx * c.xx + lxy * c.xy, xy = lxx * c.yx + lxy * c.yy;
+    const double yx = lyx * c.xx + lyy * c.xy, yy = lyx * c.yx + lyy * c.yy;
+    lxx = xx, lxy = xy, lyx = yx, lyy = yy;
+    drho = -o.rhoi * (lxx + lyy);
+  }
+  if constexpr (kCorrection == KernelCorrection::bonet_lok) {
+    const PairInputs& p = w.pair;
+    de += o.inv_rhoi * (p.sxx[i] * lxx + p.syy[i] * lyy + p.sxy[i] * (lxy + lyx));
+  }
+  s.rate_rho[i] = drho;
+  s.rate_vx[i] = a.accel[0];
+  s.rate_vy[i] = a.accel[1];
+  s.rate_e[i] = de;
+  w.lxx[i] = lxx;
+  w.lxy[i] = lxy;
+  w.lyx[i] = lyx;
+  w.lyy[i] = lyy;
+  const double mi = m.mass[i];
+  w.wall_fx[0][i] = mi * a.top[0];
+  w.wall_fy[0][i] = mi * a.top[1];
+  w.wall_fx[1][i] = mi * a.bottom[0];
+  w.wall_fy[1][i] = mi * a.bottom[1];
+}
+
+// The pair sums of rows [r) (one thread's share); always inlined into each instruction-set
+// variant below. bonet_lok reads the neighbour rows its pre-pass selected; the others select
+// them from the candidates as they sum (issue 12).
+template <KernelCorrection kCorrection, bool kArtificialStress>
+[[gnu::always_inline]] inline void sum_pair_rows(const Model& m, State& s, Scratch& w, Range r) {
+  const PairInputs& p = w.pair;
+  const double h = m.smoothing_length;
+  const PairConstants k{m.particle_count,
+                        h,
+                        m.solver.av_eta2 * h * h,
+                        m.solver.av_alpha,
+                        m.solver.av_beta,
+                        kArtificialStress ? 1.0 / m.kernel.value(m.spacing) : 0.0,
+                        m.solver.artificial_stress_exponent};
+  for (int i = r.begin; i < r.end; ++i) {
+    const RowOwn o = row_own(p, i);
+    RowSums a;
+    // The constants are captured by value: the row's stores cannot alias copies, so they stay
+    // in registers.
+    auto on_pair = [&a, &p, o, k](int j, double dx, double dy, double w_ij, double gradient)
+                       __attribute__((always_inline)) {
+                         add_pair<kCorrection, kArtificialStress>(a, o, k, p, j, dx, dy, w_ij,
+                                                                  gradient);
+                       };
+    if constexpr (kCorrection == KernelCorrection::bonet_lok)
+      for_each_listed_neighbour(w.neighbours, p.x.data(), p.y.data(), m.kernel, i, on_pair);
+    else
+      select_row(w.candidates.rows, p.x.data(), p.y.data(), m.kernel, w.neighbours, i, on_pair);
+    store_row<kCorrection>(m, s, w, i, a, o);
+  }
+}
+
+// The six option combinations, chosen per call; always inlined into each variant below.
+template <KernelCorrection kCorrection>
+[[gnu::always_inline]] inline void pair_rows_with(const Model& m, State& s, Scratch& w,
+                                                  Range r) {
+  if (m.solver.artificial_stress > 0.0)
+    sum_pair_rows<kCorrection, true>(m, s, w, r);
+  else
+    sum_pair_rows<kCorrection, false>(m, s, w, r);
+}
+[[gnu::always_inline]] inline void pair_rows(const Model& m, State& s, Scratch& w, Range r) {
+  switch (m.solver.kernel_correction) {
+    case KernelCorrection::none:
+      return pair_rows_with<KernelCorrection::none>(m, s, w, r);
+    case KernelCorrection::randles_libersky:
+      return pair_rows_with<KernelCorrection::randles_libersky>(m, s, w, r);
+    case KernelCorrection::bonet_lok:
+      return pair_rows_with<KernelCorrection::bonet_lok>(m, s, w, r);
   }
 }
 
@@ -299,12 +479,7 @@ template <bool kCorrect>
 // register copies); neither uses FMA (the AVX2 target does not enable it, and the build has
 // -ffp-contract=off), so both give the same bits (test
 // Determinism.PairLoopsGiveTheSameBitsOnEveryInstructionSet).
-void pair_rows_baseline(const Model& m, State& s, Scratch& w, Range r) {
-  if (m.solver.gradient_correction)
-    sum_pair_rows<true>(m, s, w, r);
-  else
-    sum_pair_rows<false>(m, s, w, r);
-}
+void pair_rows_baseline(const Model& m, State& s, Scratch& w, Range r) { pair_rows(m, s, w, r); }
 void smooth_rows_baseline(const Model& m, State& s, const Scratch& w, Range r) {
   smooth_rows(m, s, w, r);
 }
@@ -312,10 +487,7 @@ void smooth_rows_baseline(const Model& m, State& s, const Scratch& w, Range r) {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 constexpr bool kHaveAvx2Variant = true;
 __attribute__((target("avx2"))) void pair_rows_avx2(const Model& m, State& s, Scratch& w, Range r) {
-  if (m.solver.gradient_correction)
-    sum_pair_rows<true>(m, s, w, r);
-  else
-    sum_pair_rows<false>(m, s, w, r);
+  pair_rows(m, s, w, r);
 }
 __attribute__((target("avx2"))) void smooth_rows_avx2(const Model& m, State& s, const Scratch& w,
                                                       Range r) {
@@ -351,6 +523,7 @@ PairLoopIsa set_pair_loop_isa(PairLoopIsa isa) {
 }
 
 void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
+  prepare_pair_terms(m, w);
   const bool avx2 = pair_loop_isa() == PairLoopIsa::avx2;
   for_each_chunk(m.particle_count, [&](Range r) {
     if (avx2)

@@ -8,8 +8,10 @@
 #
 #   scripts/discretisation_study.sh [DX_MM] [PRESETS...]
 #     DX_MM    lattice spacing in mm (default 1: 0.8 mm does not divide the 50 mm width of N1)
-#     PRESETS  any of: paper square13 hexagonal13 blue_noise13 blue_noise13_gc (default: the
-#              first four)
+#     PRESETS  any of: paper square13 hexagonal13 blue_noise13 (default: these four), and the
+#              kernel options on hexagonal13: hexagonal13_rl (randles_libersky), hexagonal13_bl
+#              (bonet_lok), hexagonal13_as (artificial stress 0.3; hexagonal13_as01: 0.1), hexagonal13_bl_as (both);
+#              blue_noise13_rl
 #   env: ROCKFRAC (default build/app/rockfrac), OUT (default runs/discretisation),
 #        JOBS (runs at a time, default 2), ANGLES (default "0 15 30 45")
 # Reruns skip a run whose summary.json says it is complete. Writes OUT/DX_MM/report.md.
@@ -30,7 +32,12 @@ preset_keys() {
     square13) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1.3" ;;
     hexagonal13) echo "--set lattice.arrangement=hexagonal --set solver.smoothing_length_ratio=1.3" ;;
     blue_noise13) echo "--set lattice.arrangement=blue_noise --set solver.smoothing_length_ratio=1.3" ;;
-    blue_noise13_gc) echo "--set lattice.arrangement=blue_noise --set solver.smoothing_length_ratio=1.3 --set solver.gradient_correction=true" ;;
+    blue_noise13_rl) echo "--set lattice.arrangement=blue_noise --set solver.smoothing_length_ratio=1.3 --set solver.kernel_correction=randles_libersky" ;;
+    hexagonal13_rl) echo "$(preset_keys hexagonal13) --set solver.kernel_correction=randles_libersky" ;;
+    hexagonal13_bl) echo "$(preset_keys hexagonal13) --set solver.kernel_correction=bonet_lok" ;;
+    hexagonal13_as) echo "$(preset_keys hexagonal13) --set solver.artificial_stress=0.3" ;;
+    hexagonal13_as01) echo "$(preset_keys hexagonal13) --set solver.artificial_stress=0.1" ;;
+    hexagonal13_bl_as) echo "$(preset_keys hexagonal13_bl) --set solver.artificial_stress=0.3" ;;
     *) echo "unknown preset '$1'" >&2; exit 2 ;;
   esac
 }

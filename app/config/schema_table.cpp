@@ -274,11 +274,28 @@ void add_solver_keys(std::vector<Param>& t) {
                        closed(0, limits::max_smoothing), Reload::live, "[DEFAULT]",
                        "Conservative smoothing alpha_cs, 0 = off; sensible 0.01-0.1 "
                        "(docs/engine.md §3.8)."));
-  t.push_back(flag("solver.gradient_correction", FIELD(simulation.solver.gradient_correction),
-                   Reload::restart, "[DEFAULT: off = the paper; L: Randles and Libersky 1996]",
-                   "Normalise the velocity gradient by M_i^-1, M_i = sum_j V_j (x_j - x_i) (x) "
-                   "grad W: exact for linear fields at free edges; momentum and energy sums "
-                   "stay uncorrected (docs/discretisation.md)."));
+  t.push_back(choice<KernelCorrection>(
+      "solver.kernel_correction", FIELD(simulation.solver.kernel_correction),
+      {{"none", KernelCorrection::none},
+       {"randles_libersky", KernelCorrection::randles_libersky},
+       {"bonet_lok", KernelCorrection::bonet_lok}},
+      Reload::restart,
+      "[P: none, the paper's uncorrected SPH; L: Randles and Libersky 1996, Bonet and Lok 1999]",
+      "Kernel-gradient correction C_i grad W, C_i = M_i^-T, M_i = sum_j V_j (x_j - x_i) (x) "
+      "grad W (exact for linear fields at free edges): randles_libersky in the velocity "
+      "gradient and density rate only, bonet_lok also in momentum and energy (variational form: "
+      "momentum, angular momentum and energy conserved). A particle whose M_i is nearly singular "
+      "keeps grad W (docs/discretisation.md)."));
+  t.push_back(quantity("solver.artificial_stress", FIELD(simulation.solver.artificial_stress), "",
+                       closed(0, 2), Reload::restart,
+                       "[P: 0, off; L: Monaghan 2000, Gray, Monaghan and Swift 2001: 0.3]",
+                       "epsilon of the artificial stress against the tensile instability, "
+                       "R_i = -epsilon (tensile principal part of sigma_i / rho_i^2), pair term "
+                       "(W(r)/W(dx))^n (R_i + R_j); 0 = off (docs/discretisation.md)."));
+  t.push_back(integer("solver.artificial_stress_exponent",
+                      FIELD(simulation.solver.artificial_stress_exponent), closed(1, 12),
+                      Reload::restart, "[L: Monaghan 2000, n = 4]",
+                      "n of the artificial stress's pair factor (W(r_ij)/W(dx))^n."));
 }
 
 void add_loading_keys(std::vector<Param>& t) {

@@ -51,5 +51,20 @@ TEST(StepAllocations, LoadedDiscStepsAllocateNothing) {
   EXPECT_EQ(sim.scratch.neighbours.regrowths, 0);
 }
 
+// The same with each pair-sum option of docs/discretisation.md on (their per-particle tensors
+// live in Scratch, sized by make_scratch), 200 steps each.
+TEST(StepAllocations, EveryPairOptionAllocatesNothing) {
+  for (const testing::PairOptions& o : testing::kPairOptions) {
+    SimulationConfig c = testing::homogeneous_config(SampleShape::disc, LoadingTest::brazilian);
+    c.loading.strain_rate = 200.0;
+    o.apply(c);
+    testing::Simulation sim(c);
+    sim.run(1);
+    const long before = allocations.load();
+    sim.run(200);
+    EXPECT_EQ(allocations.load() - before, 0) << o.label;
+  }
+}
+
 }  // namespace
 }  // namespace rockfrac

@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "tests/engine/engine_fixtures.h"
+#include "tests/engine/closed_form_checks.h"
 
 namespace rockfrac {
 namespace {
@@ -55,58 +55,11 @@ void expect_momentum_conserved(double smoothing) {
 TEST(Conservation, LinearMomentumWithoutSmoothing) { expect_momentum_conserved(0.0); }
 TEST(Conservation, LinearMomentumWithSmoothing) { expect_momentum_conserved(0.05); }
 
-// Random velocities made of 16 plane waves with random directions, phases and amplitudes and
-// wavelengths between 16 dx and 40 dx: a random field the discretisation resolves.
-void set_band_limited_random_velocity(Simulation& sim, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
-  const double dx = sim.model.spacing;
-  std::vector<std::array<double, 5>> waves;  // kx, ky, phase, ax, ay
-  for (int q = 0; q < 16; ++q) {
-    const double k = 2 * std::numbers::pi / (dx * (16.0 + 24.0 * uniform()));
-    const double angle = 2 * std::numbers::pi * uniform();
-    waves.push_back({k * std::cos(angle), k * std::sin(angle), 2 * std::numbers::pi * uniform(),
-                     2 * uniform() - 1, 2 * uniform() - 1});
-  }
-  State& s = sim.state;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    s.vx[i] = s.vy[i] = 0.0;
-    for (const auto& w : waves) {
-      const double a = std::sin(w[0] * s.x[i] + w[1] * s.y[i] + w[2]);
-      s.vx[i] += 0.25 * w[3] * a;
-      s.vy[i] += 0.25 * w[4] * a;
-    }
-  }
-}
-
-double total_energy(const Simulation& sim) {
-  return kinetic_energy(sim.model, sim.state) + internal_energy(sim.model, sim.state);
-}
-
-// Largest |E(t) - E(0)| / E(0) seen every 10 steps over `steps` steps.
-double worst_energy_error(Simulation& sim, int steps) {
-  const double e0 = total_energy(sim);
-  double worst = 0.0;
-  for (int k = 0; k < steps; k += 10) {
-    sim.run(10);
-    worst = std::max(worst, std::abs(total_energy(sim) - e0) / e0);
-  }
-  return worst;
-}
+using testing::set_band_limited_random_velocity;
+using testing::worst_energy_error;
 
 TEST(Conservation, TotalEnergyWithoutSmoothing) {
-  SimulationConfig c = homogeneous_config(SampleShape::rectangle, LoadingTest::none);
-  c.sample.rectangle_width = 16e-3;  // 40 x 40 particles
-  c.sample.rectangle_height = 16e-3;
-  c.solver.smoothing = 0.0;
-  Simulation sim(c);
-  set_band_limited_random_velocity(sim, 42);
-  // The semi-discrete equations conserve sum m (v^2/2 + e) exactly (stages.cpp); what is left
-  // is the O(dt^2) error of the leap-frog scheme at the paper's Courant number 0.3.
-  const double worst = worst_energy_error(sim, 1000);
-  std::printf("[measured] band-limited random field: energy error over 1000 steps %.3e\n",
-              worst);
-  EXPECT_LT(worst, 1e-3);
+  EXPECT_LT(testing::band_limited_energy_error(), 1e-3);
 }
 
 TEST(Conservation, EnergyErrorIsSecondOrderInDt) {

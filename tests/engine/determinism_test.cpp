@@ -32,27 +32,57 @@ TEST(Determinism, StateHashIsIndependentOfThreadCountAndRun) {
   EXPECT_EQ(hash_hex(two), hash_hex(again));
 }
 
+using testing::kPairOptions;
+using testing::PairOptions;
+
+SimulationConfig loaded_disc(const PairOptions& o) {
+  SimulationConfig c = testing::homogeneous_config(SampleShape::disc, LoadingTest::brazilian);
+  c.loading.strain_rate = 200.0;  // fast platens: the 200 steps see real loading
+  o.apply(c);
+  return c;
+}
+
 // The pair loops' two instruction-set variants (stages.h, PairLoopIsa: SSE2 and AVX2) give the
-// same bits, with and without the gradient correction, over 200 loaded steps.
+// same bits, for every option of the pair sums, over 200 loaded steps.
 TEST(Determinism, PairLoopsGiveTheSameBitsOnEveryInstructionSet) {
   using stages::PairLoopIsa;
   const PairLoopIsa chosen = stages::pair_loop_isa();
   if (stages::set_pair_loop_isa(PairLoopIsa::avx2) != PairLoopIsa::avx2)
     GTEST_SKIP() << "this CPU has no AVX2: only the baseline variant runs here";
-  for (const bool corrected : {false, true}) {
-    SimulationConfig c = testing::homogeneous_config(SampleShape::disc, LoadingTest::brazilian);
-    c.loading.strain_rate = 200.0;
-    c.solver.gradient_correction = corrected;
+  for (const PairOptions& o : kPairOptions) {
     std::string hashes[2];
     for (const PairLoopIsa isa : {PairLoopIsa::baseline, PairLoopIsa::avx2}) {
       ASSERT_EQ(stages::set_pair_loop_isa(isa), isa);
-      testing::Simulation sim(c);
+      testing::Simulation sim(loaded_disc(o));
       sim.run(200);
       hashes[static_cast<int>(isa)] = hash_hex(state_hash(sim.state));
     }
-    EXPECT_EQ(hashes[0], hashes[1]) << "gradient correction " << corrected;
+    EXPECT_EQ(hashes[0], hashes[1]) << o.label;
   }
   stages::set_pair_loop_isa(chosen);
+}
+
+// Every option: 1 and 2 threads give the same state, and a checkpoint taken after 50 steps
+// resumes bit for bit; the options change the result (their hashes differ from none's).
+TEST(Determinism, EveryPairOptionIsThreadIndependentAndResumesBitForBit) {
+  const int default_threads = omp_get_max_threads();
+  std::string plain;
+  for (const PairOptions& o : kPairOptions) {
+    std::string hashes[2];
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      testing::Simulation sim(loaded_disc(o));
+      sim.run(100);
+      hashes[threads - 1] = hash_hex(state_hash(sim.state));
+    }
+    omp_set_num_threads(default_threads);
+    EXPECT_EQ(hashes[0], hashes[1]) << o.label;
+    EXPECT_EQ(hash_hex(testing::hash_after_resume(loaded_disc(o), 50, 50)), hashes[0]) << o.label;
+    if (o.correction == KernelCorrection::none && o.artificial_stress == 0.0)
+      plain = hashes[0];
+    else
+      EXPECT_NE(hashes[0], plain) << o.label;
+  }
 }
 
 TEST(Determinism, CheckpointRoundTripThenResumeMatchesUninterruptedRun) {

@@ -119,9 +119,9 @@ TEST(SmoothingLength, BlueNoiseMeanNeighbourCountIsTheKernelSupportArea) {
 
 // Largest |L - G| / |G| over all particles (free edges and corners included) after one step
 // of a free body given the linear velocity field v = G x [-].
-double worst_velocity_gradient_error(Arrangement arrangement, bool corrected) {
+double worst_velocity_gradient_error(Arrangement arrangement, KernelCorrection correction) {
   SimulationConfig c = free_body(arrangement, 1.3);
-  c.solver.gradient_correction = corrected;
+  c.solver.kernel_correction = correction;
   testing::Simulation sim(c);
   const double g[2][2] = {{100.0, 50.0}, {-30.0, -200.0}};  // [1/s]
   const double norm = std::sqrt(100.0 * 100 + 50.0 * 50 + 30.0 * 30 + 200.0 * 200);
@@ -140,17 +140,19 @@ double worst_velocity_gradient_error(Arrangement arrangement, bool corrected) {
   return worst;
 }
 
-// solver.gradient_correction: the normalised velocity gradient of a linear field is exact at
+// solver.kernel_correction: the corrected velocity gradient of a linear field is exact at
 // every particle, free edges and corners included; uncorrected, the edges are far off.
 TEST(GradientCorrection, VelocityGradientOfALinearFieldIsExactAtFreeEdges) {
-  for (Arrangement a : {Arrangement::square, Arrangement::blue_noise}) {
-    const double plain = worst_velocity_gradient_error(a, false);
-    const double corrected = worst_velocity_gradient_error(a, true);
-    std::printf("[measured] %s, h = 1.3 dx: worst |L - G| / |G| uncorrected %.3f, corrected "
-                "%.2e\n",
-                arrangement_label(a), plain, corrected);
+  for (Arrangement a : {Arrangement::square, Arrangement::hexagonal, Arrangement::blue_noise}) {
+    const double plain = worst_velocity_gradient_error(a, KernelCorrection::none);
+    for (KernelCorrection k : {KernelCorrection::randles_libersky, KernelCorrection::bonet_lok}) {
+      const double corrected = worst_velocity_gradient_error(a, k);
+      std::printf("[measured] %s, h = 1.3 dx: worst |L - G| / |G| uncorrected %.3f, %s %.2e\n",
+                  arrangement_label(a), plain,
+                  k == KernelCorrection::bonet_lok ? "bonet_lok" : "randles_libersky", corrected);
+      EXPECT_LT(corrected, 1e-9);
+    }
     EXPECT_GT(plain, 0.1);  // the test can tell the two apart
-    EXPECT_LT(corrected, 1e-9);
   }
 }
 
@@ -236,14 +238,7 @@ TEST_P(EveryArrangement, CheckpointResumeMatchesTheUninterruptedRun) {
   const SimulationConfig c = small_loaded(GetParam(), SampleShape::block);
   testing::Simulation straight(c);
   straight.run(200);
-  testing::Simulation interrupted(c);
-  interrupted.run(100);
-  std::stringstream file;
-  write_state(file, interrupted.state);
-  State restored = read_state(file);
-  Scratch fresh = make_scratch(interrupted.model);
-  for (int k = 0; k < 100; ++k) step(interrupted.model, restored, fresh);
-  EXPECT_EQ(hash_hex(state_hash(restored)), hash_hex(state_hash(straight.state)));
+  EXPECT_EQ(hash_hex(testing::hash_after_resume(c, 100, 100)), hash_hex(state_hash(straight.state)));
 }
 
 // Golden state hashes (Box2D style): the final state of the 200-step disc on each arrangement.

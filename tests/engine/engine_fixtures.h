@@ -1,6 +1,9 @@
 // Small builders shared by the engine tests: homogeneous specimens on the N1 lattice.
 #pragma once
 
+#include <cstdint>
+#include <sstream>
+
 #include "engine/model.h"
 #include "engine/probes.h"
 #include "engine/scratch.h"
@@ -21,6 +24,26 @@ inline SimulationConfig homogeneous_config(SampleShape shape, LoadingTest test) 
   return c;
 }
 
+// The pair-sum options of docs/discretisation.md (solver.kernel_correction and
+// solver.artificial_stress), for the tests that run with each of them on.
+struct PairOptions {
+  const char* label = "none";
+  KernelCorrection correction = KernelCorrection::none;
+  double artificial_stress = 0.0;
+  void apply(SimulationConfig& c) const {
+    c.solver.kernel_correction = correction;
+    c.solver.artificial_stress = artificial_stress;
+  }
+};
+// The paper's plain SPH first, then each correction, the artificial stress (0.3: Gray,
+// Monaghan and Swift 2001) and bonet_lok with it.
+inline constexpr PairOptions kPairOptions[] = {
+    {"none", KernelCorrection::none, 0.0},
+    {"randles_libersky", KernelCorrection::randles_libersky, 0.0},
+    {"bonet_lok", KernelCorrection::bonet_lok, 0.0},
+    {"artificial stress 0.3", KernelCorrection::none, 0.3},
+    {"bonet_lok + artificial stress 0.3", KernelCorrection::bonet_lok, 0.3}};
+
 // A model with its state and scratch, ready to step.
 struct Simulation {
   Model model;
@@ -36,6 +59,19 @@ struct Simulation {
     for (int k = 0; k < steps; ++k) step(model, state, scratch);
   }
 };
+
+// State hash of a run of `before` steps, written to a checkpoint, read back and continued for
+// `after` steps with a fresh scratch (the scratch is recomputable from the State).
+inline std::uint64_t hash_after_resume(const SimulationConfig& c, int before, int after) {
+  Simulation interrupted(c);
+  interrupted.run(before);
+  std::stringstream file;
+  write_state(file, interrupted.state);
+  State restored = read_state(file);
+  Scratch fresh = make_scratch(interrupted.model);
+  for (int k = 0; k < after; ++k) step(interrupted.model, restored, fresh);
+  return state_hash(restored);
+}
 
 // Least-squares slope of the mean platen stress against the nominal strain over the readings
 // with strain in [from, to], stepping sim until the strain passes `to` [Pa].

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "tests/engine/engine_fixtures.h"
+#include "tests/engine/closed_form_checks.h"
 
 namespace rockfrac {
 namespace {
@@ -16,48 +16,14 @@ using testing::homogeneous_config;
 using testing::Simulation;
 
 TEST(ElasticPlatenLoading, BlockStressStrainSlopeIsYoungsModulus) {
-  SimulationConfig c = homogeneous_config(SampleShape::block, LoadingTest::ucs);
-  c.loading.strain_rate = 10.0;
-  Simulation sim(c);
-  // Over 2e-4..1e-3, after the ramp (t0 = 2e-5 s ends at strain 1e-4).
-  const double slope = testing::stress_strain_slope(sim, 2e-4, 1e-3);
-  const double E = sim.model.youngs_modulus[0];
-  std::printf("[measured] UCS slope %.2f GPa, E = %.2f GPa, error %.2f%%\n", slope / 1e9, E / 1e9,
-              100 * (slope / E - 1));
-  EXPECT_NEAR(slope / E, 1.0, 0.05);
+  EXPECT_NEAR(testing::block_slope_over_youngs_modulus(), 1.0, 0.05);
 }
 
 TEST(ElasticPlatenLoading, BrazilianDiscCentreStressMatchesTheClosedForm) {
-  SimulationConfig c = homogeneous_config(SampleShape::disc, LoadingTest::brazilian);
-  c.loading.strain_rate = 10.0;
-  Simulation sim(c);
-  const Model& m = sim.model;
-  // Load established: nominal strain 5e-4, five ramp times and ~13 wave transits in.
-  PlatenReading r;
-  do {
-    sim.run(1);
-    r = read_platens(m, sim.scratch);
-  } while (r.nominal_strain < 5e-4);
-  const double xc = 0.5 * (m.sample_extent.x_min + m.sample_extent.x_max);
-  const double yc = 0.5 * (sim.state.platen_y[0] + sim.state.platen_y[1]);
-  double sxx = 0, syy = 0;
-  int count = 0;
-  for (int i = 0; i < m.particle_count; ++i)
-    if (std::hypot(sim.state.x[i] - xc, sim.state.y[i] - yc) < 2e-3) {
-      sxx += sim.state.sxx[i];
-      syy += sim.state.syy[i];
-      ++count;
-    }
-  sxx /= count;
-  syy /= count;
-  const double D = m.loaded_width, P = r.force_average;
-  const double expected_sxx = 2 * P / (std::numbers::pi * D);  // tension at the centre
-  const double expected_syy = -6 * P / (std::numbers::pi * D);
-  std::printf("[measured] centre sxx/(2P/piD) = %.4f, syy/(-6P/piD) = %.4f, Ptop/Pbot = %.4f\n",
-              sxx / expected_sxx, syy / expected_syy, r.force_top / r.force_bottom);
-  EXPECT_NEAR(sxx / expected_sxx, 1.0, 0.10);
-  EXPECT_NEAR(syy / expected_syy, 1.0, 0.10);
-  EXPECT_NEAR(r.force_top / r.force_bottom, 1.0, 0.05);
+  const testing::DiscCentre d = testing::disc_centre_stress();
+  EXPECT_NEAR(d.sxx_ratio, 1.0, 0.10);
+  EXPECT_NEAR(d.syy_ratio, 1.0, 0.10);
+  EXPECT_NEAR(d.top_over_bottom, 1.0, 0.05);
 }
 
 TEST(ElasticPlatenLoading, OneMovingPlatenGivesStrainRateV0OverL) {

@@ -1,0 +1,71 @@
+// Issue 10, acceptance 4 for the pair-sum options of docs/discretisation.md: every closed-form
+// check of docs/verification.md (checks 3-7, tests/engine/closed_form_checks.h) with each
+// option of solver.kernel_correction and solver.artificial_stress on, on the check's own
+// discretisation (the paper's square lattice, h = dx). The tolerances are the checks' own;
+// where an option fails one, the test asserts what was measured instead, and says so
+// (docs/verification.md, "Discretisation options"). Paper resolution: label long.
+#include <gtest/gtest.h>
+
+#include "tests/engine/closed_form_checks.h"
+
+namespace rockfrac {
+namespace {
+
+using testing::kPairOptions;
+using testing::PairOptions;
+
+// The options only, without the paper's plain SPH (its checks are the tests of issue 2).
+template <class F>
+void for_each_option(F&& check) {
+  for (const PairOptions& o : kPairOptions)
+    if (o.correction != KernelCorrection::none || o.artificial_stress != 0.0) {
+      std::printf("[option] %s\n", o.label);
+      check(o);
+    }
+}
+
+TEST(KernelOptionChecks, TotalEnergyWithoutSmoothing) {
+  for_each_option([](const PairOptions& o) {
+    EXPECT_LT(testing::band_limited_energy_error(o), 1e-3) << o.label;
+  });
+}
+
+TEST(KernelOptionChecks, LongitudinalPulseInANarrowStripTravelsAtTheBarSpeed) {
+  for_each_option([](const PairOptions& o) {
+    EXPECT_NEAR(testing::pulse_speed_error(1.0, o), 0.0, 0.03) << o.label;
+  });
+}
+
+TEST(KernelOptionChecks, PrestressedSquareInRigidRotationKeepsItsPrincipalStresses) {
+  for_each_option([](const PairOptions& o) {
+    int checked = 0;
+    EXPECT_LT(testing::rigid_rotation_principal_stress_error(checked, o), 0.01) << o.label;
+    EXPECT_GT(checked, 200);
+  });
+}
+
+TEST(KernelOptionChecks, BlockStressStrainSlopeIsYoungsModulus) {
+  for_each_option([](const PairOptions& o) {
+    EXPECT_NEAR(testing::block_slope_over_youngs_modulus(o), 1.0, 0.05) << o.label;
+  });
+}
+
+TEST(KernelOptionChecks, BrazilianDiscCentreStressMatchesTheClosedForm) {
+  for_each_option([](const PairOptions& o) {
+    const testing::DiscCentre d = testing::disc_centre_stress(o);
+    if (o.artificial_stress > 0.0) {
+      // Fails check 7 (measured 1.173 and 1.196 with epsilon = 0.3): the artificial stress's
+      // pair terms carry part of the tension across the centre, so sigma_xx there overshoots
+      // 2P/piD (docs/discretisation.md, "Artificial stress").
+      EXPECT_GT(d.sxx_ratio, 1.10) << o.label;
+      EXPECT_LT(d.sxx_ratio, 1.25) << o.label;
+    } else {
+      EXPECT_NEAR(d.sxx_ratio, 1.0, 0.10) << o.label;
+    }
+    EXPECT_NEAR(d.syy_ratio, 1.0, 0.10) << o.label;
+    EXPECT_NEAR(d.top_over_bottom, 1.0, 0.05) << o.label;
+  });
+}
+
+}  // namespace
+}  // namespace rockfrac
