@@ -63,7 +63,14 @@ TEST(Determinism, PairLoopsGiveTheSameBitsOnEveryInstructionSet) {
 }
 
 // Every option: 1 and 2 threads give the same state, and a checkpoint taken after 50 steps
-// resumes bit for bit; the options change the result (their hashes differ from none's).
+// resumes bit for bit; the options change the result (their hashes differ from none's). On
+// the 1 mm lattice (1963 particles), to keep the unit suite short.
+SimulationConfig coarse_loaded_disc(const PairOptions& o) {
+  SimulationConfig c = loaded_disc(o);
+  c.lattice.spacing = 1e-3;
+  return c;
+}
+
 TEST(Determinism, EveryPairOptionIsThreadIndependentAndResumesBitForBit) {
   const int default_threads = omp_get_max_threads();
   std::string plain;
@@ -71,13 +78,14 @@ TEST(Determinism, EveryPairOptionIsThreadIndependentAndResumesBitForBit) {
     std::string hashes[2];
     for (int threads : {1, 2}) {
       omp_set_num_threads(threads);
-      testing::Simulation sim(loaded_disc(o));
+      testing::Simulation sim(coarse_loaded_disc(o));
       sim.run(100);
       hashes[threads - 1] = hash_hex(state_hash(sim.state));
     }
     omp_set_num_threads(default_threads);
     EXPECT_EQ(hashes[0], hashes[1]) << o.label;
-    EXPECT_EQ(hash_hex(testing::hash_after_resume(loaded_disc(o), 50, 50)), hashes[0]) << o.label;
+    EXPECT_EQ(hash_hex(testing::hash_after_resume(coarse_loaded_disc(o), 50, 50)), hashes[0])
+        << o.label;
     if (o.correction == KernelCorrection::none && o.artificial_stress == 0.0)
       plain = hashes[0];
     else
