@@ -63,9 +63,9 @@ TEST(Schema, KeysAreUniqueAndDocumented) {
       EXPECT_EQ(parse_unit(p.unit).dimension, p.dimension) << p.key;
     }
   }
-  // 2 scenario + 7 lattice + 12 sample + 11 polycrystal + 3 x 13 minerals + 9 solver +
+  // 2 scenario + 7 lattice + 12 sample + 11 polycrystal + 3 x 13 minerals + 11 solver +
   // 7 loading + 5 stop + 13 output + 7 x 3 colour + 4 probes + 1 run.
-  EXPECT_EQ(schema().size(), 131u);
+  EXPECT_EQ(schema().size(), 133u);
 }
 
 TEST(Schema, EveryMineralPropertyIsAddressedByName) {
