@@ -143,6 +143,19 @@ void check_loading(Checker& ck) {
   }
 }
 
+// The bonet_lok correction of a ghost assumes a mirror in a horizontal plane (engine/stages.cpp
+// correct_ghost: C_g = Q C_i Q, Q = diag(1, -1)); the curved jaws mirror along a varying normal.
+void check_kernel_correction(Checker& ck) {
+  const SimulationConfig& s = ck.config().simulation;
+  if (s.solver.kernel_correction == KernelCorrection::bonet_lok &&
+      s.loading.brazilian_contact == BrazilianContact::curved_jaws)
+    ck.fail({"solver.kernel_correction", "loading.brazilian_contact"},
+            "solver.kernel_correction = bonet_lok does not support " +
+                show(ck.config(), "loading.brazilian_contact") +
+                " (its ghost correction assumes flat platens); use none or randles_libersky, "
+                "or a flat or flattened contact");
+}
+
 void check_polycrystal(Checker& ck) {
   const PolycrystalConfig& p = ck.config().simulation.polycrystal;
   if (!p.enabled) return;
@@ -227,6 +240,7 @@ std::vector<ConstraintViolation> check_constraints(const ScenarioConfig& config)
   check_lattice(ck);
   check_sample(ck);
   check_loading(ck);
+  check_kernel_correction(ck);
   check_polycrystal(ck);
   check_minerals(ck);
   check_output(ck);

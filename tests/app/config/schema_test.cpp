@@ -63,9 +63,9 @@ TEST(Schema, KeysAreUniqueAndDocumented) {
       EXPECT_EQ(parse_unit(p.unit).dimension, p.dimension) << p.key;
     }
   }
-  // 2 scenario + 7 lattice + 12 sample + 11 polycrystal + 3 x 13 minerals + 9 solver +
+  // 2 scenario + 7 lattice + 12 sample + 11 polycrystal + 3 x 13 minerals + 11 solver +
   // 4 solver.crack + 11 loading + 5 stop + 13 output + 7 x 3 colour + 7 probes + 1 run.
-  EXPECT_EQ(schema().size(), 142u);
+  EXPECT_EQ(schema().size(), 144u);
 }
 
 TEST(Schema, EveryMineralPropertyIsAddressedByName) {
@@ -175,6 +175,15 @@ TEST(Schema, ConstraintsAcrossKeys) {
       "minerals.biotite.tensile_strength: minerals.biotite.tensile_strength = 90 MPa must be "
       "less than minerals.biotite.compressive_strength = 80 MPa (UTSS needs alpha = sigma_t / "
       "sigma_c < 1)");
+  c = ScenarioConfig{};
+  c.simulation.solver.kernel_correction = KernelCorrection::bonet_lok;
+  c.simulation.loading.brazilian_contact = BrazilianContact::curved_jaws;
+  EXPECT_EQ(first_message(c),
+            "solver.kernel_correction: solver.kernel_correction = bonet_lok does not support "
+            "loading.brazilian_contact = curved_jaws (its ghost correction assumes flat "
+            "platens); use none or randles_libersky, or a flat or flattened contact");
+  c.simulation.loading.brazilian_contact = BrazilianContact::flattened;
+  EXPECT_TRUE(check_constraints(c).empty());
   c = ScenarioConfig{};
   c.simulation.loading.test = LoadingTest::none;
   const auto v = check_constraints(c);
