@@ -139,6 +139,38 @@ CrackOrientation crack_orientation(const Model& m, const State& s, double thresh
   return crack_orientation(m.x0, m.y0, s.damage, m.spacing, threshold, min_size);
 }
 
+CrackPlanes crack_planes(const Model& m, const State& s, double threshold) {
+  std::vector<char> cracked(s.size());
+  CrackPlanes planes;
+  double angle_sum = 0.0;
+  int within_20 = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double nx = s.crack_normal_x[i], ny = s.crack_normal_y[i];
+    cracked[i] = s.tensile_damage[i] >= threshold && (nx != 0.0 || ny != 0.0);
+    if (!cracked[i]) continue;
+    const double length = std::hypot(nx, ny);
+    const double angle = std::acos(std::min(1.0, std::abs(nx) / length)) * 180.0 / std::numbers::pi;
+    angle_sum += angle;
+    within_20 += angle <= 20.0;
+    ++planes.particles;
+  }
+  if (planes.particles == 0) {
+    planes.mean_angle_to_load_degrees = std::nan("");
+    return planes;
+  }
+  planes.mean_angle_to_load_degrees = angle_sum / planes.particles;
+  planes.fraction_within_20_degrees = static_cast<double>(within_20) / planes.particles;
+  const Components c = connected_components(m.x0, m.y0, cracked, 1.5 * m.spacing);
+  const auto largest = std::max_element(c.size.begin(), c.size.end()) - c.size.begin();
+  double low = HUGE_VAL, high = -HUGE_VAL;
+  for (std::size_t i = 0; i < c.label.size(); ++i)
+    if (c.label[i] == largest) low = std::min(low, m.y0[i]), high = std::max(high, m.y0[i]);
+  // The particle centres span the height less dx: the extents of both get dx back.
+  planes.largest_span_over_height =
+      (high - low + m.spacing) / (m.sample_extent.height() + m.spacing);
+  return planes;
+}
+
 int largest_crack(const Model& m, const State& s, double threshold) {
   std::vector<char> cracked(s.size());
   bool any = false;

@@ -69,6 +69,22 @@ CrackOrientation crack_orientation(const std::vector<double>& x, const std::vect
 CrackOrientation crack_orientation(const Model& m, const State& s, double threshold = 0.99,
                                    int min_size = 3);
 
+// The tensile cracks of "utss_tensile_damage" by their own planes (issue 11 acceptance 2): every
+// particle with tensile damage d_t >= threshold carries a crack normal n fixed at onset
+// (docs/materials.md §7), so its crack plane runs along t = (-n_y, n_x) and makes the angle
+// acos(|n_x|) with the load axis y: 0 for an axial (splitting) crack, 90 for one normal to the
+// load. Each such particle stands for about dx of crack length, so the mean over them is the
+// length-weighted mean orientation. `largest_span_over_height` is the y extent (plus dx) of the
+// largest 8-connected set of those particles at their reference positions, over the sample's
+// height. All zero (mean NaN) when no particle has a tensile crack, as under "utss_damage".
+struct CrackPlanes {
+  int particles = 0;                           // with d_t >= threshold and a crack normal
+  double mean_angle_to_load_degrees = 0.0;     // [deg]; NaN without particles
+  double fraction_within_20_degrees = 0.0;     // of those particles, angle <= 20 deg [-]
+  double largest_span_over_height = 0.0;       // [-]
+};
+CrackPlanes crack_planes(const Model& m, const State& s, double threshold = 0.99);
+
 // Particles in the largest 8-connected set with D >= threshold (0 when none is cracked).
 int largest_crack(const Model& m, const State& s, double threshold = 0.99);
 

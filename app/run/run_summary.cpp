@@ -81,6 +81,16 @@ void add_crack_fields(Json& j, const RunSummaryInputs& in) {
                      "(joined within 1.5 dx, >= 3 particles) at their reference positions; "
                      "angle to the load axis y, 90 = normal to the load; mean weighted by "
                      "cluster size (engine/analysis.h)"}};
+  const CrackPlanes planes = crack_planes(m, *in.state, c.probes.crack_damage);
+  j["crack_planes"] = {
+      {"particles", planes.particles},
+      {"mean_angle_to_load_axis_deg", number(planes.mean_angle_to_load_degrees)},
+      {"fraction_within_20_deg", planes.fraction_within_20_degrees},
+      {"largest_span_over_height", planes.largest_span_over_height},
+      {"definition", "tensile cracks of utss_tensile_damage (d_t >= the crack damage) by their "
+                     "own crack normals: plane angle acos(|n_x|) to the load axis y, 0 = axial; "
+                     "mean over the particles (length-weighted, each ~dx of crack); span of the "
+                     "largest connected set over the sample height (engine/analysis.h)"}};
 }
 
 // The contact measures of issue 11: the first gap, the damage onset and its centroid, the

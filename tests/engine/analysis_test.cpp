@@ -81,6 +81,52 @@ TEST(Cracks, ScatteredDamageIsNotOneCrack) {
   EXPECT_EQ(largest_crack(sim.model, sim.state, 0.999), 0);  // below the threshold
 }
 
+// crack_planes (issue 11 acceptance 2) on hand-made tensile cracks of the 125 x 75 block: the
+// plane angle comes from each particle's crack normal, the span from the largest connected set.
+void crack_column(testing::Simulation& sim, double x, double nx, double ny) {
+  for (std::size_t i = 0; i < sim.state.size(); ++i)
+    if (std::abs(sim.model.x0[i] - x) < 1e-5) {
+      sim.state.tensile_damage[i] = 1.0;
+      sim.state.crack_normal_x[i] = nx;
+      sim.state.crack_normal_y[i] = ny;
+    }
+}
+
+TEST(Cracks, CrackPlanesOfAnAxialColumnAreAlongTheLoadAndSpanTheHeight) {
+  testing::Simulation sim = block();
+  EXPECT_TRUE(std::isnan(crack_planes(sim.model, sim.state).mean_angle_to_load_degrees));
+  crack_column(sim, 20.2e-3, 1.0, 0.0);  // normal along x: the crack plane runs along y
+  const CrackPlanes p = crack_planes(sim.model, sim.state);
+  EXPECT_EQ(p.particles, 75);
+  EXPECT_NEAR(p.mean_angle_to_load_degrees, 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(p.fraction_within_20_degrees, 1.0);
+  EXPECT_NEAR(p.largest_span_over_height, 1.0, 1e-12);
+}
+
+TEST(Cracks, CrackPlanesAverageTheNormalsAndTakeTheLargestSetsSpan) {
+  testing::Simulation sim = block();
+  const double c30 = std::cos(std::numbers::pi / 6), s30 = std::sin(std::numbers::pi / 6);
+  crack_column(sim, 20.2e-3, c30, -s30);  // planes at 30 degrees to y, 75 particles
+  // 25 particles of a row with normal along y (planes at 90 degrees), far from the column.
+  const double row_y = sim.model.sample_extent.y_min + 10 * sim.model.spacing;
+  const double x_min = sim.model.sample_extent.x_min;
+  for (std::size_t i = 0; i < sim.state.size(); ++i)
+    if (std::abs(sim.model.y0[i] - row_y) < 1e-5 && sim.model.x0[i] > x_min + 30e-3 &&
+        sim.model.x0[i] < x_min + 40e-3) {
+      sim.state.tensile_damage[i] = 1.0;
+      sim.state.crack_normal_y[i] = 1.0;
+    }
+  const CrackPlanes p = crack_planes(sim.model, sim.state);
+  ASSERT_EQ(p.particles, 100);
+  EXPECT_NEAR(p.mean_angle_to_load_degrees, (75 * 30.0 + 25 * 90.0) / 100, 1e-9);
+  EXPECT_DOUBLE_EQ(p.fraction_within_20_degrees, 0.0);
+  EXPECT_NEAR(p.largest_span_over_height, 1.0, 1e-12);  // the column, not the row
+  // Shear damage alone (D = 1, no tensile crack) is not a crack plane.
+  testing::Simulation shear = block();
+  for (double& d : shear.state.damage) d = 1.0;
+  EXPECT_EQ(crack_planes(shear.model, shear.state).particles, 0);
+}
+
 // crack_orientation on synthetic cracks: straight lines of cracked particles spaced dx along a
 // direction alpha from the x axis have their principal axis at 90 - |alpha| to the load axis
 // y, for any alpha; two lines far apart are two clusters, and the mean is weighted by size.
