@@ -17,6 +17,16 @@
 
 namespace rockfrac {
 
+// Particle i's in-plane stress read from and written back to a StressSpan [Pa].
+inline utss::PlaneStress stress_at(const StressSpan& s, int i) {
+  return {s.sxx[i], s.syy[i], s.sxy[i]};
+}
+inline void store_stress(const StressSpan& s, int i, const utss::PlaneStress& value) {
+  s.sxx[i] = value.sxx;
+  s.syy[i] = value.syy;
+  s.sxy[i] = value.sxy;
+}
+
 class UtssChannel {
  public:
   // Validates the inputs and every mineral; throws std::invalid_argument prefixed by `who`.

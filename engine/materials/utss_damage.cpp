@@ -90,11 +90,7 @@ class UtssDamageMaterial final : public Material {
     channel_.check(range);
     const double* damage = state.damage.data();
     for (int i = range.begin; i < range.end; ++i) {
-      const utss::ReturnResult r =
-          channel_.return_particle(i, damage[i], {stress.sxx[i], stress.syy[i], stress.sxy[i]});
-      stress.sxx[i] = r.stress.sxx;
-      stress.syy[i] = r.stress.syy;
-      stress.sxy[i] = r.stress.sxy;
+      store_stress(stress, i, channel_.return_particle(i, damage[i], stress_at(stress, i)).stress);
     }
   }
 
@@ -103,15 +99,13 @@ class UtssDamageMaterial final : public Material {
     // The message is built only on failure: step() allocates nothing.
     if (state.size() < static_cast<std::size_t>(range.end))
       channel_.require(false, "state smaller than range");
+    const StressSpan stress{state.sxx.data(), state.syy.data(), state.sxy.data()};
     double* damage = state.damage.data();
     double* plastic_strain = state.plastic_strain.data();
     for (int i = range.begin; i < range.end; ++i) {
-      const utss::ReturnResult r =
-          channel_.return_particle(i, damage[i], {state.sxx[i], state.syy[i], state.sxy[i]});
+      const utss::ReturnResult r = channel_.return_particle(i, damage[i], stress_at(stress, i));
       // The stress is written even when admissible: at D = 1 the tension cut may have changed it.
-      state.sxx[i] = r.stress.sxx;
-      state.syy[i] = r.stress.syy;
-      state.sxy[i] = r.stress.sxy;
+      store_stress(stress, i, r.stress);
       if (r.plastic_strain_increment <= 0.0) continue;  // no return: damage unchanged
       plastic_strain[i] += r.plastic_strain_increment;
       damage[i] = channel_.damage_after(i, damage[i], r);

@@ -50,10 +50,7 @@ class UtssTensileDamageMaterial final : public Material {
     utss_.check(range);
     for (int i = range.begin; i < range.end; ++i) {
       const crack::CrackReturn t = tensile_return(state, i, stress, false);
-      const utss::ReturnResult r = utss_.return_particle(i, state.shear_damage[i], t.stress);
-      stress.sxx[i] = r.stress.sxx;
-      stress.syy[i] = r.stress.syy;
-      stress.sxy[i] = r.stress.sxy;
+      store_stress(stress, i, utss_.return_particle(i, state.shear_damage[i], t.stress).stress);
     }
   }
 
@@ -69,9 +66,7 @@ class UtssTensileDamageMaterial final : public Material {
       state.crack_normal_x[i] = t.state.nx;
       state.crack_normal_y[i] = t.state.ny;
       const utss::ReturnResult r = utss_.return_particle(i, state.shear_damage[i], t.stress);
-      state.sxx[i] = r.stress.sxx;
-      state.syy[i] = r.stress.syy;
-      state.sxy[i] = r.stress.sxy;
+      store_stress(stress, i, r.stress);
       if (r.plastic_strain_increment > 0.0) {
         state.plastic_strain[i] += r.plastic_strain_increment;
         state.shear_damage[i] = utss_.damage_after(i, state.shear_damage[i], r);
