@@ -44,133 +44,131 @@ struct Column {
 };
 
 // The order of docs/usage.md "Strengths table". The shared columns keep the sweep's cells,
-// the study's own columns the report's decimals.
-const std::vector<Column>& columns() {
-  static const std::vector<Column> all = {
-      {"test", [](const StrengthRow& r) { return study(r).test; }, "test",
-       [](const StrengthRow& r) { return study(r).test; }, Scope::study_only},
-      {"run", [](const StrengthRow& r) { return r.run; }, "run",
-       [](const StrengthRow& r) { return r.run; }, Scope::every, false},
-      {"", nullptr, "", nullptr, Scope::sweep_varied},  // one column per varied key
-      {"strain_rate_per_s", [](const StrengthRow& r) { return si(res(r).strain_rate); },
-       "strain rate [1/s]", [](const StrengthRow& r) { return shown(res(r).strain_rate, 1.0); }},
-      {"reference",
-       [](const StrengthRow& r) { return yes_no(study(r).reference, "true", "false"); },
-       "reference", [](const StrengthRow& r) { return yes_no(study(r).reference, "yes", "no"); },
-       Scope::study_only},
-      {"peak_force_N_per_m", [](const StrengthRow& r) { return si(res(r).peak_force); },
-       "peak force [kN/m]", [](const StrengthRow& r) { return shown(res(r).peak_force, 1e3); }},
-      {"strength_Pa", [](const StrengthRow& r) { return si(res(r).strength); }, "strength [MPa]",
-       [](const StrengthRow& r) { return shown(res(r).strength, 1e6); }},
-      {"time_of_peak_s", [](const StrengthRow& r) { return si(res(r).time_of_peak); },
-       "time of peak [us]", [](const StrengthRow& r) { return shown(res(r).time_of_peak, 1e-6); }},
-      {"first_crack_time_s", [](const StrengthRow& r) { return si(res(r).first_crack_time); },
-       "first crack [us]",
-       [](const StrengthRow& r) { return shown(res(r).first_crack_time, 1e-6); }},
-      {"dif_by_lowest",
-       [](const StrengthRow& r) { return decimals(study(r).dif.strength_by_lowest, 4); },
-       "DIF (lowest)",
-       [](const StrengthRow& r) { return shown_fixed(study(r).dif.strength_by_lowest, 3); },
-       Scope::study_only},
-      {"dif_by_reference",
-       [](const StrengthRow& r) { return decimals(study(r).dif.strength_by_reference, 4); },
-       "DIF (ref.)",
-       [](const StrengthRow& r) { return shown_fixed(study(r).dif.strength_by_reference, 3); },
-       Scope::study_only},
-      {"first_crack_fraction_of_peak",
-       [](const StrengthRow& r) { return si(res(r).first_crack_fraction); }, "crack / peak force",
-       [](const StrengthRow& r) { return shown(res(r).first_crack_fraction, 1.0); }},
-      {"first_gap_fraction_of_peak",
-       [](const StrengthRow& r) { return si(res(r).first_gap_fraction); }, "gap / peak force",
-       [](const StrengthRow& r) { return shown(res(r).first_gap_fraction, 1.0); }},
-      {"onset_centroid_over_D", [](const StrengthRow& r) { return si(res(r).onset_distance); },
-       "onset centroid [D]",
-       [](const StrengthRow& r) { return shown_fixed(res(r).onset_distance, 3); }},
-      {"platen_imbalance_to_peak", [](const StrengthRow& r) { return si(res(r).platen_imbalance); },
-       "P_top-P_bot to peak [% P_max]",
-       [](const StrengthRow& r) { return shown_fixed(100 * res(r).platen_imbalance, 1); }},
-      {"mean_pressure_at_peak_Pa",
-       [](const StrengthRow& r) { return si(res(r).mean_pressure_at_peak); },
-       "mean pressure at peak [MPa]",
-       [](const StrengthRow& r) { return shown(res(r).mean_pressure_at_peak, 1e6); }},
-      {"pressure_dif_by_lowest",
-       [](const StrengthRow& r) { return decimals(study(r).dif.pressure_by_lowest, 4); },
-       "p DIF (lowest)",
-       [](const StrengthRow& r) { return shown_fixed(study(r).dif.pressure_by_lowest, 3); },
-       Scope::study_only},
-      {"pressure_dif_by_reference",
-       [](const StrengthRow& r) { return decimals(study(r).dif.pressure_by_reference, 4); },
-       "p DIF (ref.)",
-       [](const StrengthRow& r) { return shown_fixed(study(r).dif.pressure_by_reference, 3); },
-       Scope::study_only},
-      {"fragments", [](const StrengthRow& r) { return std::to_string(res(r).fragments); },
-       "fragments", [](const StrengthRow& r) { return std::to_string(res(r).fragments); }},
-      {"status", [](const StrengthRow& r) { return res(r).status; }, "status",
-       [](const StrengthRow& r) { return res(r).status + " (" + res(r).stop_reason + ")"; }},
-      {"stop_reason", [](const StrengthRow& r) { return res(r).stop_reason; }, nullptr, nullptr},
-      {"nominal_strain_at_peak",
-       [](const StrengthRow& r) { return decimals(res(r).nominal_strain_at_peak, 7); },
-       "strain at peak [1e-3]",
-       [](const StrengthRow& r) { return shown_fixed(res(r).nominal_strain_at_peak * 1e3, 3); },
-       Scope::study_only},
-      {"strain_rate_at_peak_per_s",
-       [](const StrengthRow& r) { return decimals(res(r).strain_rate_at_peak, 4); }, nullptr,
-       nullptr, Scope::study_only},
-      {"first_crack_before_peak",
-       [](const StrengthRow& r) {
-         return res(r).has_first_crack ? yes_no(res(r).first_crack_before_peak, "true", "false")
-                                       : "";
-       },
-       "crack before peak",
-       [](const StrengthRow& r) {
-         return res(r).has_first_crack ? yes_no(res(r).first_crack_before_peak, "yes", "no") : "-";
-       },
-       Scope::study_only},
-      {"damage_onset_fraction_of_peak",
-       [](const StrengthRow& r) { return decimals(measured(r).damage_onset_fraction, 4); },
-       "damage onset [P/P_max]",
-       [](const StrengthRow& r) { return shown_fixed(measured(r).damage_onset_fraction, 2); },
-       Scope::study_only},
-      {"main_fragments",
-       [](const StrengthRow& r) { return std::to_string(measured(r).main_fragments); },
-       "main fragments",
-       [](const StrengthRow& r) { return std::to_string(measured(r).main_fragments); },
-       Scope::study_only},
-      {"largest_fragment",
-       [](const StrengthRow& r) {
-         const auto& sizes = res(r).fragment_sizes;
-         return sizes.empty() ? std::string("0") : std::to_string(sizes.front());
-       },
-       nullptr, nullptr, Scope::study_only},
-      {"platen_force_mismatch",
-       [](const StrengthRow& r) { return decimals(measured(r).platen_force_mismatch, 4); },
-       "P_top-P_bot [% P_max]",
-       [](const StrengthRow& r) { return shown_fixed(100 * measured(r).platen_force_mismatch, 1); },
-       Scope::study_only},
-      {"rising_branch_mismatch",
-       [](const StrengthRow& r) { return decimals(measured(r).rising_branch_mismatch, 4); },
-       "rising branch [% P_max]",
-       [](const StrengthRow& r) {
-         return shown_fixed(100 * measured(r).rising_branch_mismatch, 1);
-       },
-       Scope::study_only},
-      {"platen_zone_cracked",
-       [](const StrengthRow& r) { return decimals(measured(r).platen_zone_cracked, 4); },
-       "cracked at platens [%]",
-       [](const StrengthRow& r) { return shown_fixed(100 * measured(r).platen_zone_cracked, 1); },
-       Scope::study_only},
-      {"interior_cracked",
-       [](const StrengthRow& r) { return decimals(measured(r).interior_cracked, 4); }, nullptr,
-       nullptr, Scope::study_only},
-      {"particles", [](const StrengthRow& r) { return std::to_string(res(r).particles); }, nullptr,
-       nullptr, Scope::study_only},
-      {"steps", [](const StrengthRow& r) { return std::to_string(res(r).steps); }, nullptr, nullptr,
-       Scope::study_only},
-      {"wall_s", [](const StrengthRow& r) { return decimals(res(r).wall_seconds, 1); }, "wall [s]",
+// the study's own columns the report's decimals. A constant table (captureless lambdas are
+// constexpr function pointers), not a function: one row per column, nothing else.
+constexpr Column kColumns[] = {
+    {"test", [](const StrengthRow& r) { return study(r).test; }, "test",
+     [](const StrengthRow& r) { return study(r).test; }, Scope::study_only},
+    {"run", [](const StrengthRow& r) { return r.run; }, "run",
+     [](const StrengthRow& r) { return r.run; }, Scope::every, false},
+    {"", nullptr, "", nullptr, Scope::sweep_varied},  // one column per varied key
+    {"strain_rate_per_s", [](const StrengthRow& r) { return si(res(r).strain_rate); },
+     "strain rate [1/s]", [](const StrengthRow& r) { return shown(res(r).strain_rate, 1.0); }},
+    {"reference",
+     [](const StrengthRow& r) { return yes_no(study(r).reference, "true", "false"); },
+     "reference", [](const StrengthRow& r) { return yes_no(study(r).reference, "yes", "no"); },
+     Scope::study_only},
+    {"peak_force_N_per_m", [](const StrengthRow& r) { return si(res(r).peak_force); },
+     "peak force [kN/m]", [](const StrengthRow& r) { return shown(res(r).peak_force, 1e3); }},
+    {"strength_Pa", [](const StrengthRow& r) { return si(res(r).strength); }, "strength [MPa]",
+     [](const StrengthRow& r) { return shown(res(r).strength, 1e6); }},
+    {"time_of_peak_s", [](const StrengthRow& r) { return si(res(r).time_of_peak); },
+     "time of peak [us]", [](const StrengthRow& r) { return shown(res(r).time_of_peak, 1e-6); }},
+    {"first_crack_time_s", [](const StrengthRow& r) { return si(res(r).first_crack_time); },
+     "first crack [us]",
+     [](const StrengthRow& r) { return shown(res(r).first_crack_time, 1e-6); }},
+    {"dif_by_lowest",
+     [](const StrengthRow& r) { return decimals(study(r).dif.strength_by_lowest, 4); },
+     "DIF (lowest)",
+     [](const StrengthRow& r) { return shown_fixed(study(r).dif.strength_by_lowest, 3); },
+     Scope::study_only},
+    {"dif_by_reference",
+     [](const StrengthRow& r) { return decimals(study(r).dif.strength_by_reference, 4); },
+     "DIF (ref.)",
+     [](const StrengthRow& r) { return shown_fixed(study(r).dif.strength_by_reference, 3); },
+     Scope::study_only},
+    {"first_crack_fraction_of_peak",
+     [](const StrengthRow& r) { return si(res(r).first_crack_fraction); }, "crack / peak force",
+     [](const StrengthRow& r) { return shown(res(r).first_crack_fraction, 1.0); }},
+    {"first_gap_fraction_of_peak",
+     [](const StrengthRow& r) { return si(res(r).first_gap_fraction); }, "gap / peak force",
+     [](const StrengthRow& r) { return shown(res(r).first_gap_fraction, 1.0); }},
+    {"onset_centroid_over_D", [](const StrengthRow& r) { return si(res(r).onset_distance); },
+     "onset centroid [D]",
+     [](const StrengthRow& r) { return shown_fixed(res(r).onset_distance, 3); }},
+    {"platen_imbalance_to_peak", [](const StrengthRow& r) { return si(res(r).platen_imbalance); },
+     "P_top-P_bot to peak [% P_max]",
+     [](const StrengthRow& r) { return shown_fixed(100 * res(r).platen_imbalance, 1); }},
+    {"mean_pressure_at_peak_Pa",
+     [](const StrengthRow& r) { return si(res(r).mean_pressure_at_peak); },
+     "mean pressure at peak [MPa]",
+     [](const StrengthRow& r) { return shown(res(r).mean_pressure_at_peak, 1e6); }},
+    {"pressure_dif_by_lowest",
+     [](const StrengthRow& r) { return decimals(study(r).dif.pressure_by_lowest, 4); },
+     "p DIF (lowest)",
+     [](const StrengthRow& r) { return shown_fixed(study(r).dif.pressure_by_lowest, 3); },
+     Scope::study_only},
+    {"pressure_dif_by_reference",
+     [](const StrengthRow& r) { return decimals(study(r).dif.pressure_by_reference, 4); },
+     "p DIF (ref.)",
+     [](const StrengthRow& r) { return shown_fixed(study(r).dif.pressure_by_reference, 3); },
+     Scope::study_only},
+    {"fragments", [](const StrengthRow& r) { return std::to_string(res(r).fragments); },
+     "fragments", [](const StrengthRow& r) { return std::to_string(res(r).fragments); }},
+    {"status", [](const StrengthRow& r) { return res(r).status; }, "status",
+     [](const StrengthRow& r) { return res(r).status + " (" + res(r).stop_reason + ")"; }},
+    {"stop_reason", [](const StrengthRow& r) { return res(r).stop_reason; }, nullptr, nullptr},
+    {"nominal_strain_at_peak",
+     [](const StrengthRow& r) { return decimals(res(r).nominal_strain_at_peak, 7); },
+     "strain at peak [1e-3]",
+     [](const StrengthRow& r) { return shown_fixed(res(r).nominal_strain_at_peak * 1e3, 3); },
+     Scope::study_only},
+    {"strain_rate_at_peak_per_s",
+     [](const StrengthRow& r) { return decimals(res(r).strain_rate_at_peak, 4); }, nullptr,
+     nullptr, Scope::study_only},
+    {"first_crack_before_peak",
+     [](const StrengthRow& r) {
+       return res(r).has_first_crack ? yes_no(res(r).first_crack_before_peak, "true", "false")
+                                     : "";
+     },
+     "crack before peak",
+     [](const StrengthRow& r) {
+       return res(r).has_first_crack ? yes_no(res(r).first_crack_before_peak, "yes", "no") : "-";
+     },
+     Scope::study_only},
+    {"damage_onset_fraction_of_peak",
+     [](const StrengthRow& r) { return decimals(measured(r).damage_onset_fraction, 4); },
+     "damage onset [P/P_max]",
+     [](const StrengthRow& r) { return shown_fixed(measured(r).damage_onset_fraction, 2); },
+     Scope::study_only},
+    {"main_fragments",
+     [](const StrengthRow& r) { return std::to_string(measured(r).main_fragments); },
+     "main fragments",
+     [](const StrengthRow& r) { return std::to_string(measured(r).main_fragments); },
+     Scope::study_only},
+    {"largest_fragment",
+     [](const StrengthRow& r) {
+       const auto& sizes = res(r).fragment_sizes;
+       return sizes.empty() ? std::string("0") : std::to_string(sizes.front());
+     },
+     nullptr, nullptr, Scope::study_only},
+    {"platen_force_mismatch",
+     [](const StrengthRow& r) { return decimals(measured(r).platen_force_mismatch, 4); },
+     "P_top-P_bot [% P_max]",
+     [](const StrengthRow& r) { return shown_fixed(100 * measured(r).platen_force_mismatch, 1); },
+     Scope::study_only},
+    {"rising_branch_mismatch",
+     [](const StrengthRow& r) { return decimals(measured(r).rising_branch_mismatch, 4); },
+     "rising branch [% P_max]",
+     [](const StrengthRow& r) {
+       return shown_fixed(100 * measured(r).rising_branch_mismatch, 1);
+     },
+     Scope::study_only},
+    {"platen_zone_cracked",
+     [](const StrengthRow& r) { return decimals(measured(r).platen_zone_cracked, 4); },
+     "cracked at platens [%]",
+     [](const StrengthRow& r) { return shown_fixed(100 * measured(r).platen_zone_cracked, 1); },
+     Scope::study_only},
+    {"interior_cracked",
+     [](const StrengthRow& r) { return decimals(measured(r).interior_cracked, 4); }, nullptr,
+     nullptr, Scope::study_only},
+    {"particles", [](const StrengthRow& r) { return std::to_string(res(r).particles); }, nullptr,
+     nullptr, Scope::study_only},
+    {"steps", [](const StrengthRow& r) { return std::to_string(res(r).steps); }, nullptr, nullptr,
+     Scope::study_only},
+    {"wall_s", [](const StrengthRow& r) { return decimals(res(r).wall_seconds, 1); }, "wall [s]",
        [](const StrengthRow& r) { return shown_fixed(res(r).wall_seconds, 0); }, Scope::study_only},
-  };
-  return all;
-}
+};
 
 // ---- the writer -----------------------------------------------------------------------------
 
@@ -199,7 +197,7 @@ std::string cell_of(const Column& column, const StrengthRow& row, bool markdown)
 
 Table table_of(const std::vector<StrengthRow>& rows, bool markdown) {
   Table t;
-  for (const Column& column : columns()) {
+  for (const Column& column : kColumns) {
     if (!in_table(column, rows, markdown)) continue;
     if (column.scope == Scope::sweep_varied) {
       if (!rows.empty())
@@ -210,7 +208,7 @@ Table table_of(const std::vector<StrengthRow>& rows, bool markdown) {
   }
   for (const StrengthRow& row : rows) {
     std::vector<std::string> cells;
-    for (const Column& column : columns()) {
+    for (const Column& column : kColumns) {
       if (!in_table(column, rows, markdown)) continue;
       if (column.scope == Scope::sweep_varied) {
         for (const auto& [key, value] : row.varied)
