@@ -6,8 +6,9 @@
 #   bash scripts/ensemble.sh               # 8 seeds x 1, 50 /s at paper resolution (32 runs;
 #                                          # docs/scaling.md: 81 min on 2 quiet cores)
 #   bash scripts/ensemble.sh --mpi 8       # the same under `mpirun -np 8` (a machine or a cluster)
-#   bash scripts/ensemble.sh --out DIR --jobs N
-# Run again after an interruption: complete runs are skipped, checkpoints resumed.
+#   bash scripts/ensemble.sh --out DIR --jobs N --build DIR
+# Run again after an interruption: complete runs are skipped, checkpoints resumed. The runs use
+# a copy of the executable (DIR/.rockfrac), so that a rebuild during the study cannot change them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -15,19 +16,23 @@ preset=ensemble
 out=""
 jobs=$(nproc)
 ranks=0
+build=build
 while [ $# -gt 0 ]; do
   case "$1" in
     --small) preset=ensemble_small; shift ;;
     --out) out="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --mpi) ranks="$2"; shift 2 ;;
-    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --build) build="$2"; shift 2 ;;
+    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "ensemble.sh: unknown option '$1' (--help lists them)" >&2; exit 2 ;;
   esac
 done
 out="${out:-runs/$preset}"
-rockfrac=build/app/rockfrac
-[ -x "$rockfrac" ] || { echo "ensemble.sh: build first ($rockfrac is missing)" >&2; exit 2; }
+source scripts/lib/study.sh
+study_require_jobs ensemble.sh "$jobs"
+[ "$ranks" = 0 ] || study_require_jobs ensemble.sh "$ranks"
+rockfrac=$(study_frozen_binary "$build" "$out")
 
 status=0
 for test in brazilian ucs; do

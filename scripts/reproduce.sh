@@ -29,16 +29,14 @@ while [ $# -gt 0 ]; do
     *) echo "reproduce.sh: unknown option '$1' (--help lists them)" >&2; exit 2 ;;
   esac
 done
-case "$jobs" in ''|*[!0-9]*|0) echo "reproduce.sh: --jobs must be a positive integer, got '$jobs'" >&2; exit 2 ;; esac
+source scripts/lib/study.sh
+study_require_jobs reproduce.sh "$jobs"
 
 start=$(date +%s)
 bash scripts/install-deps.sh
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build "$build" -j"$(nproc)" --target rockfrac   # the tests are not needed here
-mkdir -p "$out"
-# The runs use a copy, so that rebuilding during the hours they take cannot change them.
-cp "$build/app/rockfrac" "$out/.rockfrac"
-rockfrac="$(cd "$out" && pwd)/.rockfrac"
+rockfrac=$(study_frozen_binary "$build" "$out")
 
 # The two sweeps (scenarios/sweeps/*_reproduction.toml: the quasi-static reference, then
 # the default rates) run side by side, each with half of --jobs and one thread per run. The
