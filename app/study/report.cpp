@@ -119,7 +119,7 @@ ReportCheck reference_done(const TestSeries& s) {
   ReportCheck c{"6-" + s.test, s.test + ": the quasi-static reference run completes and both DIF "
                 "normalisations are given", "", false};
   if (!s.reference) {
-    c.measured = "no reference run (a rate at most a tenth of the next)";
+    c.measured = "no reference run (a rate at most a tenth of the next, with two higher rates)";
     return c;
   }
   const RunResult& r = s.reference->summary;

@@ -156,7 +156,10 @@ TestSeries make_series(const std::string& test, std::vector<ReportRun> runs) {
   TestSeries s;
   s.test = test;
   std::size_t first_dynamic = 0;
-  if (runs.size() >= 2 &&
+  // The lowest rate is the quasi-static reference when it is at most a tenth of the next and
+  // at least two dynamic rates remain: with two rates only (an ensemble of 1 and 50 /s) the
+  // lower one is the paper's normalisation ("DIF (lowest)"), and the rate checks need both.
+  if (runs.size() >= 3 &&
       runs[0].summary.strain_rate <= 0.1 * runs[1].summary.strain_rate * (1 + 1e-9)) {
     s.reference = std::move(runs[0]);
     first_dynamic = 1;

@@ -78,6 +78,26 @@ std::vector<TestSeries> ucs_ensemble() {
   return {make_series("ucs", std::move(runs))};
 }
 
+// The lowest rate is a quasi-static reference only with two dynamic rates above it: an
+// ensemble of 1 and 50 /s normalises by its 1 /s runs as the lowest rate, and its rate
+// checks compare 1 with 50 /s (with 1 /s as a reference they had one rate to compare).
+TEST(Ensemble, TwoRatesAFactorFiftyApartHaveNoReference) {
+  std::vector<ReportRun> two;
+  two.push_back(run_of("ucs", 1.0, 1, 100.0));
+  two.push_back(run_of("ucs", 50.0, 1, 150.0));
+  const TestSeries pair = make_series("ucs", std::move(two));
+  EXPECT_FALSE(pair.reference.has_value());
+  ASSERT_EQ(pair.dynamic.size(), 2u);
+  EXPECT_DOUBLE_EQ(dif_of(pair, pair.dynamic[1]).strength_by_lowest, 1.5);
+
+  std::vector<ReportRun> three;
+  for (double rate : {0.1, 1.0, 50.0}) three.push_back(run_of("ucs", rate, 1, 100.0 + rate));
+  const TestSeries study = make_series("ucs", std::move(three));
+  ASSERT_TRUE(study.reference.has_value());
+  EXPECT_DOUBLE_EQ(study.reference->summary.strain_rate, 0.1);
+  EXPECT_EQ(study.dynamic.size(), 2u);
+}
+
 TEST(Ensemble, RunsSplitBySeedWithTheirOwnDifs) {
   const std::vector<TestSeries> all = ucs_ensemble();
   EXPECT_TRUE(is_ensemble(all));
