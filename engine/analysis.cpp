@@ -258,4 +258,32 @@ double distance_from_centre_over_width(const Model& m, double x, double y) {
   return std::hypot(x - cx, y - cy) / m.loaded_width;
 }
 
+double loading_modulus(const std::vector<double>& strain, const std::vector<double>& stress,
+                       double low, double high) {
+  const std::size_t n = std::min(strain.size(), stress.size());
+  if (n == 0) return NAN;
+  const std::size_t top = static_cast<std::size_t>(
+      std::max_element(stress.begin(), stress.begin() + static_cast<std::ptrdiff_t>(n)) -
+      stress.begin());
+  const double peak = stress[top];  // [Pa]
+  if (!(peak > 0.0)) return NAN;
+  // Least squares of sigma = a + E eps over the window: E = cov(eps, sigma) / var(eps).
+  double count = 0.0, se = 0.0, ss = 0.0;
+  for (std::size_t i = 0; i <= top; ++i)
+    if (stress[i] >= low * peak && stress[i] <= high * peak) {
+      count += 1.0;
+      se += strain[i];
+      ss += stress[i];
+    }
+  if (count < 3.0) return NAN;
+  const double mean_e = se / count, mean_s = ss / count;
+  double cov = 0.0, var = 0.0;
+  for (std::size_t i = 0; i <= top; ++i)
+    if (stress[i] >= low * peak && stress[i] <= high * peak) {
+      cov += (strain[i] - mean_e) * (stress[i] - mean_s);
+      var += (strain[i] - mean_e) * (strain[i] - mean_e);
+    }
+  return var > 0.0 ? cov / var : NAN;
+}
+
 }  // namespace rockfrac

@@ -119,6 +119,14 @@ DamageOnset damage_onset(const std::vector<double>& x0, const std::vector<double
                          const std::vector<double>& damage, int count);
 DamageOnset damage_onset(const Model& m, const State& s, int count);
 
+// The loading modulus of a stress-strain curve (docs/materials.md §7.6, issue 11's "E from the
+// stress-strain slope"): the least-squares slope d sigma / d eps [Pa] through the samples up to
+// the largest stress whose stress lies within [low, high] of that largest stress (20 and 50 %:
+// past the start-up of the ramp, before the cracks soften the curve). NaN with fewer than 3
+// such samples, no positive stress or no spread of strain.
+double loading_modulus(const std::vector<double>& strain, const std::vector<double>& stress,
+                       double low = 0.2, double high = 0.5);
+
 // Distance of (x, y) from the centre of the sample's reference extent over the loaded width
 // (the disc: the distance from its centre in units of D).
 double distance_from_centre_over_width(const Model& m, double x, double y);

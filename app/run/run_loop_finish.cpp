@@ -77,6 +77,7 @@ SummaryWrite RunLoop::Impl::write_summary(const std::string& status) {
     in.outputs.push_back("summary.json");  // the file being written
   std::sort(in.outputs.begin(), in.outputs.end());
   in.checkpoint_frame = checkpoint_frame;
+  in.curves = &curves;
   const SummaryWrite written = write_run_summary(dir / "summary.json", in);
   if (status == "running" && !written.written)
     throw OutputError("cannot write " + (dir / "summary.json").string() + ": " + written.error);

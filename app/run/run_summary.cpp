@@ -122,6 +122,21 @@ void add_contact_fields(Json& j, const RunSummaryInputs& in) {
   j["strength_factor"] = in.model->strength_factor;
 }
 
+// E of the compression (or tension) test: engine/analysis.h loading_modulus of the platen
+// stress over the nominal strain (20 to 50 % of the peak, docs/materials.md §7.6); NaN for
+// the disc (2 P / (pi D) over the nominal strain is no modulus) and without curve rows.
+double loading_modulus_of(const RunSummaryInputs& in) {
+  if (in.curves == nullptr || in.model->test == LoadingTest::brazilian ||
+      in.model->test == LoadingTest::none)
+    return NAN;
+  std::vector<double> strain, stress;
+  for (const CurveRow& row : *in.curves) {
+    strain.push_back(row.nominal_strain);
+    stress.push_back(row.stress_average);
+  }
+  return loading_modulus(strain, stress);
+}
+
 }  // namespace
 
 std::string run_summary_json(const RunSummaryInputs& in, bool compact) {
@@ -159,6 +174,7 @@ std::string run_summary_json(const RunSummaryInputs& in, bool compact) {
   j["nominal_strain_at_peak"] = peak ? Json(t.peak.nominal_strain) : Json(nullptr);
   j["mean_pressure_at_peak_Pa"] = peak ? Json(t.peak.mean_pressure) : Json(nullptr);
   j["strain_rate_at_peak_per_s"] = peak ? Json(t.peak.strain_rate) : Json(nullptr);
+  j["loading_modulus_Pa"] = number(loading_modulus_of(in));
   add_crack_fields(j, in);
   add_contact_fields(j, in);
   j["damaged_fraction"] = damaged_fraction(*in.state, c.probes.crack_damage);
@@ -283,6 +299,7 @@ RunResult read_run_summary(const std::filesystem::path& file) {
     };
     r.first_gap_fraction = optional_real(j, "first_gap_fraction_of_peak");
     r.platen_imbalance = optional_real(j, "platen_imbalance_to_peak");
+    r.loading_modulus = optional_real(j, "loading_modulus_Pa");
     if (j.contains("damage_onset")) {
       r.onset_fraction = optional_real(j.at("damage_onset"), "fraction_of_peak");
       r.onset_distance = optional_real(j.at("damage_onset"), "centroid_distance_over_width");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/config/scenario_config.h"
+#include "app/run/curves.h"
 #include "app/run/run_tracker.h"
 #include "engine/analysis.h"
 #include "engine/model.h"
@@ -48,6 +49,7 @@ struct RunSummaryInputs {
   std::string error;                   // any other error that ended the run
   std::vector<std::string> outputs;    // files written, relative to the run folder
   std::int64_t checkpoint_frame = -1;  // the frame checkpoint.bin resumes at; -1: none
+  const std::vector<CurveRow>* curves = nullptr;  // the rows of curves.csv (loading_modulus_Pa)
 };
 
 // Indented with 2 spaces, or on one line when `compact`.
@@ -85,6 +87,7 @@ struct RunResult {
   // distance from the centre over D, max |P_top - P_bot| / P_max up to the peak (NaN: unknown)
   double first_gap_fraction = NAN, onset_fraction = NAN, onset_distance = NAN;
   double platen_imbalance = NAN;
+  double loading_modulus = NAN;  // E from the slope of the compression test's curve [Pa]
   int fragments = 0;
   std::vector<int> fragment_sizes;  // descending, from fragment_min_particles up
   int fragment_min_particles = 0;

@@ -160,5 +160,27 @@ TEST(Cracks, OrientationOfSyntheticLinesIsTheirAngleToTheLoadAxis) {
                              .mean_angle_to_load_degrees));
 }
 
+// loading_modulus (docs/materials.md §7.6): the slope between 20 and 50 % of the peak, blind to
+// a soft start below 20 %, to the softened curve near the peak and to the post-peak branch.
+TEST(LoadingModulus, IsTheSlopeBetweenTwentyAndFiftyPercentOfThePeak) {
+  std::vector<double> strain, stress;
+  const double e = 66.5e9;  // [Pa]
+  for (int i = 0; i <= 200; ++i) {
+    const double eps = 1e-5 * i;
+    double s = eps < 2e-4 ? 0.5 * e * eps : e * (eps - 1e-4);  // soft start, then slope E
+    if (eps > 1.5e-3) s = e * 1.4e-3 - 0.2 * e * (eps - 1.5e-3);  // softened, post-peak falls
+    strain.push_back(eps);
+    stress.push_back(s);
+  }
+  // peak 93.1 MPa at 1.5e-3; 20 % = 18.6 MPa lies past the soft start (6.65 MPa at 2e-4).
+  EXPECT_NEAR(loading_modulus(strain, stress) / e, 1.0, 1e-9);
+}
+
+TEST(LoadingModulus, IsNaNWithoutEnoughSamplesOrLoad) {
+  EXPECT_TRUE(std::isnan(loading_modulus({}, {})));
+  EXPECT_TRUE(std::isnan(loading_modulus({0, 1e-3, 2e-3}, {0, -1, -2})));
+  EXPECT_TRUE(std::isnan(loading_modulus({0, 1e-3, 2e-3}, {0, 3e7, 1e8})));  // one in window
+}
+
 }  // namespace
 }  // namespace rockfrac
