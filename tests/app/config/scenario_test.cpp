@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <fstream>
 
+#include "app/config/calibration_targets.h"
 #include "app/config/sweep.h"
 #include "tests/app/support/test_support.h"
 
@@ -29,12 +30,15 @@ std::vector<fs::path> scenario_files() {
 TEST(Scenarios, EveryFileLoadsAndValidates) {
   const std::vector<fs::path> files = scenario_files();
   // 4 bases, the main job, 2 x 5 rates, tension_50, 2 quasi-static, n1, 4 fast, 6 rate sweeps,
-  // 4 ensemble sweeps, 2 tensile-channel presets.
-  EXPECT_EQ(files.size(), 35u);
+  // 4 ensemble sweeps, 2 tensile-channel presets, the Lac du Bonnet granite and its 2 presets,
+  // 1 calibration target file.
+  EXPECT_EQ(files.size(), 39u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     try {
-      if (is_sweep_file(file)) {
+      if (file.parent_path().filename() == "targets") {
+        EXPECT_FALSE(load_calibration(file).levers.empty());
+      } else if (is_sweep_file(file)) {
         // the five default rates; the reproduction sweeps add the quasi-static reference; the
         // ensembles: 8 seeds x 2 rates (paper resolution), 4 seeds x 2 rates (dx = 0.8 mm)
         const std::string stem = file.stem().string();
