@@ -24,6 +24,7 @@ add_library(rockfrac_app_lib STATIC
   config/scenario_values.cpp
   config/scenario_summary.cpp
   config/sweep.cpp
+  config/calibration_targets.cpp
   config/memory_estimate.cpp
   config/nominal_strain.cpp
   # app/run/: the game loop of one run and everything it writes
@@ -52,6 +53,9 @@ add_library(rockfrac_app_lib STATIC
   # app/study/: sweeps of runs and the report over them
   study/sweep_runner.cpp
   study/sweep_slots.cpp
+  study/calibration_fit.cpp
+  study/calibration_output.cpp
+  study/calibration.cpp
   study/report_runs.cpp
   study/report_figures.cpp
   study/strengths_table.cpp

@@ -170,6 +170,17 @@ int sweep_command(const Command& c, const Args& args, Context& ctx) {
                        " runs is valid, but the sweep runner is missing");
 }
 
+int calibrate_command(const Command& c, const Args& args, Context& ctx) {
+  CalibrateRequest request;
+  request.plan = load_calibration(single_operand(c, args));
+  request.jobs = static_cast<int>(positive_integer_option(args, "--jobs", request.jobs));
+  request.out_dir = out_dir(args, "calibrate_" + request.plan.name);
+  return hand_over(ctx.hooks.calibrate, request, ctx, c.name,
+                   "target file '" + request.plan.name + "' with " +
+                       std::to_string(request.plan.levers.size()) +
+                       " parameters is valid, but the calibration runner is missing");
+}
+
 int bench_command(const Command& c, const Args& args, Context& ctx) {
   BenchRequest request;
   request.scenario = load_within_memory(single_operand(c, args), overrides_of(args));
@@ -264,6 +275,15 @@ const std::vector<Command>& commands() {
         set_option,
         help_option},
        sweep_command},
+      {"calibrate",
+       "TARGETS",
+       "Fit the minerals' strengths, stiffness and G_f (common factors, so the minerals' order "
+       "and mix stay) and the shear tension factor to the UCS, BTS and E of a target file "
+       "(e.g. scenarios/targets/lac_du_bonnet.toml), iteration by iteration; resumable.",
+       {{"--out", "DIR", "output folder (default runs/calibrate_<name>)"},
+        {"--jobs", "N", "runs at the same time (default 2: the two tests side by side)"},
+        help_option},
+       calibrate_command},
       {"diff",
        "A B ...",
        "Compare frames or runs image by image (provided by the renderer).",

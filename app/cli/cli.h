@@ -22,6 +22,7 @@ struct CommandHooks {
   std::function<int(const RunRequest&)> run;            // the game loop (lead)
   std::function<int(const SpecimenRequest&)> specimen;  // specimen generation and images
   std::function<int(const SweepRequest&)> sweep;
+  std::function<int(const CalibrateRequest&)> calibrate;  // app/study/calibration.h
   std::function<int(const BenchRequest&)> bench;
   std::function<int(const ReportRequest&)> report;  // app/study/report.h
   // Commands that parse their own arguments: argv[0] is the command name ("diff").

@@ -15,6 +15,7 @@
 #include "app/live/live_view.h"
 #include "app/run/run_loop.h"
 #include "app/study/report.h"
+#include "app/study/calibration.h"
 #include "app/study/sweep_runner.h"
 #include "app/sys/atomic_file.h"
 #include "app/sys/process.h"
@@ -276,6 +277,9 @@ CommandHooks standard_hooks(std::ostream& out, std::ostream& err, const fs::path
     std::unique_ptr<LiveServer> server;
     if (r.serve && !(server = serve_sweep(r, err))) return exit_usage;
     return run_sweep(r, {executable, &out, &err});
+  };
+  hooks.calibrate = [&out, &err, executable](const CalibrateRequest& r) {
+    return run_calibration(r, {executable, &out, &err});
   };
   hooks.report = [&out, &err](const ReportRequest& r) {
     return write_report({r.runs_dir, r.out_dir, r.experiments_csv}, out, err);

@@ -2,6 +2,7 @@
 //   run             app/run/run_loop.h (the game loop)
 //   specimen        grains, particles, mineral fractions (Table 2) and mineral maps (Fig. 4)
 //   sweep           app/study/sweep_runner.h
+//   calibrate       app/study/calibration.h
 //   bench           solver throughput and the per-stage profile
 //   material-point  engine/materials/material_point.h on the command line
 #pragma once

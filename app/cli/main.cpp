@@ -24,7 +24,7 @@ void exec_with_passive_openmp_wait(char** argv) {
   execv("/proc/self/exe", argv);  // returns only on failure: then go on as we are
 }
 
-// `run` and `sweep` poll SIGINT and SIGTERM (app/sys/process.h InterruptSignals). They are
+// `run`, `sweep` and `calibrate` poll SIGINT and SIGTERM (app/sys/process.h InterruptSignals). They are
 // blocked from the first instruction, before the re-exec above (the mask survives execv)
 // and the reading of the scenario, so that a Ctrl-C in the first milliseconds is handled
 // like any later one (exit 130 after the first frame) instead of killing the process by the
@@ -35,7 +35,7 @@ void block_interrupts_for_polling_commands(int argc, char** argv) {
   sigemptyset(&interrupts);
   sigaddset(&interrupts, SIGINT);
   sigaddset(&interrupts, SIGTERM);
-  const bool polls = command == "run" || command == "sweep";
+  const bool polls = command == "run" || command == "sweep" || command == "calibrate";
   pthread_sigmask(polls ? SIG_BLOCK : SIG_UNBLOCK, &interrupts, nullptr);
 }
 

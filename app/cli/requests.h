@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/config/calibration_targets.h"
 #include "app/config/scenario.h"
 #include "app/config/sweep.h"
 
@@ -54,6 +55,13 @@ struct SweepRequest {
   std::filesystem::path out_dir;  // --out, default runs/<sweep name>; run r in out_dir/<name>
   int jobs = 1;                   // --jobs: runs at the same time
   std::optional<ServeAddress> serve;  // --serve [HOST:]PORT: a web table of the runs
+};
+
+// `rockfrac calibrate TARGETS ...`
+struct CalibrateRequest {
+  CalibrationPlan plan;
+  std::filesystem::path out_dir;  // --out, default runs/calibrate_<plan name>
+  int jobs = 2;                   // --jobs: the two tests of an iteration side by side
 };
 
 // `rockfrac bench SCENARIO ...`

@@ -6,11 +6,12 @@ find_package(ZLIB REQUIRED)  # checkpoint_file_test reseals edited payloads
 # Configuration, CLI and output building blocks: no GL context, one short solver run (unit).
 rockfrac_add_test(app_tests
   SOURCES config/units_test.cpp config/schema_test.cpp config/scenario_test.cpp
-          config/sweep_test.cpp config/input_limits_test.cpp sys/resources_test.cpp
+          config/sweep_test.cpp config/calibration_targets_test.cpp config/input_limits_test.cpp
+          sys/resources_test.cpp
           sys/process_test.cpp
           cli/cli_test.cpp run/outputs_test.cpp run/tracker_test.cpp
           run/checkpoint_file_test.cpp run/output_targets_test.cpp study/report_test.cpp
-          study/ensemble_test.cpp study/sweep_slots_test.cpp
+          study/ensemble_test.cpp study/sweep_slots_test.cpp study/calibration_fit_test.cpp
           cli/diff_command_test.cpp
   LIBS rockfrac_app_lib ZLIB::ZLIB)
 target_compile_definitions(app_tests PRIVATE

@@ -132,6 +132,57 @@ TEST(SweepCommand, RunsEveryRunAndWritesTheStrengthsTable) {
   EXPECT_NE(again.out.find("skipped disc_100: complete"), std::string::npos);
 }
 
+// `rockfrac calibrate` on the fast elastic block and disc (scenarios/fast/): E is fitted by the
+// minerals' E scale, 64 GPa from the block's 20-50 % slope of about 69 GPa (homogeneous
+// feldspar) in one undamped step; then the command again resumes: both iterations are skipped.
+TEST(CalibrateCommand, FitsTheModulusWritesTheReportAndResumes) {
+  ScratchDir dir;
+  const fs::path fast = test::source_dir() / "scenarios" / "fast";
+  const fs::path targets = dir.write(
+      "fast_targets.toml",
+      "schema_version = 1\n[calibration]\nucs = \"" + (fast / "ucs_fast.toml").string() +
+          "\"\nbrazilian = \"" + (fast / "brazilian_fast.toml").string() +
+          "\"\nmax_iterations = 3\ndamping = 1\n"
+          "[set]\nstop.nominal_strain = 5e-4\noutput.animation = false\noutput.fields = [\"damage\"]\n"
+          "[targets.youngs_modulus]\nvalue = \"64 GPa\"\nrelative_tolerance = 0.01\n"
+          "[parameters.youngs_modulus_scale]\ntarget = \"youngs_modulus\"\nstart = 1\n"
+          "min = 0.5\nmax = 1.5\n");
+  const fs::path out = dir.path() / "calibration";
+  const CliResult r = rockfrac({"calibrate", targets.string(), "--out", out.string()});
+  ASSERT_EQ(r.code, exit_ok) << r.err << r.out;
+  EXPECT_NE(r.out.find("Converged at iteration 2"), std::string::npos) << r.out;
+  const auto rows = test::read_csv(out / "iterations.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0][1], "youngs_modulus_scale");
+  EXPECT_EQ(rows[0][5], "youngs_modulus_Pa");
+  EXPECT_EQ(rows[1][1], "1");
+  const double e1 = std::stod(rows[1][5]), e2 = std::stod(rows[2][5]);
+  EXPECT_NEAR(e1 / 69e9, 1.0, 0.1);  // the slope of the elastic feldspar block
+  EXPECT_NEAR(e2 / 64e9, 1.0, 0.01);
+  EXPECT_NEAR(std::stod(rows[2][1]), 64e9 / e1, 1e-9);  // one step: scale = 64 / E_1
+  EXPECT_EQ(rows[2][8], "1");                            // youngs_modulus_within
+  EXPECT_TRUE(rows[1][6].empty());                       // ucs is not a target here
+  const std::string report = test::read_text(out / "report.md");
+  EXPECT_NE(report.find("| youngs_modulus | 64 GPa | 0.64 GPa |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| 2 | "), std::string::npos) << report;
+  // granite.toml: the second iteration's minerals, an include a scenario can use
+  const fs::path granite = out / "granite.toml";
+  const LoadedScenario s = load_scenario(fast / "ucs_fast.toml");
+  const fs::path with = dir.write("with.toml", "schema_version = 1\ninclude = [\"" +
+                                                   (fast / "ucs_fast.toml").string() + "\", \"" +
+                                                   granite.string() + "\"]\n");
+  const LoadedScenario calibrated = load_scenario(with);
+  EXPECT_NEAR(calibrated.config.simulation.minerals[0].youngs_modulus /
+                  s.config.simulation.minerals[0].youngs_modulus,
+              std::stod(rows[2][1]), 1e-12);
+  // again: the same levers, every run complete already
+  const CliResult again = rockfrac({"calibrate", targets.string(), "--out", out.string()});
+  EXPECT_EQ(again.code, exit_ok) << again.err;
+  EXPECT_NE(again.out.find("skipped ucs: complete"), std::string::npos) << again.out;
+  EXPECT_EQ(again.out.find("started "), std::string::npos) << again.out;
+  EXPECT_EQ(test::read_csv(out / "iterations.csv"), rows);
+}
+
 // The report of a small study (tests/app/data/report_*_sweep.toml: a reference at 4 /s and two
 // dynamic rates per test, dx = 2 mm): every table and figure, both DIF normalisations.
 TEST(ReportCommand, MakesEveryTableAndFigureOfASmallStudy) {
