@@ -268,7 +268,8 @@ TEST(Cli, VersionAndHelpOnEveryCommand) {
   r = run_rockfrac({"--help"});
   EXPECT_EQ(r.code, exit_ok);
   for (const char* command :
-       {"run", "specimen", "sweep", "diff", "material-point", "bench", "check", "schema"}) {
+       {"run", "specimen", "sweep", "calibrate", "diff", "material-point", "bench", "check",
+        "schema"}) {
     EXPECT_NE(r.out.find(std::string("  ") + command + " "), std::string::npos) << command;
     const CliResult help = run_rockfrac({command, "--help"});
     EXPECT_EQ(help.code, exit_ok) << command;
@@ -317,9 +318,12 @@ TEST(Cli, CommandsWithoutTheirHookReportNotAvailable) {
   const std::string scenario = (test::source_dir() / "scenarios" / "brazilian.toml").string();
   const std::string sweep =
       (test::source_dir() / "scenarios" / "sweeps" / "brazilian_rates.toml").string();
+  const std::string targets =
+      (test::source_dir() / "scenarios" / "targets" / "lac_du_bonnet.toml").string();
   for (const std::vector<std::string>& args : {std::vector<std::string>{"run", scenario},
                                                {"specimen", scenario},
                                                {"sweep", sweep},
+                                               {"calibrate", targets},
                                                {"bench", scenario},
                                                {"diff", "a.png", "b.png"},
                                                {"material-point", "--rate", "1"}}) {
