@@ -360,4 +360,12 @@ class CalibrationLoader {
 
 CalibrationPlan load_calibration(const fs::path& file) { return CalibrationLoader(file).load(); }
 
+bool is_calibration_file(const fs::path& file) {
+  std::vector<Diagnostic> ignored;
+  const auto entries = read_toml_file(file, file.string(), {}, ignored);
+  return entries && std::any_of(entries->begin(), entries->end(), [](const TomlEntry& e) {
+           return e.key == "calibration" || e.key.rfind("calibration.", 0) == 0;
+         });
+}
+
 }  // namespace rockfrac::app

@@ -90,6 +90,10 @@ struct CalibrationPlan {
   double max_step = 2.0;
 };
 
+// Whether a TOML file is a calibration target file (has a [calibration] table). False for
+// unreadable or invalid files, like is_sweep_file.
+bool is_calibration_file(const std::filesystem::path& file);
+
 // Load and validate a target file; the two scenarios are loaded with [set] applied to check
 // them. Throws ConfigError.
 CalibrationPlan load_calibration(const std::filesystem::path& file);

@@ -36,7 +36,7 @@ TEST(Scenarios, EveryFileLoadsAndValidates) {
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     try {
-      if (file.parent_path().filename() == "targets") {
+      if (is_calibration_file(file)) {
         EXPECT_FALSE(load_calibration(file).levers.empty());
       } else if (is_sweep_file(file)) {
         // the five default rates; the reproduction sweeps add the quasi-static reference; the
@@ -178,7 +178,7 @@ TEST(Scenario, ValuesWithUnitsEqualTheDefaultsExactly) {
 TEST(Scenario, DumpLoadsBackToTheIdenticalConfiguration) {
   ScratchDir dir;
   for (const fs::path& file : scenario_files()) {
-    if (is_sweep_file(file)) continue;
+    if (is_sweep_file(file) || is_calibration_file(file)) continue;
     const ScenarioConfig original = load_scenario(file).config;
     const std::string dumped = dump_config(original, {"from " + file.string()});
     const ScenarioConfig reloaded = load_scenario(dir.write("dump.toml", dumped)).config;
