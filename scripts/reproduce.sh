@@ -4,11 +4,17 @@
 # default strain rate (docs/engine.md §5.3) and at the quasi-static reference (0.1 /s) at the
 # paper's resolution, then `rockfrac report` the figures and tables.
 #
-#   bash scripts/reproduce.sh [--out DIR] [--jobs N] [--build DIR]
+#   bash scripts/reproduce.sh [--preset default|paper] [--out DIR] [--jobs N] [--build DIR]
+#                             [--set KEY=VALUE]...
 #
-#   --out DIR    where the runs and the report go (default runs/reproduction)
+#   --preset P   default: the shipped granite (calibrated Lac du Bonnet, tensile crack channel;
+#                scenarios/sweeps/); paper: the paper's granite with UTSS damage alone
+#                (scenarios/paper/sweeps/), the study as it was before issue 11
+#   --out DIR    where the runs and the report go (default runs/reproduction, or
+#                runs/reproduction_paper for --preset paper)
 #   --jobs N     runs at the same time, one OpenMP thread each (default: nproc)
 #   --build DIR  build folder (default build)
+#   --set K=V    passed to every run, e.g. --set lattice.spacing=1e-3 for a coarse study
 #
 # Re-running continues: a run whose summary.json says "complete" is kept, an interrupted one
 # (Ctrl-C, a crash) is resumed from its checkpoint, so nothing done is lost. The runs are
@@ -17,18 +23,27 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-out=runs/reproduction
+preset=default
+out=
 jobs=$(nproc)
 build=build
+sets=()
 while [ $# -gt 0 ]; do
   case "$1" in
+    --preset) preset="$2"; shift 2 ;;
+    --set) sets+=(--set "$2"); shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "reproduce.sh: unknown option '$1' (--help lists them)" >&2; exit 2 ;;
   esac
 done
+case "$preset" in
+  default) sweeps=scenarios/sweeps; out="${out:-runs/reproduction}" ;;
+  paper) sweeps=scenarios/paper/sweeps; out="${out:-runs/reproduction_paper}" ;;
+  *) echo "reproduce.sh: --preset '$preset' is not one of: default, paper" >&2; exit 2 ;;
+esac
 source scripts/lib/study.sh
 study_require_jobs reproduce.sh "$jobs"
 
@@ -45,8 +60,8 @@ per_sweep=$(( jobs / 2 > 0 ? jobs / 2 : 1 ))
 status=0
 pids=()
 for test in brazilian ucs; do
-  "$rockfrac" sweep "scenarios/sweeps/${test}_reproduction.toml" --out "$out/$test" \
-    --jobs "$per_sweep" --set run.threads=1 > "$out/$test.log" 2>&1 &
+  "$rockfrac" sweep "$sweeps/${test}_reproduction.toml" --out "$out/$test" \
+    --jobs "$per_sweep" --set run.threads=1 "${sets[@]}" > "$out/$test.log" 2>&1 &
   pids+=($!)
   echo "reproduce.sh: $test sweep started, log $out/$test.log"
 done

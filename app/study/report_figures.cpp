@@ -396,9 +396,19 @@ std::string fragments_script(const std::vector<TestSeries>& all, const fs::path&
        "size)' font ',13'\nset logscale y\nset xlabel 'fragment rank'\nset ylabel 'particles'\n"
        "set key top right\n";
   for (const TestSeries& series : all) {
-    s << "set title '" << series.test << "'\nplot ";
+    s << "set title '" << series.test << "'\n";
+    const std::vector<const ReportRun*> runs = series.all_runs();
+    const bool any = std::any_of(runs.begin(), runs.end(), [](const ReportRun* run) {
+      return !run->summary.fragment_sizes.empty();
+    });
+    if (!any) {  // gnuplot refuses a plot with no point at all ("x range is invalid")
+      s << "set label 1 'no run ended in fragments' at graph 0.5, 0.5 center\n"
+           "plot [0:1] [1:10] NaN notitle\nunset label 1\n";
+      continue;
+    }
+    s << "plot ";
     bool first = true;
-    for (const ReportRun* run : series.all_runs()) {
+    for (const ReportRun* run : runs) {
       s << (first ? "" : ", ") << gp_quoted(write_fragment_data(*run, data)) << " u 1:2 w lp pt 7 t '"
         << rate_text(run->summary.strain_rate) << "'";
       first = false;

@@ -7,6 +7,7 @@ find_package(ZLIB REQUIRED)  # checkpoint_file_test reseals edited payloads
 rockfrac_add_test(app_tests
   SOURCES config/units_test.cpp config/schema_test.cpp config/scenario_test.cpp
           config/sweep_test.cpp config/calibration_targets_test.cpp config/input_limits_test.cpp
+          config/presets_test.cpp
           sys/resources_test.cpp
           sys/process_test.cpp
           cli/cli_test.cpp run/outputs_test.cpp run/tracker_test.cpp

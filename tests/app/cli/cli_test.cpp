@@ -249,7 +249,7 @@ TEST(CliCheck, PrintsTheResolvedSummary) {
   for (const char* part : {"scenario 'brazilian'", "12281 particles", "v0 = rate L / 2 = 0.25 m/s",
                            "t0 = max(0.1 eps_ref / rate, ramp_transit_times L / c_max) = 2e-5 s",
                            "(300 frames to the stop strain)",
-                           "material:  utss_damage", ": valid\n"})
+                           "material:  utss_tensile_damage", ": valid\n"})
     EXPECT_NE(r.out.find(part), std::string::npos) << part << "\n" << r.out;
 }
 
@@ -362,7 +362,8 @@ TEST(Cli, RunHandsTheValidatedRequestToTheLoop) {
   ASSERT_EQ(seen.overrides.size(), 1u);
   EXPECT_EQ(seen.overrides[0].key, "solver.av_alpha");
   EXPECT_EQ(seen.scenario.config.simulation.solver.av_alpha, 0.5);
-  EXPECT_EQ(seen.scenario.files.size(), 3u);  // ucs_fast, compression_block, granite
+  // ucs_fast, compression_block, granite, lac_du_bonnet, paper/granite
+  EXPECT_EQ(seen.scenario.files.size(), 5u);
 
   fs::create_directories(dir.path() / "old_run");
   run_rockfrac({"run", scenario, "--resume", (dir.path() / "old_run").string()}, hooks);

@@ -30,9 +30,9 @@ std::vector<fs::path> scenario_files() {
 TEST(Scenarios, EveryFileLoadsAndValidates) {
   const std::vector<fs::path> files = scenario_files();
   // 4 bases, the main job, 2 x 5 rates, tension_50, 2 quasi-static, n1, 4 fast, 6 rate sweeps,
-  // 4 ensemble sweeps, 2 tensile-channel presets, the Lac du Bonnet granite and its 2 presets,
-  // 1 calibration target file.
-  EXPECT_EQ(files.size(), 39u);
+  // 4 ensemble sweeps, 2 tensile-channel presets, the Lac du Bonnet granite, 1 calibration
+  // target file, and the paper preset (its granite, 2 bases, the main job, 2 sweeps).
+  EXPECT_EQ(files.size(), 43u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     try {
@@ -75,7 +75,7 @@ TEST(Scenarios, RateVariantsFollowPhysicsSection53) {
       const double expected = std::max(t0, 2.0 * length / c_max);
       EXPECT_NEAR(effective_ramp_time(sim.loading, length, c_max), expected, 1e-15 * expected)
           << test << " " << rate;
-      EXPECT_EQ(sim.solver.material, "utss_damage");
+      EXPECT_EQ(sim.solver.material, "utss_tensile_damage");  // the default granite, issue 11
       EXPECT_TRUE(sim.polycrystal.enabled);
       EXPECT_EQ(sim.lattice.spacing, 0.4e-3);
       EXPECT_EQ(sim.loading.test, test == "brazilian" ? LoadingTest::brazilian : LoadingTest::ucs);
@@ -112,8 +112,11 @@ TEST(Scenarios, MainJobIsTheDiscAtTenPerSecond) {
   EXPECT_EQ(s.config.scenario.name, "brazilian");
   EXPECT_EQ(s.config.simulation.sample.shape, SampleShape::disc);
   EXPECT_EQ(s.config.simulation.loading.strain_rate, 10.0);
-  ASSERT_EQ(s.files.size(), 4u);  // brazilian -> brazilian_10 -> brazilian_disc -> granite
+  // brazilian -> brazilian_10 -> brazilian_disc -> granite -> lac_du_bonnet (issue 11)
+  ASSERT_EQ(s.files.size(), 5u);
   EXPECT_EQ(s.files[3].filename(), "granite.toml");
+  EXPECT_EQ(s.files[4].filename(), "lac_du_bonnet.toml");
+  EXPECT_EQ(s.config.simulation.solver.material, "utss_tensile_damage");
 }
 
 TEST(Scenarios, FastVariantsAreSmallAndElastic) {

@@ -26,7 +26,7 @@ TEST(Sweep, TheProjectRateSweepsCoverTheDefaultRates) {
   }
   EXPECT_EQ(plan.runs[0].name, "brazilian_1");
   EXPECT_EQ(plan.runs[4].name, "brazilian_200");
-  EXPECT_EQ(plan.runs[0].scenario.config.simulation.solver.material, "utss_damage");
+  EXPECT_EQ(plan.runs[0].scenario.config.simulation.solver.material, "utss_tensile_damage");
 }
 
 TEST(Sweep, ProductOfListsWithSetValues) {

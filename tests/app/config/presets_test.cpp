@@ -1,0 +1,93 @@
+// The shipped granites (issue 11): the default one (scenarios/base/granite.toml: the calibrated
+// Lac du Bonnet granite with the tensile crack channel) and the paper preset
+// (scenarios/paper/granite.toml), which must put the built-in table of docs/materials.md §3.1
+// back exactly, so that the paper's study stays reproducible bit for bit.
+#include <gtest/gtest.h>
+
+#include "app/config/scenario.h"
+#include "app/config/sweep.h"
+#include "tests/app/support/test_support.h"
+
+namespace rockfrac::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+SimulationConfig load_simulation(const fs::path& relative) {
+  return load_scenario(test::source_dir() / "scenarios" / relative).config.simulation;
+}
+
+TEST(PaperPreset, PutsTheBuiltInMineralsAndTheUtssDamageBack) {
+  for (const char* file : {"paper/brazilian_disc.toml", "paper/compression_block.toml",
+                           "paper/brazilian_paper.toml"}) {
+    SCOPED_TRACE(file);
+    const SimulationConfig paper = load_simulation(file);
+    EXPECT_EQ(paper.minerals, default_granite_minerals());
+    EXPECT_EQ(paper.solver.material, "utss_damage");
+    EXPECT_EQ(paper.solver.crack, CrackConfig{});
+  }
+}
+
+TEST(PaperPreset, DiffersFromTheDefaultScenarioInTheGraniteAlone) {
+  SimulationConfig paper = load_simulation("paper/brazilian_disc.toml");
+  const SimulationConfig shipped = load_simulation("base/brazilian_disc.toml");
+  EXPECT_NE(paper, shipped);
+  paper.minerals = shipped.minerals;
+  paper.solver.material = shipped.solver.material;
+  paper.solver.crack = shipped.solver.crack;
+  EXPECT_EQ(paper, shipped);
+}
+
+// scripts/reproduce.sh --preset paper runs scenarios/paper/sweeps/: the same runs, rates and
+// stops as the default study, on the paper's granite.
+TEST(PaperPreset, SweepsRunTheDefaultStudyOnThePapersGranite) {
+  for (const std::string test : {"brazilian", "ucs"}) {
+    SCOPED_TRACE(test);
+    const fs::path file = test + "_reproduction.toml";
+    const SweepPlan paper = load_sweep(test::source_dir() / "scenarios" / "paper" / "sweeps" / file);
+    const SweepPlan shipped = load_sweep(test::source_dir() / "scenarios" / "sweeps" / file);
+    ASSERT_EQ(paper.runs.size(), shipped.runs.size());
+    for (std::size_t k = 0; k < paper.runs.size(); ++k) {
+      EXPECT_EQ(paper.runs[k].name, shipped.runs[k].name);
+      SimulationConfig run = paper.runs[k].scenario.config.simulation;
+      EXPECT_EQ(run.minerals, default_granite_minerals());
+      EXPECT_EQ(run.solver.material, "utss_damage");
+      const SimulationConfig& default_run = shipped.runs[k].scenario.config.simulation;
+      run.minerals = default_run.minerals;
+      run.solver.material = default_run.solver.material;
+      run.solver.crack = default_run.solver.crack;
+      EXPECT_EQ(run, default_run) << paper.runs[k].name;
+    }
+  }
+}
+
+// The calibration's levers are common factors over the three minerals (docs/materials.md §7.9):
+// E x 0.8906, sigma_c x 4, sigma_t x 0.8506 of the paper's table, so the mineral order and the
+// 6:3:1 mix hold by construction.
+TEST(DefaultGranite, IsThePapersTableScaledByTheCalibratedFactors) {
+  const SimulationConfig shipped = load_simulation("base/compression_block.toml");
+  EXPECT_EQ(shipped.solver.material, "utss_tensile_damage");
+  EXPECT_EQ(shipped.solver.crack.model, CrackModel::directional);
+  EXPECT_EQ(shipped.solver.crack.driver, CrackDriver::stress);
+  EXPECT_EQ(shipped.solver.crack.shear_tension_factor, 3.0);
+  const std::vector<MineralProperties> paper = default_granite_minerals();
+  ASSERT_EQ(shipped.minerals.size(), paper.size());
+  for (std::size_t k = 0; k < paper.size(); ++k) {
+    SCOPED_TRACE(paper[k].name);
+    const MineralProperties& m = shipped.minerals[k];
+    EXPECT_NEAR(m.youngs_modulus / paper[k].youngs_modulus, 0.8906, 1e-4);
+    EXPECT_NEAR(m.compressive_strength / paper[k].compressive_strength, 4.0, 1e-12);
+    EXPECT_NEAR(m.tensile_strength / paper[k].tensile_strength, 0.8506, 1e-4);
+    EXPECT_EQ(m.fracture_energy, paper[k].fracture_energy);
+    EXPECT_EQ(m.poisson_ratio, paper[k].poisson_ratio);
+  }
+  const MineralProperties &feldspar = shipped.minerals[0], &quartz = shipped.minerals[1],
+                          &biotite = shipped.minerals[2];
+  EXPECT_GT(quartz.compressive_strength, feldspar.compressive_strength);
+  EXPECT_GT(feldspar.compressive_strength, biotite.compressive_strength);
+  EXPECT_GT(quartz.tensile_strength, feldspar.tensile_strength);
+  EXPECT_GT(feldspar.tensile_strength, biotite.tensile_strength);
+}
+
+}  // namespace
+}  // namespace rockfrac::app
