@@ -4,8 +4,13 @@
 // back exactly, so that the paper's study stays reproducible bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+
 #include "app/config/scenario.h"
 #include "app/config/sweep.h"
+#include "engine/materials/material_point.h"
+#include "engine/materials/tensile_crack.h"
 #include "tests/app/support/test_support.h"
 
 namespace rockfrac::app {
@@ -87,6 +92,35 @@ TEST(DefaultGranite, IsThePapersTableScaledByTheCalibratedFactors) {
   EXPECT_GT(feldspar.compressive_strength, biotite.compressive_strength);
   EXPECT_GT(quartz.tensile_strength, feldspar.tensile_strength);
   EXPECT_GT(feldspar.tensile_strength, biotite.tensile_strength);
+}
+
+// Issue 11 acceptance 6 for the default granite (tests/materials/tensile_crack_test.cpp checks
+// the paper's table and every crack option): uniaxial tension with free sides past the end of
+// the softening curve at h = 0.4 and 0.2 mm: the band w = 2h dissipates each mineral's G_f per
+// unit area within 5 %, the peak is its sigma_t.
+TEST(DefaultGranite, SofteningCurveDissipatesTheFractureEnergyAtTwoResolutions) {
+  const SimulationConfig shipped = load_simulation("base/brazilian_disc.toml");
+  for (const MineralProperties& k : shipped.minerals) {
+    for (const double h : {0.4e-3, 0.2e-3}) {
+      SCOPED_TRACE(k.name + ", h = " + std::to_string(h));
+      MaterialPointConfig c;
+      c.material = shipped.solver.material;
+      c.mineral = k;
+      c.crack = shipped.solver.crack;
+      c.path = MaterialPointPath::uniaxial_tension;
+      c.smoothing_length = h;
+      c.free_lateral = true;
+      c.increments = 4000;
+      const double ultimate = crack::ultimate_crack_strain(k.fracture_energy, k.tensile_strength, h);
+      c.final_strain = 1.2 * ultimate + k.tensile_strength / k.youngs_modulus;
+      const MaterialPointResult r = run_material_point(c);
+      double peak = 0.0;
+      for (const MaterialPointRow& row : r.rows) peak = std::max(peak, row.sxx);
+      EXPECT_NEAR(peak, k.tensile_strength, 0.01 * k.tensile_strength);
+      EXPECT_NEAR(r.rows.back().dissipation * 2.0 * h, k.fracture_energy, 0.05 * k.fracture_energy);
+      EXPECT_EQ(r.rows.back().tensile_damage, 1.0);
+    }
+  }
 }
 
 }  // namespace
