@@ -5,6 +5,7 @@
 #include <map>
 #include <ostream>
 
+#include "app/config/calibration_targets.h"
 #include "app/config/memory_estimate.h"
 #include "app/config/scenario_summary.h"
 #include "app/sys/resources.h"
@@ -210,7 +211,11 @@ int report_command(const Command& c, const Args& args, Context& ctx) {
 
 int check_command(const Command& c, const Args& args, Context& ctx) {
   const std::string& file = single_operand(c, args);
-  if (is_sweep_file(file)) {
+  if (is_calibration_file(file)) {
+    if (!overrides_of(args).empty())
+      throw UsageError{"check: a target file takes its scenario keys from its [set], not --set"};
+    ctx.out << calibration_summary(load_calibration(file));
+  } else if (is_sweep_file(file)) {
     const SweepPlan plan = load_sweep(file, overrides_of(args));
     ctx.out << sweep_summary(plan);
     for (const SweepRun& run : plan.runs) require_available_memory(run.scenario);

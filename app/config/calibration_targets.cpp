@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <sstream>
 
 #include "engine/format.h"
 
@@ -366,6 +367,27 @@ bool is_calibration_file(const fs::path& file) {
   return entries && std::any_of(entries->begin(), entries->end(), [](const TomlEntry& e) {
            return e.key == "calibration" || e.key.rfind("calibration.", 0) == 0;
          });
+}
+
+std::string calibration_summary(const CalibrationPlan& plan) {
+  std::ostringstream out;
+  out << "calibration '" << plan.name << "': ucs " << plan.ucs_scenario.string() << ", brazilian "
+      << plan.brazilian_scenario.string() << "\n";
+  for (const Override& o : plan.set) out << "  set " << o.key << " = " << o.value << "\n";
+  for (const CalibrationTarget& t : plan.targets) {
+    const bool modulus = t.kind == TargetKind::youngs_modulus;
+    const double unit = modulus ? 1e9 : 1e6;
+    out << "  target " << target_name(t.kind) << " = " << t.value / unit << " +- "
+        << t.tolerance / unit << (modulus ? " GPa" : " MPa") << " (" << t.source << ")\n";
+  }
+  if (!std::isnan(plan.min_ucs_over_brazilian))
+    out << "  target ucs / brazilian >= " << plan.min_ucs_over_brazilian << "\n";
+  for (const CalibrationLever& l : plan.levers)
+    out << "  lever " << lever_name(l.kind) << " for " << target_name(l.target) << ": start "
+        << l.start << ", in [" << l.min << ", " << l.max << "]\n";
+  out << "  at most " << plan.max_iterations << " iterations, damping " << plan.damping
+      << ", max step x " << plan.max_step << "\n";
+  return out.str();
 }
 
 }  // namespace rockfrac::app

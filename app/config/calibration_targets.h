@@ -98,4 +98,8 @@ bool is_calibration_file(const std::filesystem::path& file);
 // them. Throws ConfigError.
 CalibrationPlan load_calibration(const std::filesystem::path& file);
 
+// What `rockfrac check TARGETS` prints: the two scenarios, [set], each target with its
+// tolerance and source, and each lever with its start and bounds.
+std::string calibration_summary(const CalibrationPlan& plan);
+
 }  // namespace rockfrac::app

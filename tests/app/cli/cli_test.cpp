@@ -261,6 +261,29 @@ TEST(CliCheck, ValidatesSweepFiles) {
   EXPECT_NE(r.out.find("  ucs_200: loading.strain_rate = 200 /s;"), std::string::npos) << r.out;
 }
 
+// A calibration target file is checked as `rockfrac calibrate` would load it: its targets,
+// levers and the two scenarios with [set] applied; a bad key names the file and line.
+TEST(CliCheck, ValidatesCalibrationTargetFiles) {
+  const fs::path file = test::source_dir() / "scenarios" / "targets" / "lac_du_bonnet.toml";
+  CliResult r = run_rockfrac({"check", file.string()});
+  EXPECT_EQ(r.code, exit_ok) << r.err;
+  for (const char* part : {"calibration 'lac_du_bonnet': ucs ", "  set lattice.spacing = ",
+                           "  target ucs = 200 +- 30 MPa (Martin and Chandler 1994",
+                           "  target youngs_modulus = 66.5 +- 6.65 GPa",
+                           "  lever compressive_strength_scale for ucs: start 1, in [0.5, 5]",
+                           ": valid\n"})
+    EXPECT_NE(r.out.find(part), std::string::npos) << part << "\n" << r.out;
+  r = run_rockfrac({"check", file.string(), "--set", "loading.strain_rate=2"});
+  EXPECT_EQ(r.code, exit_usage);
+  EXPECT_NE(r.err.find("takes its scenario keys from its [set]"), std::string::npos) << r.err;
+
+  test::ScratchDir dir;
+  const fs::path bad = dir.write("bad.toml", "schema_version = 1\n[calibration]\nucs = \"nope.toml\"\n");
+  r = run_rockfrac({"check", bad.string()});
+  EXPECT_NE(r.code, exit_ok);
+  EXPECT_NE(r.err.find("bad.toml"), std::string::npos) << r.err;
+}
+
 TEST(Cli, VersionAndHelpOnEveryCommand) {
   CliResult r = run_rockfrac({"--version"});
   EXPECT_EQ(r.code, exit_ok);
