@@ -22,8 +22,10 @@ namespace {
 std::vector<fs::path> run_folders(const fs::path& dir) {
   std::vector<fs::path> found;
   if (!fs::is_directory(dir)) throw std::runtime_error(dir.string() + ": no such folder");
-  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator();
-       ++it) {
+  // Linked folders are followed (a study assembled from links to runs made elsewhere); the
+  // depth limit stops a link cycle.
+  for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::follow_directory_symlink);
+       it != fs::recursive_directory_iterator(); ++it) {
     if (it.depth() > 2) {
       it.disable_recursion_pending();
       continue;

@@ -230,6 +230,15 @@ TEST(ReportCommand, MakesEveryTableAndFigureOfASmallStudy) {
     EXPECT_NE(checks.find(id), std::string::npos) << id << "\n" << checks;
   EXPECT_TRUE(fs::exists(report / "figures" / "fig14_dif.gp"));
   EXPECT_TRUE(fs::exists(report / "fragments.csv"));
+
+  // A study assembled from links to runs made elsewhere reports the same runs.
+  const fs::path linked = dir.path() / "linked";
+  fs::create_directories(linked);
+  for (const char* kind : {"brazilian", "ucs"})
+    fs::create_directory_symlink(dir.path() / kind, linked / kind);
+  const CliResult again = rockfrac({"report", linked.string()});
+  ASSERT_EQ(again.code, exit_ok) << again.err << again.out;
+  EXPECT_NE(again.out.find("2 tests, 9 figures"), std::string::npos) << again.out;
 }
 
 // An ensemble (issue 15): the block at dx = 2 mm, 3 seeds x 2 rates; the report aggregates the
