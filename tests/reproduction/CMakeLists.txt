@@ -1,7 +1,9 @@
 # The paper's strain-rate study (issue 7) at the paper's resolution, under the `long` label:
-# the test reproduction.run makes it with scripts/reproduce.sh (40 min on 2 cores the
-# first time; a second call keeps the complete runs and only remakes the report), and the
-# checks read its outputs.
+# the test reproduction.run makes it with scripts/reproduce.sh, on the default granite since
+# issue 11 (hours on 2 cores the first time: its quasi-static block alone runs to ~6 times the
+# strain of the paper preset's, docs/reproduction.md; a second call keeps the complete runs and
+# only remakes the report), and the checks read its outputs. The paper preset's study
+# (reproduce.sh --preset paper, 40 min) is not a fixture here: docs/reproduction.md has it.
 #   ctest --test-dir build -L long -R reproduction
 set(ROCKFRAC_REPRODUCTION_DIR "${PROJECT_SOURCE_DIR}/runs/reproduction" CACHE PATH
     "Where scripts/reproduce.sh writes the strain-rate study that the long checks read")
