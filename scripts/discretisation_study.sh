@@ -13,7 +13,10 @@
 #              (bonet_lok), hexagonal13_as (artificial stress 0.3; hexagonal13_as01: 0.1), hexagonal13_bl_as (both);
 #              blue_noise13_rl
 #   env: ROCKFRAC (default build/app/rockfrac), OUT (default runs/discretisation),
-#        JOBS (runs at a time, default 2), ANGLES (default "0 15 30 45")
+#        JOBS (runs at a time, default 2), ANGLES (default "0 15 30 45"),
+#        GRANITE (paper, the default: the block's feldspar with UTSS damage alone, as every
+#        result of docs/discretisation.md was measured; or default: the shipped granite's
+#        calibrated feldspar with the tensile crack channel, issue 11)
 # Reruns skip a run whose summary.json says it is complete. Writes OUT/DX_MM/report.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,6 +28,11 @@ rockfrac="${ROCKFRAC:-build/app/rockfrac}"
 out="${OUT:-runs/discretisation}/${dx}"
 jobs="${JOBS:-2}"
 angles="${ANGLES:-0 15 30 45}"
+case "${GRANITE:-paper}" in
+  paper) block="scenarios/paper/compression_block.toml --set loading.strain_rate=50" ;;
+  default) block="scenarios/ucs_50.toml" ;;
+  *) echo "GRANITE='${GRANITE}' is not one of: paper, default" >&2; exit 2 ;;
+esac
 
 preset_keys() {
   case "$1" in
@@ -48,7 +56,7 @@ preset_keys() {
 # had reached D >= 0.99 yet, so there was no crack to orient.
 test_keys() {
   case "$1" in
-    compression) echo "scenarios/ucs_50.toml --set polycrystal.enabled=false --set polycrystal.homogeneous_mineral=feldspar --set stop.post_peak_strain_ratio=1.5" ;;
+    compression) echo "$block --set polycrystal.enabled=false --set polycrystal.homogeneous_mineral=feldspar --set stop.post_peak_strain_ratio=1.5" ;;
     tension) echo "scenarios/tension_50.toml" ;;
   esac
 }
