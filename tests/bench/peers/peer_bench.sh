@@ -2,10 +2,12 @@
 # Peer benchmark (issue 12): rockfrac's damaged paper disc against LAMMPS's bond-based
 # peridynamics (PMB) on a disc of the same size, interleaved on the same machine.
 #
-#   bash tests/bench/peers/peer_bench.sh [--rounds N] [--steps N] [--build DIR]
+#   bash tests/bench/peers/peer_bench.sh [--rounds N] [--steps N] [--build DIR] [--scenario FILE]
 #
+# FILE defaults to scenarios/paper/brazilian_paper.toml, the paper's disc that issue 12 measures
+# (the default granite's scenarios/brazilian.toml adds the tensile crack channel's work).
 # Each round runs, one after the other:
-#   rockfrac bench scenarios/brazilian.toml --steps N                 (2 OpenMP threads)
+#   rockfrac bench FILE --steps N                                      (2 OpenMP threads)
 #   mpirun -np 2 lmp -in tests/bench/peers/pmb_disc.in -var steps N   (2 MPI ranks)
 #   rockfrac bench ... --set run.threads=1                             (1 thread)
 # and prints the median over the rounds of particle-steps/s and of pair interactions per second,
@@ -21,12 +23,14 @@ set -euo pipefail
 rounds=3
 steps=1000
 build=build
+scenario=scenarios/paper/brazilian_paper.toml
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --rounds) rounds="$2"; shift 2 ;;
     --steps) steps="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
-    --help|-h) sed -n '2,21p' "$0"; exit 0 ;;
+    --scenario) scenario="$2"; shift 2 ;;
+    --help|-h) sed -n '2,23p' "$0"; exit 0 ;;
     *) echo "peer_bench.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -49,7 +53,7 @@ trap 'rm -rf "$work"' EXIT
 # rockfrac: "  0.9933 s: 3.709e+06 particle-steps/s, ..." and "h = 1 dx: 10.91 neighbours per particle"
 run_rockfrac() {  # $1 = threads; prints "particle_steps_per_s pairs_per_s"
   local out="$work/rockfrac_$1.txt"
-  OMP_NUM_THREADS="$1" "$rockfrac" bench "$root/scenarios/brazilian.toml" --steps "$steps" \
+  OMP_NUM_THREADS="$1" "$rockfrac" bench "$root/$scenario" --steps "$steps" \
     --set run.threads="$1" >"$out" 2>&1
   awk '/particle-steps\/s/ { for (i = 1; i <= NF; i++) if ($(i+1) ~ /^particle-steps/) ps = $i }
        /neighbours per particle/ { for (i = 1; i <= NF; i++) if ($(i+1) == "neighbours") nb = $i }
