@@ -14,9 +14,9 @@
 #              blue_noise13_rl
 #   env: ROCKFRAC (default build/app/rockfrac), OUT (default runs/discretisation),
 #        JOBS (runs at a time, default 2), ANGLES (default "0 15 30 45"),
-#        GRANITE (paper, the default: the block's feldspar with UTSS damage alone, as every
-#        result of docs/discretisation.md was measured; or default: the shipped granite's
-#        calibrated feldspar with the tensile crack channel, issue 11)
+#        GRANITE (paper, the default: the paper's feldspar with UTSS damage alone, as
+#        docs/discretisation.md's first results were measured; or default: the shipped
+#        granite's calibrated feldspar with the tensile crack channel, issue 11)
 # Reruns skip a run whose summary.json says it is complete. Writes OUT/DX_MM/report.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,8 +29,9 @@ out="${OUT:-runs/discretisation}/${dx}"
 jobs="${JOBS:-2}"
 angles="${ANGLES:-0 15 30 45}"
 case "${GRANITE:-paper}" in
-  paper) block="scenarios/paper/compression_block.toml --set loading.strain_rate=50" ;;
-  default) block="scenarios/ucs_50.toml" ;;
+  paper) block="scenarios/paper/compression_block.toml --set loading.strain_rate=50"
+         plate="scenarios/paper/tension_plate.toml --set loading.strain_rate=50" ;;
+  default) block="scenarios/ucs_50.toml"; plate="scenarios/tension_50.toml" ;;
   *) echo "GRANITE='${GRANITE}' is not one of: paper, default" >&2; exit 2 ;;
 esac
 
@@ -57,7 +58,7 @@ preset_keys() {
 test_keys() {
   case "$1" in
     compression) echo "$block --set polycrystal.enabled=false --set polycrystal.homogeneous_mineral=feldspar --set stop.post_peak_strain_ratio=1.5" ;;
-    tension) echo "scenarios/tension_50.toml" ;;
+    tension) echo "$plate" ;;
   esac
 }
 

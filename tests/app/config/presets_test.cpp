@@ -24,7 +24,7 @@ SimulationConfig load_simulation(const fs::path& relative) {
 
 TEST(PaperPreset, PutsTheBuiltInMineralsAndTheUtssDamageBack) {
   for (const char* file : {"paper/brazilian_disc.toml", "paper/compression_block.toml",
-                           "paper/brazilian_paper.toml"}) {
+                           "paper/tension_plate.toml", "paper/brazilian_paper.toml"}) {
     SCOPED_TRACE(file);
     const SimulationConfig paper = load_simulation(file);
     EXPECT_EQ(paper.minerals, default_granite_minerals());

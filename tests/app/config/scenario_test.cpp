@@ -31,8 +31,8 @@ TEST(Scenarios, EveryFileLoadsAndValidates) {
   const std::vector<fs::path> files = scenario_files();
   // 4 bases, the main job, 2 x 5 rates, tension_50, 2 quasi-static, n1, 4 fast, 6 rate sweeps,
   // 4 ensemble sweeps, 2 tensile-channel presets, the Lac du Bonnet granite, 1 calibration
-  // target file, and the paper preset (its granite, 2 bases, the main job, 2 sweeps).
-  EXPECT_EQ(files.size(), 43u);
+  // target file, and the paper preset (its granite, 3 bases, the main job, 2 sweeps).
+  EXPECT_EQ(files.size(), 44u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     try {
