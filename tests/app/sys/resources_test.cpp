@@ -115,7 +115,12 @@ TEST(SeedLimits, SigtermStopsALongSeedGenerationWithExit130) {
        (dir.path() / "run").string(), "--set", "polycrystal.min_seed_distance=0.2 mm"},
       log, false, error);
   ASSERT_GT(pid, 0) << error;
-  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  // Signal once the seeding has reported progress (not after a fixed time: on a loaded machine
+  // the process may not have reached the seeding yet), at most 60 s from the start.
+  const auto started = std::chrono::steady_clock::now();
+  while (read_file(log).find("rockfrac run: seeds: ") == std::string::npos &&
+         std::chrono::steady_clock::now() - started < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const auto sent = std::chrono::steady_clock::now();
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
   const int code = wait_process(pid);
