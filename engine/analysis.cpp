@@ -152,6 +152,7 @@ CrackPlanes crack_planes(const Model& m, const State& s, double threshold) {
     const double angle = std::acos(std::min(1.0, std::abs(nx) / length)) * 180.0 / std::numbers::pi;
     angle_sum += angle;
     within_20 += angle <= 20.0;
+    ++planes.histogram[std::min(crack_plane_bins - 1, static_cast<int>(angle / 5.0))];
     ++planes.particles;
   }
   if (planes.particles == 0) {

@@ -12,6 +12,7 @@
 // apart is broken as well.
 #pragma once
 
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -76,12 +77,16 @@ CrackOrientation crack_orientation(const Model& m, const State& s, double thresh
 // load. Each such particle stands for about dx of crack length, so the mean over them is the
 // length-weighted mean orientation. `largest_span_over_height` is the y extent (plus dx) of the
 // largest 8-connected set of those particles at their reference positions, over the sample's
-// height. All zero (mean NaN) when no particle has a tensile crack, as under "utss_damage".
+// height. `histogram` counts the particles per 5-degree bin of the angle, [5k, 5k + 5) for
+// k = 0..17 (90 in the last): the distribution a two-sample test of issue 10 compares. All zero
+// (mean NaN) when no particle has a tensile crack, as under "utss_damage".
+inline constexpr int crack_plane_bins = 18;  // 5-degree bins over [0, 90]
 struct CrackPlanes {
   int particles = 0;                           // with d_t >= threshold and a crack normal
   double mean_angle_to_load_degrees = 0.0;     // [deg]; NaN without particles
   double fraction_within_20_degrees = 0.0;     // of those particles, angle <= 20 deg [-]
   double largest_span_over_height = 0.0;       // [-]
+  std::array<int, crack_plane_bins> histogram{};  // particles per 5-degree bin
 };
 CrackPlanes crack_planes(const Model& m, const State& s, double threshold = 0.99);
 

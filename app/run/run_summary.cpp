@@ -87,10 +87,12 @@ void add_crack_fields(Json& j, const RunSummaryInputs& in) {
       {"mean_angle_to_load_axis_deg", number(planes.mean_angle_to_load_degrees)},
       {"fraction_within_20_deg", planes.fraction_within_20_degrees},
       {"largest_span_over_height", planes.largest_span_over_height},
+      {"histogram_5_deg", planes.histogram},
       {"definition", "tensile cracks of utss_tensile_damage (d_t >= the crack damage) by their "
                      "own crack normals: plane angle acos(|n_x|) to the load axis y, 0 = axial; "
                      "mean over the particles (length-weighted, each ~dx of crack); span of the "
-                     "largest connected set over the sample height (engine/analysis.h)"}};
+                     "largest connected set over the sample height; particles per 5-degree bin "
+                     "[5k, 5k + 5), 90 in the last (engine/analysis.h)"}};
 }
 
 // The contact measures of issue 11: the first gap, the damage onset and its centroid, the

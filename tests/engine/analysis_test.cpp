@@ -101,6 +101,7 @@ TEST(Cracks, CrackPlanesOfAnAxialColumnAreAlongTheLoadAndSpanTheHeight) {
   EXPECT_NEAR(p.mean_angle_to_load_degrees, 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(p.fraction_within_20_degrees, 1.0);
   EXPECT_NEAR(p.largest_span_over_height, 1.0, 1e-12);
+  EXPECT_EQ(p.histogram[0], 75);
 }
 
 TEST(Cracks, CrackPlanesAverageTheNormalsAndTakeTheLargestSetsSpan) {
@@ -121,6 +122,12 @@ TEST(Cracks, CrackPlanesAverageTheNormalsAndTakeTheLargestSetsSpan) {
   EXPECT_NEAR(p.mean_angle_to_load_degrees, (75 * 30.0 + 25 * 90.0) / 100, 1e-9);
   EXPECT_DOUBLE_EQ(p.fraction_within_20_degrees, 0.0);
   EXPECT_NEAR(p.largest_span_over_height, 1.0, 1e-12);  // the column, not the row
+  // 30 degrees, on the edge of bins 5 and 6 up to rounding; 90 in the last bin; nothing elsewhere
+  EXPECT_EQ(p.histogram[5] + p.histogram[6], 75);
+  EXPECT_EQ(p.histogram[crack_plane_bins - 1], 25);
+  int total = 0;
+  for (int n : p.histogram) total += n;
+  EXPECT_EQ(total, p.particles);
   // Shear damage alone (D = 1, no tensile crack) is not a crack plane.
   testing::Simulation shear = block();
   for (double& d : shear.state.damage) d = 1.0;
