@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -210,6 +211,47 @@ TEST(TensileCrack, CrackNormalIsFixedAtOnset) {
   const crack::CrackReturn later =
       crack::tensile_return(CrackConfig{}, p, onset.state, along_y, true);
   EXPECT_EQ(later.state.nx, onset.state.nx);
+}
+
+// Issue 12: an uncracked point is tested for onset on the Mohr circle first, and rotated into
+// its principal frame (atan2, sin, cos) only near onset. Trial stresses whose sigma_1 lies within
+// a few ulps to 1e-6 of f_t, in any orientation, must give what the rotated test alone gives:
+// below onset (s_hat on the rounded principal frame <= f_t) the trial stress bitwise and no
+// crack, above it a crack (evolve). A margin that were too small
+// would keep some of the states just above onset intact.
+TEST(TensileCrack, MohrCircleOnsetTestAgreesWithThePrincipalFrameNearOnset) {
+  const crack::CrackPoint p = feldspar_point();
+  std::mt19937_64 random(20261218);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int below = 0, above = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double angle = 3.2 * unit(random) - 1.6;
+    const double sigma_2 = (100.0 * unit(random) - 80.0) * kMPa;
+    // sigma_1 = f_t (1 + e), e from a few ulps to 1e-6 either side
+    const double e = std::ldexp(unit(random) - 0.5, -static_cast<int>(20 + 30 * unit(random)));
+    const double sigma_1 = std::max(sigma_2, p.tensile_strength * (1.0 + e));
+    const double c = std::cos(angle), s = std::sin(angle);
+    const utss::PlaneStress trial{sigma_1 * c * c + sigma_2 * s * s,
+                                  sigma_1 * s * s + sigma_2 * c * c, (sigma_1 - sigma_2) * c * s};
+    // the rotated test of directional_return, as written there
+    const double twice = std::atan2(2.0 * trial.sxy, trial.sxx - trial.syy);
+    const double nx = std::cos(0.5 * twice), ny = std::sin(0.5 * twice);
+    const double nn = nx * nx * trial.sxx + ny * ny * trial.syy + 2.0 * nx * ny * trial.sxy;
+    const bool intact = nn <= p.tensile_strength;
+    for (const bool evolve : {false, true}) {
+      const crack::CrackReturn r = crack::tensile_return(CrackConfig{}, p, {}, trial, evolve);
+      const bool unchanged = r.stress.sxx == trial.sxx && r.stress.syy == trial.syy &&
+                             r.stress.sxy == trial.sxy && !r.state.cracked();
+      // above onset the predictor caps the stress, which may round back to the trial's bits
+      if (intact || evolve) {
+        ASSERT_EQ(unchanged, intact) << "sigma_1 = f_t (1 + " << e << "), angle " << angle
+                                     << ", evolve " << evolve;
+      }
+    }
+    (intact ? below : above) += 1;
+  }
+  EXPECT_GT(below, 1000);  // both sides sampled
+  EXPECT_GT(above, 1000);
 }
 
 MaterialInputs one_feldspar(const std::vector<MineralProperties>& minerals,
