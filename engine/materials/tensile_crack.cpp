@@ -32,10 +32,6 @@ void principal_direction(const utss::PlaneStress& s, double& nx, double& ny) {
   ny = std::sin(angle);
 }
 
-double driving_stress(CrackDriver driver, double normal, double tangential, double nu) {
-  return driver == CrackDriver::strain ? normal - nu * tangential : normal;
-}
-
 // d_kappa of 7.3 for an excess s_hat > S(kappa), and the new d_t.
 double crack_strain_increment(const CrackPoint& p, double s_hat, double damage, double stiffness,
                               bool evolve, double& new_damage) {
@@ -50,30 +46,9 @@ double crack_strain_increment(const CrackPoint& p, double s_hat, double damage, 
   return s_hat / stiffness;  // S = 0
 }
 
-// Whether an uncracked point is certainly below onset, s_hat <= f_t (1 - d_t), without the
-// principal direction (one atan2, sin and cos: 60 % of the channel's cost per step, issue 12).
-// s_hat is taken from the Mohr circle, sigma_1,2 = centre +- radius; directional_return takes it
-// in the frame of the rounded direction n, which differs by rounding only: sigma_nn is
-// stationary in the angle at the principal direction, so the angle's error enters squared, and
-// |n|^2 = 1 and the rounding of the sums add a few ulps of |sxx| + |syy| + 2 |sxy|. The margin
-// is 1e-12 of that (a thousand times the bound), so below it both ways return the trial stress
-// unchanged, and the results are bitwise those of the rotated test. Non-finite stresses fail
-// the test and take the full path.
-bool certainly_below_onset(CrackDriver driver, const utss::PlaneStress& s, double nu,
-                           double strength) {
-  const double centre = utss::mohr_centre(s), radius = utss::mohr_radius(s);
-  const double s_hat = driving_stress(driver, centre + radius, centre - radius, nu);
-  const double margin =
-      1e-12 * (1.0 + std::abs(nu)) * (std::abs(s.sxx) + std::abs(s.syy) + 2.0 * std::abs(s.sxy));
-  return s_hat + margin < strength;
-}
-
 CrackReturn directional_return(const CrackConfig& o, const CrackPoint& p, CrackState state,
                                const utss::PlaneStress& trial, bool evolve) {
-  if (!state.cracked() &&
-      certainly_below_onset(o.driver, trial, p.poisson_ratio,
-                            p.tensile_strength * (1.0 - state.damage)))
-    return {trial, state};  // intact, below onset: as the test after the rotation below
+  if (certainly_intact(o, p, state, trial)) return {trial, state};  // as the rotated test below
   double nx = state.nx, ny = state.ny;
   if (!state.cracked()) principal_direction(trial, nx, ny);
   CrackFrameStress c = to_crack_frame(trial, nx, ny);

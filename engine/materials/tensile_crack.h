@@ -57,6 +57,39 @@ struct CrackReturn {
   CrackState state;
 };
 
+// s_hat of 7.1 from the normal and tangential stress on a plane [Pa].
+inline double driving_stress(CrackDriver driver, double normal, double tangential, double nu) {
+  return driver == CrackDriver::strain ? normal - nu * tangential : normal;
+}
+
+// Whether an uncracked point is certainly below onset, s_hat <= f_t (1 - d_t), without the
+// principal direction (one atan2, sin and cos: 60 % of the channel's cost per step, issue 12).
+// s_hat is taken from the Mohr circle, sigma_1,2 = centre +- radius; tensile_return takes it
+// in the frame of the rounded direction n, which differs by rounding only: sigma_nn is
+// stationary in the angle at the principal direction, so the angle's error enters squared, and
+// |n|^2 = 1 and the rounding of the sums add a few ulps of |sxx| + |syy| + 2 |sxy|. The margin
+// is 1e-12 of that (a thousand times the bound), so below it both ways return the trial stress
+// unchanged, and the results are bitwise those of the rotated test. Non-finite stresses fail
+// the test and take the full path.
+inline bool certainly_below_onset(CrackDriver driver, const utss::PlaneStress& s, double nu,
+                                  double strength) {
+  const double centre = utss::mohr_centre(s), radius = utss::mohr_radius(s);
+  const double s_hat = driving_stress(driver, centre + radius, centre - radius, nu);
+  const double margin =
+      1e-12 * (1.0 + std::abs(nu)) * (std::abs(s.sxx) + std::abs(s.syy) + 2.0 * std::abs(s.sxy));
+  return s_hat + margin < strength;
+}
+
+// Whether tensile_return certainly returns the trial stress and the state unchanged because a
+// point is uncracked and below onset (directional model); inline, so that the materials skip
+// the call for most points (issue 12).
+inline bool certainly_intact(const CrackConfig& options, const CrackPoint& point,
+                             const CrackState& state, const utss::PlaneStress& trial) {
+  return options.model == CrackModel::directional && !state.cracked() &&
+         certainly_below_onset(options.driver, trial, point.poisson_ratio,
+                               point.tensile_strength * (1.0 - state.damage));
+}
+
 // 7.1-7.3 on one trial stress. evolve = false freezes kappa (the predictor, stage 0): the stress
 // is capped at S(kappa) without softening and the returned state equals the given one.
 CrackReturn tensile_return(const CrackConfig& options, const CrackPoint& point,

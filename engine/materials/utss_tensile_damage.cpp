@@ -118,8 +118,9 @@ class UtssTensileDamageMaterial final : public Material {
                                     bool evolve) const {
     const crack::CrackState c{state.tensile_damage[i], state.crack_normal_x[i],
                               state.crack_normal_y[i]};
-    return crack::tensile_return(options_, points_[i], c,
-                                 {stress.sxx[i], stress.syy[i], stress.sxy[i]}, evolve);
+    const utss::PlaneStress trial = stress_at(stress, i);
+    if (crack::certainly_intact(options_, points_[i], c, trial)) return {trial, c};
+    return crack::tensile_return(options_, points_[i], c, trial, evolve);
   }
 
   std::vector<MineralProperties> shear_minerals_;  // the shear channel's (7.4)
