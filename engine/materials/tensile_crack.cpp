@@ -32,10 +32,6 @@ void principal_direction(const utss::PlaneStress& s, double& nx, double& ny) {
   ny = std::sin(angle);
 }
 
-double driving_stress(CrackDriver driver, double normal, double tangential, double nu) {
-  return driver == CrackDriver::strain ? normal - nu * tangential : normal;
-}
-
 // d_kappa of 7.3 for an excess s_hat > S(kappa), and the new d_t.
 double crack_strain_increment(const CrackPoint& p, double s_hat, double damage, double stiffness,
                               bool evolve, double& new_damage) {
@@ -52,6 +48,7 @@ double crack_strain_increment(const CrackPoint& p, double s_hat, double damage, 
 
 CrackReturn directional_return(const CrackConfig& o, const CrackPoint& p, CrackState state,
                                const utss::PlaneStress& trial, bool evolve) {
+  if (certainly_intact(o, p, state, trial)) return {trial, state};  // as the rotated test below
   double nx = state.nx, ny = state.ny;
   if (!state.cracked()) principal_direction(trial, nx, ny);
   CrackFrameStress c = to_crack_frame(trial, nx, ny);
