@@ -21,9 +21,9 @@ AsyncFrameWriter::~AsyncFrameWriter() {
   for (std::thread& worker : workers_) worker.join();
 }
 
-void AsyncFrameWriter::submit(std::string path, Image image) {
+void AsyncFrameWriter::submit(std::string path, Image image, Written then) {
   std::unique_lock lock(mutex_);
-  Job job{submitted_++, std::move(path), std::move(image)};
+  Job job{submitted_++, std::move(path), std::move(image), std::move(then)};
   if (workers_.empty()) {
     lock.unlock();
     encode(job);
@@ -54,7 +54,9 @@ std::size_t AsyncFrameWriter::workers() const { return workers_.size(); }
 void AsyncFrameWriter::encode(const Job& job) {
   std::string error;
   try {
-    write_png(job.path, job.image);
+    std::string png = encode_png(job.image, job.path);
+    write_png_bytes(job.path, png);
+    if (job.then) job.then(std::move(png));
   } catch (const std::exception& failure) {
     error = failure.what();
   }

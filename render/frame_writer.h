@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -34,8 +35,14 @@ class AsyncFrameWriter {
   AsyncFrameWriter(const AsyncFrameWriter&) = delete;
   AsyncFrameWriter& operator=(const AsyncFrameWriter&) = delete;
 
-  // Queues image for write_png(path, image) (atomic: temporary file, then rename).
-  void submit(std::string path, Image image);
+  // What a worker hands on after a frame is on disk: the file's PNG bytes (app/run's
+  // animation stream feeds them to ffmpeg). Called on a worker thread, in no set order
+  // between frames, before flush() returns; not called for a frame that failed.
+  using Written = std::function<void(std::string png)>;
+
+  // Queues image for write_png(path, image) (atomic: temporary file, then rename), then
+  // `then` (if any) with the bytes written.
+  void submit(std::string path, Image image, Written then = {});
   // Waits until every submitted frame is on disk. Throws std::runtime_error with the failure
   // of the earliest submitted frame that failed since the last flush (the message names the
   // file); the other frames are still written.
@@ -48,6 +55,7 @@ class AsyncFrameWriter {
     std::uint64_t sequence;  // submission order, for the choice of the error reported
     std::string path;
     Image image;
+    Written then;
   };
   void run();
   void encode(const Job& job);  // write_png, then the count and the error under the lock

@@ -150,7 +150,7 @@ std::vector<unsigned char> read_file_bytes(const std::string& path) {
 
 }  // namespace
 
-void write_png(const std::string& path, const Image& image) {
+std::string encode_png(const Image& image, const std::string& path) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3) {
     throw std::runtime_error("write_png: " + path + ": image has inconsistent size");
@@ -163,11 +163,19 @@ void write_png(const std::string& path, const Image& image) {
   std::string bytes;
   PngWriteJob job{&bytes, &image, &rows, {}};
   if (!encode_png(&job)) throw std::runtime_error("write_png: " + path + ": " + job.error);
+  return bytes;
+}
+
+void write_png_bytes(const std::string& path, std::string_view bytes) {
   try {
     write_file_safely(path, bytes, Durability::flushed);
   } catch (const FileWriteError& e) {
     throw std::runtime_error(std::string("write_png: ") + e.what());
   }
+}
+
+void write_png(const std::string& path, const Image& image) {
+  write_png_bytes(path, encode_png(image, path));
 }
 
 PngLayout check_png_layout(std::span<const unsigned char> bytes) {

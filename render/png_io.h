@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "render/image.h"
 
@@ -17,6 +18,11 @@ namespace rockfrac::render {
 // written into, anything else is refused. Throws std::runtime_error naming the file on failure
 // (a full disk included); a file that was at path is then unchanged.
 void write_png(const std::string& path, const Image& image);
+
+// The two halves of write_png: the file's bytes (`path` only names it in the error), and
+// their writing by the same rule. Both throw std::runtime_error as write_png does.
+std::string encode_png(const Image& image, const std::string& path);
+void write_png_bytes(const std::string& path, std::string_view bytes);
 
 // Limits of the PNGs rockfrac reads (docs/usage.md "rockfrac diff"), checked before any pixel
 // memory is allocated. 2^26 pixels are 192 MiB as RGB8.

@@ -5,8 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "render/png_io.h"
 #include "tests/render/render_test_files.h"
@@ -68,6 +70,33 @@ TEST_P(FrameWriterPool, WritesEveryFrameInFull) {
     EXPECT_EQ(read_png((folder / frame_name("f", k)).string()).rgb,
               numbered(k).rgb)
         << "frame " << k;
+  }
+}
+
+// `then` gets each frame's file bytes once the file is written, before flush() returns; a
+// frame that fails is not handed on.
+TEST_P(FrameWriterPool, HandsOnTheBytesOfEachFileWritten) {
+  const auto folder = test::scratch_folder();
+  AsyncFrameWriter writer(2, GetParam());
+  std::mutex mutex;
+  std::vector<std::string> handed(6);
+  std::vector<int> calls(6, 0);
+  for (int k = 0; k < 6; ++k) {
+    const auto path = k == 3 ? folder / "missing_dir" / "x.png" : folder / frame_name("h", k);
+    writer.submit(path.string(), large_frame(k), [&, k](std::string png) {
+      const std::lock_guard lock(mutex);
+      handed[k] = std::move(png);
+      ++calls[k];
+    });
+  }
+  EXPECT_THROW(writer.flush(), std::runtime_error);  // frame 3's folder does not exist
+  for (int k = 0; k < 6; ++k) {
+    if (k == 3) {
+      EXPECT_EQ(calls[k], 0);
+      continue;
+    }
+    EXPECT_EQ(calls[k], 1) << "frame " << k;
+    EXPECT_EQ(handed[k], file_bytes(folder / frame_name("h", k))) << "frame " << k;
   }
 }
 
