@@ -4,11 +4,14 @@
 #include <spawn.h>
 #include <sys/file.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -108,6 +111,25 @@ int wait_process_unless(pid_t pid, const std::function<bool()>& stop) {
   }
 }
 
+// In a child after fork(): stdout and stderr appended to `log_path` (kept when empty), the
+// default dispositions of SIGINT, SIGTERM and SIGPIPE, an empty signal mask. Async-signal-safe
+// calls only; false when the log cannot be opened.
+bool prepare_forked_child(const std::string& log_path) {
+  if (!log_path.empty()) {
+    const int out = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (out < 0) return false;
+    dup2(out, STDOUT_FILENO);
+    dup2(out, STDERR_FILENO);
+  }
+  struct sigaction defaults {};
+  defaults.sa_handler = SIG_DFL;
+  for (int s : {SIGINT, SIGTERM, SIGPIPE}) sigaction(s, &defaults, nullptr);
+  sigset_t none;
+  sigemptyset(&none);
+  sigprocmask(SIG_SETMASK, &none, nullptr);
+  return true;
+}
+
 }  // namespace
 
 pid_t start_supervised_process(const std::vector<std::string>& argv,
@@ -128,20 +150,71 @@ pid_t start_supervised_process(const std::vector<std::string>& argv,
   setpgid(0, 0);
   const int in = open("/dev/null", O_RDONLY);
   if (in >= 0) dup2(in, STDIN_FILENO);
-  if (!log_path.empty()) {
-    const int out = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (out < 0) _exit(127);
-    dup2(out, STDOUT_FILENO);
-    dup2(out, STDERR_FILENO);
-  }
-  struct sigaction defaults {};
-  defaults.sa_handler = SIG_DFL;
-  for (int s : {SIGINT, SIGTERM, SIGPIPE}) sigaction(s, &defaults, nullptr);
-  sigset_t none;
-  sigemptyset(&none);
-  sigprocmask(SIG_SETMASK, &none, nullptr);
+  if (!prepare_forked_child(log_path)) _exit(127);
   execv(args[0], args.data());
   _exit(127);
+}
+
+namespace {
+
+// argv[0] if it names a path, else the first executable of that name in PATH ("" if none).
+std::string find_program(const std::string& name) {
+  if (name.empty()) return "";
+  if (name.find('/') != std::string::npos) return name;
+  const char* path = std::getenv("PATH");
+  std::string dirs = path != nullptr ? path : "/usr/local/bin:/usr/bin:/bin";
+  std::size_t at = 0;
+  while (at <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', at), dirs.size());
+    const std::string dir = end > at ? dirs.substr(at, end - at) : ".";
+    const std::string candidate = dir + "/" + name;
+    struct stat st {};
+    if (stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
+        access(candidate.c_str(), X_OK) == 0)
+      return candidate;
+    at = end + 1;
+  }
+  return "";
+}
+
+}  // namespace
+
+PipedProcess start_piped_process(const std::vector<std::string>& argv,
+                                 const std::filesystem::path& log, int nice, std::string& error) {
+  const std::string program = find_program(argv.at(0));
+  if (program.empty()) {
+    error = "cannot start " + argv[0] + ": not found in PATH";
+    return {};
+  }
+  std::vector<char*> args;  // built before fork(): the child may not allocate
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args[0] = const_cast<char*>(program.c_str());
+  args.push_back(nullptr);
+  const std::string log_path = log.string();
+  int ends[2];
+  if (pipe2(ends, O_CLOEXEC) != 0) {
+    error = "cannot start " + argv[0] + ": pipe: " + std::strerror(errno);
+    return {};
+  }
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    error = "cannot start " + argv[0] + ": " + std::strerror(errno);
+    close(ends[0]);
+    close(ends[1]);
+    return {};
+  }
+  if (pid == 0) {  // the child: async-signal-safe calls only, then execv; 127 when it fails
+    if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(127);
+    setpgid(0, 0);
+    setpriority(PRIO_PROCESS, 0, nice);
+    if (dup2(ends[0], STDIN_FILENO) < 0) _exit(127);  // dup2 clears O_CLOEXEC on stdin
+    if (!prepare_forked_child(log_path)) _exit(127);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  close(ends[0]);  // else the writer would never see EPIPE once the child is gone
+  return {pid, ends[1]};
 }
 
 FolderLock::FolderLock(const std::filesystem::path& dir, bool* waited) {
@@ -195,6 +268,23 @@ void reap_finished(std::vector<Running>& running, std::vector<int>& codes) {
 }
 
 }  // namespace
+
+std::vector<int> wait_processes(const std::vector<pid_t>& pids,
+                                const std::function<bool()>& stop) {
+  std::vector<int> codes(pids.size(), process_stopped);
+  std::vector<Running> running;
+  for (std::size_t i = 0; i < pids.size(); ++i) running.push_back({i, pids[i]});
+  for (;;) {
+    reap_finished(running, codes);
+    if (running.empty()) return codes;
+    if (stop && stop()) {
+      for (const Running& r : running) kill(-r.pid, SIGKILL);  // process groups: helpers too
+      for (const Running& r : running) wait_process(r.pid);    // their codes stay stopped
+      return codes;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
 
 std::vector<int> run_processes(const std::vector<std::vector<std::string>>& commands,
                                const std::filesystem::path& log, std::size_t parallel,

@@ -55,6 +55,22 @@ pid_t start_process(const std::vector<std::string>& argv, const std::filesystem:
 pid_t start_supervised_process(const std::vector<std::string>& argv,
                                const std::filesystem::path& log, std::string& error);
 
+// A child whose standard input is a pipe this process writes into (an encoder fed frames).
+struct PipedProcess {
+  pid_t pid = -1;
+  int input = -1;  // the pipe's write end (O_CLOEXEC: no other child inherits it)
+};
+
+// Starts argv[0] (searched in PATH before the fork) in its own process group, with stdin the
+// read end of a new pipe, stdout and stderr appended to `log`, an empty signal mask, at nice
+// value `nice` (setpriority, before it starts any thread, so its threads have it too), and
+// killed (SIGKILL) by the kernel when this process dies (PR_SET_PDEATHSIG): a run that crashes
+// or is killed leaves no encoder finishing a file on its own. fork() and only
+// async-signal-safe calls before execv(), so it may be called while other threads run.
+// Returns pid -1 with `error` set when it cannot start.
+PipedProcess start_piped_process(const std::vector<std::string>& argv,
+                                 const std::filesystem::path& log, int nice, std::string& error);
+
 // An exclusive flock() of DIR/.lock, inherited by the children started while it is held, so
 // that the lock lives as long as the run that holds it: a sweep started again while a run of
 // an earlier one is still checkpointing waits for it rather than writing the same folder.
@@ -92,6 +108,13 @@ int run_process(const std::vector<std::string>& argv, const std::filesystem::pat
 // command, as run_process's: the exit code, -1 with errors[i] set when it could not start,
 // process_stopped when `stop` said true while it ran (it and every other running child are
 // killed and reaped) or before it started (it never starts). `stop` is asked every 20 ms.
+// Waits for the children `pids` (started in their own process groups), asking `stop` (if
+// any) every 20 ms; once it says true, every one still running is killed with its process
+// group and reaped. Returns one result per pid, as run_process's (process_stopped for those
+// killed).
+std::vector<int> wait_processes(const std::vector<pid_t>& pids,
+                                const std::function<bool()>& stop = nullptr);
+
 std::vector<int> run_processes(const std::vector<std::vector<std::string>>& commands,
                                const std::filesystem::path& log, std::size_t parallel,
                                std::vector<std::string>& errors,

@@ -1,5 +1,6 @@
 // run_processes (app/sys/process.h): results per command in list order, a program that cannot
-// start, the parallel bound, and a stop that kills every running child.
+// start, the parallel bound, and a stop that kills every running child; start_piped_process
+// and wait_processes (the encoders of the animation stream).
 #include "app/sys/process.h"
 
 #include <gtest/gtest.h>
@@ -7,8 +8,12 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
+
+#include "render/file_target.h"
 
 namespace rockfrac::app {
 namespace {
@@ -59,6 +64,60 @@ TEST(RunProcesses, StopKillsEveryRunningChild) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(codes, (std::vector<int>{process_stopped, process_stopped, process_stopped}));
   EXPECT_LT(seconds, 20.0) << "the children were waited for instead of killed";
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// start_piped_process: the bytes written to the pipe are the child's stdin, the child runs at
+// the nice value given, and it ends with the end of its input.
+TEST(PipedProcess, FeedsStdinAtTheNiceValueGivenAndEndsWithItsInput) {
+  const fs::path folder = fs::temp_directory_path() / ("rockfrac-piped-" +
+                                                      std::to_string(::getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const fs::path got = folder / "got", niceness = folder / "nice";
+  std::string error;
+  const PipedProcess child = start_piped_process(
+      shell("nice > " + niceness.string() + "; cat > " + got.string()), "", 19, error);
+  ASSERT_GT(child.pid, 0) << error;
+  ASSERT_GE(child.input, 0);
+  EXPECT_TRUE(write_all(child.input, "frame one|"));
+  EXPECT_TRUE(write_all(child.input, "frame two"));
+  ::close(child.input);
+  EXPECT_EQ(wait_processes({child.pid}), (std::vector<int>{0}));
+  EXPECT_EQ(read_text(got), "frame one|frame two");
+  EXPECT_EQ(read_text(niceness), "19\n");
+  fs::remove_all(folder);
+}
+
+TEST(PipedProcess, AProgramNotInPathStartsNothing) {
+  std::string error;
+  EXPECT_EQ(start_piped_process({"rockfrac-no-such-program"}, "", 19, error).pid, -1);
+  EXPECT_NE(error.find("cannot start rockfrac-no-such-program"), std::string::npos) << error;
+  EXPECT_EQ(start_piped_process({""}, "", 19, error).pid, -1);
+}
+
+// A stop kills the children still running (their process groups) and reaps them; one that
+// ended before keeps its exit code.
+TEST(WaitProcesses, StopKillsTheChildrenStillRunning) {
+  std::string error;
+  const PipedProcess quick = start_piped_process(shell("exit 4"), "", 0, error);
+  const PipedProcess slow = start_piped_process(shell("sleep 30"), "", 0, error);
+  ASSERT_GT(quick.pid, 0);
+  ASSERT_GT(slow.pid, 0);
+  int asked = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<int> codes =
+      wait_processes({quick.pid, slow.pid}, [&] { return ++asked > 10; });  // about 200 ms
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(codes, (std::vector<int>{4, process_stopped}));
+  EXPECT_LT(seconds, 20.0);
+  ::close(quick.input);
+  ::close(slow.input);
 }
 
 }  // namespace
