@@ -37,6 +37,7 @@ add_library(rockfrac_app_lib STATIC
   run/frame_views.cpp
   run/progress.cpp
   run/animation.cpp
+  run/animation_stream.cpp
   run/run_summary.cpp
   run/hot_reload.cpp
   run/run_folder.cpp

@@ -438,9 +438,9 @@ void add_output_keys(std::vector<Param>& t) {
   t.push_back(integer("output.vtk_every", FIELD(output.vtk_every), closed(0, 1e6), Reload::live,
                       "[DEFAULT]", "Write a VTK file every N frames for ParaView; 0 = off."));
   t.push_back(flag("output.animation", FIELD(output.animation), Reload::live, "[DEFAULT]",
-                   "Encode each field's frames into a video at the end (needs ffmpeg): "
-                   "animation.mp4 and .gif of the first field, animation_<field>.mp4 of the "
-                   "others."));
+                   "Encode each field's frames into a video while the run goes, finished at "
+                   "its end (needs ffmpeg): animation.mp4 and .gif of the first field, "
+                   "animation_<field>.mp4 of the others."));
   t.push_back(quantity("output.animation_fps", FIELD(output.animation_fps), "", closed(1, 120),
                        Reload::live, "[DEFAULT]", "Frames per second of the animations."));
   t.push_back(integer("output.curve_rows_per_frame", FIELD(output.curve_rows_per_frame),

@@ -11,6 +11,7 @@
 namespace rockfrac::app {
 
 namespace fs = std::filesystem;
+using namespace animation_detail;
 
 namespace {
 
@@ -25,14 +26,6 @@ int frame_count(const fs::path& frames, const std::string& field) {
   }
   return n;
 }
-
-// One file an encoder writes: its name in the run folder, ffmpeg's filter chain from the
-// decoded frames to it, and its output options.
-struct Output {
-  std::string target;
-  std::string chain;
-  std::vector<std::string> options;
-};
 
 // H.264 at CRF 18, padded to even sizes for yuv420p even if the frames were not (ffmpeg
 // would crop silently). Preset superfast: on the main job's frames about 20 % less CPU than
@@ -53,55 +46,6 @@ Output gif_output(std::string target) {
           "scale='min(480,iw)':-2:flags=area,split[a][b];[a]palettegen[p];"
           "[b][p]paletteuse=dither=bayer:bayer_scale=5",
           {"-f", "gif"}};
-}
-
-// One ffmpeg process: the frames of one field decoded once, split to every output.
-struct EncodeJob {
-  std::string field;
-  std::vector<Output> outputs;
-};
-
-std::vector<std::string> encode_command(const std::string& ffmpeg, const fs::path& dir,
-                                        double fps, const EncodeJob& job) {
-  std::vector<std::string> argv = {ffmpeg,       "-y",    "-loglevel",
-                                   "error",      "-framerate", format_number(fps),
-                                   "-pattern_type", "glob", "-i",
-                                   (dir / "frames" / (job.field + "_*.png")).string()};
-  const std::size_t n = job.outputs.size();
-  std::string graph = "[0:v]";
-  if (n > 1) {
-    graph += "split=" + std::to_string(n);
-    for (std::size_t k = 0; k < n; ++k) graph += "[in" + std::to_string(k) + "]";
-    graph += ";";
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    if (n > 1) graph += "[in" + std::to_string(k) + "]";
-    graph += job.outputs[k].chain + "[out" + std::to_string(k) + "]";
-    if (k + 1 < n) graph += ";";
-  }
-  argv.insert(argv.end(), {"-filter_complex", graph});
-  for (std::size_t k = 0; k < n; ++k) {
-    argv.insert(argv.end(), {"-map", "[out" + std::to_string(k) + "]"});
-    argv.insert(argv.end(), job.outputs[k].options.begin(), job.outputs[k].options.end());
-    argv.push_back(temporary_path(dir / job.outputs[k].target).string());
-  }
-  return argv;
-}
-
-// The first field gives animation.mp4 and animation.gif (one process), every other field
-// with at least two frames animation_<field>.mp4.
-std::vector<EncodeJob> encode_jobs(const fs::path& dir, const std::vector<std::string>& fields) {
-  std::vector<EncodeJob> jobs;
-  bool first = true;
-  for (const std::string& field : fields) {
-    if (frame_count(dir / "frames", field) < 2) continue;
-    if (first)
-      jobs.push_back({field, {mp4_output("animation.mp4"), gif_output("animation.gif")}});
-    else
-      jobs.push_back({field, {mp4_output("animation_" + field + ".mp4")}});
-    first = false;
-  }
-  return jobs;
 }
 
 // Renames a finished job's temporaries onto their names, or removes them; what went wrong
@@ -135,6 +79,66 @@ void settle(const fs::path& dir, const EncodeJob& job, int code, const std::stri
 
 }  // namespace
 
+namespace animation_detail {
+
+std::vector<std::string> frame_files_input(const fs::path& dir, const std::string& field,
+                                           double fps) {
+  return {"-framerate", format_number(fps), "-pattern_type", "glob",
+          "-i",         (dir / "frames" / (field + "_*.png")).string()};
+}
+
+std::vector<std::string> encode_command(const std::string& ffmpeg, const fs::path& dir,
+                                        const std::vector<std::string>& input,
+                                        const EncodeJob& job) {
+  std::vector<std::string> argv = {ffmpeg, "-y", "-loglevel", "error"};
+  argv.insert(argv.end(), input.begin(), input.end());
+  const std::size_t n = job.outputs.size();
+  std::string graph = "[0:v]";
+  if (n > 1) {
+    graph += "split=" + std::to_string(n);
+    for (std::size_t k = 0; k < n; ++k) graph += "[in" + std::to_string(k) + "]";
+    graph += ";";
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (n > 1) graph += "[in" + std::to_string(k) + "]";
+    graph += job.outputs[k].chain + "[out" + std::to_string(k) + "]";
+    if (k + 1 < n) graph += ";";
+  }
+  argv.insert(argv.end(), {"-filter_complex", graph});
+  for (std::size_t k = 0; k < n; ++k) {
+    argv.insert(argv.end(), {"-map", "[out" + std::to_string(k) + "]"});
+    argv.insert(argv.end(), job.outputs[k].options.begin(), job.outputs[k].options.end());
+    argv.push_back(temporary_path(dir / job.outputs[k].target).string());
+  }
+  return argv;
+}
+
+std::vector<EncodeJob> encode_jobs(const std::vector<std::string>& fields) {
+  std::vector<EncodeJob> jobs;
+  bool first = true;
+  for (const std::string& field : fields) {
+    if (first)
+      jobs.push_back({field, {mp4_output("animation.mp4"), gif_output("animation.gif")}});
+    else
+      jobs.push_back({field, {mp4_output("animation_" + field + ".mp4")}});
+    first = false;
+  }
+  return jobs;
+}
+
+AnimationResult settle_jobs(const fs::path& dir, const std::vector<EncodeJob>& jobs,
+                            const std::vector<int>& codes,
+                            const std::vector<std::string>& start_errors) {
+  AnimationResult result;
+  std::vector<std::string> problems;
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    settle(dir, jobs[i], codes[i], start_errors[i], result, problems);
+  for (const std::string& p : problems) result.note += (result.note.empty() ? "" : "; ") + p;
+  return result;
+}
+
+}  // namespace animation_detail
+
 bool ffmpeg_available(const std::string& ffmpeg, const std::function<bool()>& interrupted) {
   std::string error;
   return !ffmpeg.empty() && run_process({ffmpeg, "-version"}, "/dev/null", error, interrupted) == 0;
@@ -155,20 +159,19 @@ AnimationResult make_animations(const fs::path& dir, const std::vector<std::stri
                   (dir / "frames").string();
     return result;
   }
-  const std::vector<EncodeJob> jobs = encode_jobs(dir, fields);
+  // the first field's job gives animation.mp4 and .gif; a field with fewer than two frames none
+  std::vector<EncodeJob> jobs = encode_jobs(fields);
+  std::erase_if(jobs, [&](const EncodeJob& job) { return frame_count(dir / "frames", job.field) < 2; });
   std::vector<std::vector<std::string>> commands;
-  for (const EncodeJob& job : jobs) commands.push_back(encode_command(ffmpeg, dir, fps, job));
+  for (const EncodeJob& job : jobs)
+    commands.push_back(encode_command(ffmpeg, dir, frame_files_input(dir, job.field, fps), job));
   // side by side, one per core: the solver is done, and one encoder alone leaves a core idle
   // for much of its time (docs/performance.md "Frames")
   const std::size_t parallel = std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::string> start_errors;
   const std::vector<int> codes =
       run_processes(commands, dir / "ffmpeg.log", parallel, start_errors, interrupted);
-  std::vector<std::string> problems;
-  for (std::size_t i = 0; i < jobs.size(); ++i)
-    settle(dir, jobs[i], codes[i], start_errors[i], result, problems);
-  for (const std::string& p : problems) result.note += (result.note.empty() ? "" : "; ") + p;
-  return result;
+  return settle_jobs(dir, jobs, codes, start_errors);
 }
 
 }  // namespace rockfrac::app

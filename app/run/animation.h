@@ -32,6 +32,47 @@ AnimationResult make_animations(const std::filesystem::path& run_dir,
                                 const std::string& ffmpeg,
                                 const std::function<bool()>& interrupted);
 
+// The pieces make_animations shares with the animation stream (app/run/animation_stream.h).
+namespace animation_detail {
+
+// One file an encoder writes: its name in the run folder, ffmpeg's filter chain from the
+// decoded frames to it, and its output options.
+struct Output {
+  std::string target;
+  std::string chain;
+  std::vector<std::string> options;
+};
+
+// One ffmpeg process: the frames of one field decoded once, split to every output.
+struct EncodeJob {
+  std::string field;
+  std::vector<Output> outputs;
+};
+
+// One job per field, in order: the first gives animation.mp4 and animation.gif, every other
+// animation_<field>.mp4.
+std::vector<EncodeJob> encode_jobs(const std::vector<std::string>& fields);
+
+// ffmpeg's input options for the PNG files frames/<field>_*.png of `dir`, in name order.
+std::vector<std::string> frame_files_input(const std::filesystem::path& dir,
+                                           const std::string& field, double fps);
+
+// The ffmpeg command of `job`: `input` (the options up to and with -i), one decode split to
+// every output, each written to its temporary_path in `dir`.
+std::vector<std::string> encode_command(const std::string& ffmpeg,
+                                        const std::filesystem::path& dir,
+                                        const std::vector<std::string>& input,
+                                        const EncodeJob& job);
+
+// After the encoders of `jobs` ended with `codes` (exit codes, process_stopped, or -1 with
+// start_errors[i]): each job's temporaries renamed onto their names (code 0) or removed; what
+// went wrong in the note, an interrupt in `interrupted`.
+AnimationResult settle_jobs(const std::filesystem::path& dir, const std::vector<EncodeJob>& jobs,
+                            const std::vector<int>& codes,
+                            const std::vector<std::string>& start_errors);
+
+}  // namespace animation_detail
+
 // Whether `ffmpeg -version` runs (false also when `interrupted` stopped it).
 bool ffmpeg_available(const std::string& ffmpeg, const std::function<bool()>& interrupted = {});
 

@@ -16,14 +16,11 @@ int RunLoop::Impl::finish() {
   poll_interrupts();
   const bool reached_stop = is_stop_criterion(tracker.stop);
   write_final_checkpoint();
-  AnimationResult animation;
   if (reached_stop && interrupts == 0 && error.empty() && renderer && config.output.animation) {
-    std::vector<std::string> fields;
-    for (const RenderField f : config.output.fields) fields.emplace_back(render_field_name(f));
-    animation = make_animations(dir, fields, config.output.animation_fps, io.ffmpeg,
-                                [this] { return poll_interrupts() > 0; });
+    const AnimationResult animation = finish_animations();
     if (!animation.note.empty()) *io.err << "rockfrac run: " << animation.note << "\n";
   }
+  animation_stream.reset();  // one not finished: its encoders killed, no animation from it
   poll_interrupts();
   const std::string status = !error.empty() || failure         ? "failed"
                              : reached_stop && interrupts == 0 ? "complete"
@@ -32,6 +29,26 @@ int RunLoop::Impl::finish() {
   print_result(status, written);
   if (!error.empty() || failure) return exit_run_failed;
   return status == "complete" ? exit_ok : exit_interrupted;
+}
+
+// The stream's animations when it got every frame (the frames are flushed by the final
+// checkpoint), else the animations made from the PNG files.
+AnimationResult RunLoop::Impl::finish_animations() {
+  const std::vector<std::string> fields = field_names();
+  const double fps = config.output.animation_fps;
+  auto interrupted = [this] { return poll_interrupts() > 0; };
+  if (animation_stream && animation_stream->encodes(fields, fps)) {
+    std::optional<AnimationResult> streamed = animation_stream->finish(next_frame, interrupted);
+    if (streamed) return *streamed;
+  }
+  animation_stream.reset();
+  return make_animations(dir, fields, fps, io.ffmpeg, interrupted);
+}
+
+std::vector<std::string> RunLoop::Impl::field_names() const {
+  std::vector<std::string> names;
+  for (const RenderField f : config.output.fields) names.emplace_back(render_field_name(f));
+  return names;
 }
 
 // After an output error the state may be past outputs that failed (rows of curves.csv, a

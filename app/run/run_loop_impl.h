@@ -21,6 +21,7 @@
 
 #include "app/config/memory_estimate.h"
 #include "app/run/animation.h"
+#include "app/run/animation_stream.h"
 #include "app/run/checkpoint.h"
 #include "app/run/frame_schedule.h"
 #include "app/run/frame_views.h"
@@ -91,6 +92,8 @@ struct RunLoop::Impl {
   // --- outputs
   AppendFile curves_file;
   std::size_t curves_written = 0;
+  // before the writer: its workers hand frames to the stream until the writer is gone
+  std::unique_ptr<AnimationStream> animation_stream;
   std::unique_ptr<render::Renderer> renderer;
   std::unique_ptr<render::AsyncFrameWriter> writer;
   ProgressLine progress;
@@ -125,6 +128,7 @@ struct RunLoop::Impl {
   std::string summary_status() const;
   static bool stop_criteria_changed(const ConfigDiff& diff);
   void open_outputs();
+  void start_animation_stream();
   void remove_frames_from(std::int64_t first);
   void apply_threads();
 
@@ -152,6 +156,8 @@ struct RunLoop::Impl {
 
   // --- [finish] run_loop_finish.cpp
   int finish();
+  AnimationResult finish_animations();
+  std::vector<std::string> field_names() const;
   void write_final_checkpoint();
   void note_error(const std::string& what);
   SummaryWrite write_summary(const std::string& status);

@@ -35,10 +35,17 @@ void RunLoop::Impl::render_fields(const State& s, std::int64_t frame) {
   if (config.output.overlay)
     overlay = run_overlay(
         {config.scenario.name, &config, model.get(), &s, &curves, message, message_error});
-  for (const RenderField field : config.output.fields) {
+  for (std::size_t k = 0; k < config.output.fields.size(); ++k) {
+    const RenderField field = config.output.fields[k];
     const render::View view = field_view(field, *model, s, config.output, geometry);
     render::Image image = renderer->render(view, overlay ? &*overlay : nullptr);
-    writer->submit(frame_path(dir, render_field_name(field), frame).string(), std::move(image));
+    render::AsyncFrameWriter::Written to_stream;
+    if (animation_stream)
+      to_stream = [stream = animation_stream.get(), k, frame](std::string png) {
+        stream->add(k, frame, std::move(png));
+      };
+    writer->submit(frame_path(dir, render_field_name(field), frame).string(), std::move(image),
+                   std::move(to_stream));
   }
 }
 

@@ -95,8 +95,19 @@ void RunLoop::Impl::begin_run() {
   session_first_time = 0.0;
   write_summary("running");
   open_outputs();
+  start_animation_stream();
   curves.push_back(sample_curve_row(*model, state, scratch, config.probes.crack_damage));
   write_frame();
+}
+
+// A run from frame 0 encodes its animations as its frames come (app/run/animation_stream.h);
+// a restart's earlier stream ends here (its frames are in previous/), and a resumed session
+// has none: its animations are made from the PNG files at the end.
+void RunLoop::Impl::start_animation_stream() {
+  animation_stream.reset();
+  if (!renderer || !config.output.animation) return;
+  animation_stream =
+      AnimationStream::start(dir, field_names(), config.output.animation_fps, io.ffmpeg);
 }
 
 void RunLoop::Impl::resume() {

@@ -9,7 +9,7 @@ rockfrac_add_test(app_tests
           config/sweep_test.cpp config/calibration_targets_test.cpp config/input_limits_test.cpp
           sys/resources_test.cpp
           sys/process_test.cpp
-          cli/cli_test.cpp run/outputs_test.cpp run/tracker_test.cpp
+          cli/cli_test.cpp run/outputs_test.cpp run/tracker_test.cpp run/animation_stream_test.cpp
           run/checkpoint_file_test.cpp run/output_targets_test.cpp study/report_test.cpp
           study/ensemble_test.cpp study/sweep_slots_test.cpp study/calibration_fit_test.cpp
           cli/diff_command_test.cpp

@@ -5,8 +5,9 @@
 //
 // ROCKFRAC_SIGNAL_MOMENTS moments: 20 in app_signal_moments_test (label long, ~2 min on a
 // shared 2-core machine), 4 in the default suite. Every other moment (SIGINT, SIGTERM
-// alternating) is taken from the start of the run, the others from the start of the
-// encoding (ffmpeg.log appears). The moments come from a fixed seed, so a failure repeats.
+// alternating) is taken from the start of the run, the others from the end of the steps
+// (the final checkpoint.bin appears: the scenario writes no other), when what remains of the
+// animations' encoding (streamed while the run goes, app/run/animation_stream.h) is finished. The moments come from a fixed seed, so a failure repeats.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -93,7 +94,7 @@ void expect_complete_files(const fs::path& run, const std::string& context) {
 struct Reference {
   std::string state_hash;
   double run_seconds = 0;     // start to exit
-  double encode_seconds = 0;  // ffmpeg.log appearing to exit
+  double encode_seconds = 0;  // checkpoint.bin appearing to exit
 };
 
 Reference uninterrupted_run(const fs::path& scenario, const fs::path& run, const fs::path& log) {
@@ -102,7 +103,7 @@ Reference uninterrupted_run(const fs::path& scenario, const fs::path& run, const
   const pid_t pid = start_rockfrac({"run", scenario.string(), "--out", run.string()}, log);
   int status = 0;
   const bool running =
-      wait_while_running(pid, status, [&] { return fs::exists(run / "ffmpeg.log"); });
+      wait_while_running(pid, status, [&] { return fs::exists(run / "checkpoint.bin"); });
   const double encoding_from = seconds_since(t0);
   if (running) waitpid(pid, &status, 0);
   r.run_seconds = seconds_since(t0);
@@ -144,7 +145,7 @@ TEST(ROCKFRAC_SIGNAL_MOMENTS_SUITE, EveryMomentEndsWith130CompleteFilesAndAnExac
       fs::remove_all(run);
       const pid_t pid = start_rockfrac({"run", scenario.string(), "--out", run.string()}, log);
       if (in_encoding &&
-          !wait_while_running(pid, status, [&] { return fs::exists(run / "ffmpeg.log"); }))
+          !wait_while_running(pid, status, [&] { return fs::exists(run / "checkpoint.bin"); }))
         continue;
       const auto t0 = Clock::now();
       if (!wait_while_running(pid, status, [&] { return seconds_since(t0) >= delay; })) continue;

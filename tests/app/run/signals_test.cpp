@@ -32,19 +32,23 @@ fs::path small_disc(const ScratchDir& dir) {
                                         "output.checkpoint_every=0", "run.threads=1"});
 }
 
-// A stand-in for ffmpeg: `-version` works; an encoding writes part of each output file (the
-// argument after `-f FORMAT`: one process may write an mp4 and a gif), marks that it started,
-// and then either hangs (`hang`) or completes them.
+// A stand-in for ffmpeg: `-version` works; an encoding reads its input to the end (the
+// frames a run streams to it, or nothing), writes part of each output file (the argument
+// after `-f FORMAT` that is not an option: one process may write an mp4 and a gif), marks
+// that it started, and then either hangs (`hang`) or completes them.
 fs::path fake_ffmpeg(const ScratchDir& dir, const std::string& name, bool hang) {
   const fs::path started = dir.path() / (name + ".started");
   const std::string script =
       "#!/bin/sh\n"
       "[ \"$1\" = -version ] && exit 0\n"
+      "cat > /dev/null\n"
       "before=; previous=\n"
       "for a; do\n"
       "  if [ \"$before\" = -f ]; then\n"
+      "    case \"$a\" in -*) ;; *)\n"
       "    printf 'partial' > \"$a\"\n" +
       std::string(hang ? "" : "    printf ' and whole' >> \"$a\"\n") +
+      "    ;; esac\n"
       "  fi\n"
       "  before=$previous; previous=$a\n"
       "done\n"
