@@ -27,6 +27,7 @@ configure_file(embedded_shaders.h.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/render/embedded_shaders.h @ONLY)
 
 add_library(rockfrac_render STATIC
+  async_renderer.cpp
   colormap.cpp
   colormap_tables.cpp
   figures.cpp

@@ -36,7 +36,7 @@
 #include "engine/probes.h"
 #include "engine/step.h"
 #include "render/frame_writer.h"
-#include "render/renderer.h"
+#include "render/async_renderer.h"
 
 namespace rockfrac::app {
 
@@ -61,6 +61,12 @@ std::string describe_changes(const std::vector<ConfigChange>& changes);
 std::string short_number(double v);
 
 }  // namespace run_loop_detail
+
+// The drawing thread (render/async_renderer.h) runs at this nice value and may be this many
+// frames behind the steps before the loop waits for it; the checkpoints (every
+// output.checkpoint_every frames) wait for every frame anyway (docs/performance.md "Frames").
+inline constexpr std::size_t kFramesDrawnAhead = 4;
+inline constexpr int kDrawingThreadNice = 19;
 
 struct RunLoop::Impl {
   Impl(const RunRequest& r, LoopIo loop_io)
@@ -92,10 +98,11 @@ struct RunLoop::Impl {
   // --- outputs
   AppendFile curves_file;
   std::size_t curves_written = 0;
-  // before the writer: its workers hand frames to the stream until the writer is gone
+  // Destroyed in reverse order: the renderer's thread hands its last images to the writer,
+  // whose workers hand their files to the stream.
   std::unique_ptr<AnimationStream> animation_stream;
-  std::unique_ptr<render::Renderer> renderer;
   std::unique_ptr<render::AsyncFrameWriter> writer;
+  std::unique_ptr<render::AsyncRenderer> renderer;
   ProgressLine progress;
   std::string message;
   bool message_error = false;

@@ -28,25 +28,29 @@ void RunLoop::Impl::write_frame() {
   ++next_frame;
 }
 
+// The views and the overlay are built here (copies of the state's fields); the drawing thread
+// draws them while the next frame's steps run, and hands the images to the writer.
 void RunLoop::Impl::render_fields(const State& s, std::int64_t frame) {
   if (!renderer) return;
   const FrameGeometry geometry = frame_geometry(*model, config.output);
-  std::optional<render::Overlay> overlay;
+  render::AsyncRenderer::Frame drawn;
   if (config.output.overlay)
-    overlay = run_overlay(
+    drawn.overlay = run_overlay(
         {config.scenario.name, &config, model.get(), &s, &curves, message, message_error});
   for (std::size_t k = 0; k < config.output.fields.size(); ++k) {
     const RenderField field = config.output.fields[k];
-    const render::View view = field_view(field, *model, s, config.output, geometry);
-    render::Image image = renderer->render(view, overlay ? &*overlay : nullptr);
+    drawn.views.push_back(field_view(field, *model, s, config.output, geometry));
     render::AsyncFrameWriter::Written to_stream;
     if (animation_stream)
       to_stream = [stream = animation_stream.get(), k, frame](std::string png) {
         stream->add(k, frame, std::move(png));
       };
-    writer->submit(frame_path(dir, render_field_name(field), frame).string(), std::move(image),
-                   std::move(to_stream));
+    drawn.then.push_back([w = writer.get(), path = frame_path(dir, render_field_name(field), frame),
+                          to_stream = std::move(to_stream)](render::Image image) mutable {
+      w->submit(path.string(), std::move(image), std::move(to_stream));
+    });
   }
+  renderer->submit(std::move(drawn));
 }
 
 void RunLoop::Impl::write_vtk_if_due() {
@@ -60,10 +64,11 @@ void RunLoop::Impl::write_vtk_if_due() {
   write_file_atomically(dir / "states.pvd", pvd_index(vtk_files));
 }
 
+// Every frame drawn, then every file written.
 void RunLoop::Impl::flush_frames() {
-  if (!writer) return;
   try {
-    writer->flush();
+    if (renderer) renderer->flush();
+    if (writer) writer->flush();
   } catch (const std::runtime_error& e) {
     throw OutputError(e.what());
   }

@@ -194,9 +194,12 @@ void RunLoop::Impl::open_outputs() {
     prepare_output_folder(dir / "frames");
     remove_temporary_files(dir / "frames");
     const OutputConfig& o = config.output;
-    if (!renderer || renderer->width() != o.image_width || renderer->height() != o.image_height)
-      renderer = std::make_unique<render::Renderer>(o.image_width, o.image_height);
     if (!writer) writer = std::make_unique<render::AsyncFrameWriter>();
+    if (!renderer || renderer->width() != o.image_width || renderer->height() != o.image_height) {
+      renderer.reset();  // its thread ends before the next one makes a context
+      renderer = std::make_unique<render::AsyncRenderer>(
+          o.image_width, o.image_height, kFramesDrawnAhead, kDrawingThreadNice);
+    }
   }
   std::error_code ec;
   if (fs::is_directory(dir / "vtk", ec)) remove_temporary_files(dir / "vtk");

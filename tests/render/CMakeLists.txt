@@ -21,7 +21,7 @@ rockfrac_add_test(render_cpu_test
   LIBS rockfrac_render ZLIB::ZLIB)
 
 rockfrac_add_test(render_image_test
-  SOURCES analytic_image_test.cpp overlay_test.cpp
+  SOURCES analytic_image_test.cpp overlay_test.cpp async_renderer_test.cpp
   LIBS rockfrac_render rockfrac_render_test_scenes
   LABELS render)
 
