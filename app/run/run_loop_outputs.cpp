@@ -9,9 +9,13 @@ using namespace run_loop_detail;
 
 // The broken state as frame next_frame (the checkpoint keeps next_frame, so a resumed run
 // overwrites it).
+// The frames before it are drawn first: a failure of theirs is an output error, as always;
+// one of this frame's only a note, so that the failure's checkpoint is still written.
 void RunLoop::Impl::write_failure_frame(const State& broken) {
+  if (renderer) renderer->flush();
   try {
     render_fields(broken, next_frame);
+    if (renderer) renderer->flush();
   } catch (const std::exception& e) {
     progress.note("rockfrac run: could not draw the failed state: " + std::string(e.what()));
   }
