@@ -21,6 +21,7 @@
 
 #include "app/config/memory_estimate.h"
 #include "app/run/animation.h"
+#include "app/run/animation_stream.h"
 #include "app/run/checkpoint.h"
 #include "app/run/frame_schedule.h"
 #include "app/run/frame_views.h"
@@ -35,7 +36,7 @@
 #include "engine/probes.h"
 #include "engine/step.h"
 #include "render/frame_writer.h"
-#include "render/renderer.h"
+#include "render/async_renderer.h"
 
 namespace rockfrac::app {
 
@@ -60,6 +61,12 @@ std::string describe_changes(const std::vector<ConfigChange>& changes);
 std::string short_number(double v);
 
 }  // namespace run_loop_detail
+
+// The drawing thread (render/async_renderer.h) runs at this nice value and may be this many
+// frames behind the steps before the loop waits for it; the checkpoints (every
+// output.checkpoint_every frames) wait for every frame anyway (docs/performance.md "Frames").
+inline constexpr std::size_t kFramesDrawnAhead = 4;
+inline constexpr int kDrawingThreadNice = 19;
 
 struct RunLoop::Impl {
   Impl(const RunRequest& r, LoopIo loop_io)
@@ -91,8 +98,11 @@ struct RunLoop::Impl {
   // --- outputs
   AppendFile curves_file;
   std::size_t curves_written = 0;
-  std::unique_ptr<render::Renderer> renderer;
+  // Destroyed in reverse order: the renderer's thread hands its last images to the writer,
+  // whose workers hand their files to the stream.
+  std::unique_ptr<AnimationStream> animation_stream;
   std::unique_ptr<render::AsyncFrameWriter> writer;
+  std::unique_ptr<render::AsyncRenderer> renderer;
   ProgressLine progress;
   std::string message;
   bool message_error = false;
@@ -125,6 +135,7 @@ struct RunLoop::Impl {
   std::string summary_status() const;
   static bool stop_criteria_changed(const ConfigDiff& diff);
   void open_outputs();
+  void start_animation_stream();
   void remove_frames_from(std::int64_t first);
   void apply_threads();
 
@@ -152,6 +163,8 @@ struct RunLoop::Impl {
 
   // --- [finish] run_loop_finish.cpp
   int finish();
+  AnimationResult finish_animations();
+  std::vector<std::string> field_names() const;
   void write_final_checkpoint();
   void note_error(const std::string& what);
   SummaryWrite write_summary(const std::string& status);

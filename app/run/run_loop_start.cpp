@@ -95,8 +95,19 @@ void RunLoop::Impl::begin_run() {
   session_first_time = 0.0;
   write_summary("running");
   open_outputs();
+  start_animation_stream();
   curves.push_back(sample_curve_row(*model, state, scratch, config.probes.crack_damage));
   write_frame();
+}
+
+// A run from frame 0 encodes its animations as its frames come (app/run/animation_stream.h);
+// a restart's earlier stream ends here (its frames are in previous/), and a resumed session
+// has none: its animations are made from the PNG files at the end.
+void RunLoop::Impl::start_animation_stream() {
+  animation_stream.reset();
+  if (!renderer || !config.output.animation) return;
+  animation_stream =
+      AnimationStream::start(dir, field_names(), config.output.animation_fps, io.ffmpeg);
 }
 
 void RunLoop::Impl::resume() {
@@ -183,9 +194,12 @@ void RunLoop::Impl::open_outputs() {
     prepare_output_folder(dir / "frames");
     remove_temporary_files(dir / "frames");
     const OutputConfig& o = config.output;
-    if (!renderer || renderer->width() != o.image_width || renderer->height() != o.image_height)
-      renderer = std::make_unique<render::Renderer>(o.image_width, o.image_height);
     if (!writer) writer = std::make_unique<render::AsyncFrameWriter>();
+    if (!renderer || renderer->width() != o.image_width || renderer->height() != o.image_height) {
+      renderer.reset();  // its thread ends before the next one makes a context
+      renderer = std::make_unique<render::AsyncRenderer>(
+          o.image_width, o.image_height, kFramesDrawnAhead, kDrawingThreadNice);
+    }
   }
   std::error_code ec;
   if (fs::is_directory(dir / "vtk", ec)) remove_temporary_files(dir / "vtk");
