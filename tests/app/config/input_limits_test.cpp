@@ -113,7 +113,7 @@ TEST(InputLimits, IncludesOfDevicesFifosAndFoldersAreRefused) {
   const fs::path fifo = dir.path() / "fifo.toml";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   fs::create_directories(dir.path() / "folder.toml");
-  for (const std::string& target : {"/dev/zero", "/dev/urandom", "fifo.toml", "folder.toml"}) {
+  for (const char* target : {"/dev/zero", "/dev/urandom", "fifo.toml", "folder.toml"}) {
     SCOPED_TRACE(target);
     const fs::path file =
         dir.write("inc.toml", "schema_version = 1\ninclude = " + toml_quote(target) + "\n");
