@@ -30,9 +30,15 @@ struct PairOptions {
   const char* label = "none";
   KernelCorrection correction = KernelCorrection::none;
   double artificial_stress = 0.0;
+  // The discretisation candidates of issue 10 also change the arrangement and h/dx; 0 leaves
+  // the check's own h/dx (the paper's 1 unless the check sets another).
+  Arrangement arrangement = Arrangement::square;
+  double smoothing_length_ratio = 0.0;
   void apply(SimulationConfig& c) const {
     c.solver.kernel_correction = correction;
     c.solver.artificial_stress = artificial_stress;
+    c.lattice.arrangement = arrangement;
+    if (smoothing_length_ratio > 0.0) c.solver.smoothing_length_ratio = smoothing_length_ratio;
   }
 };
 // The paper's plain SPH first, then each correction, the artificial stress (0.3: Gray,
@@ -43,6 +49,12 @@ inline constexpr PairOptions kPairOptions[] = {
     {"bonet_lok", KernelCorrection::bonet_lok, 0.0},
     {"artificial stress 0.3", KernelCorrection::none, 0.3},
     {"bonet_lok + artificial stress 0.3", KernelCorrection::bonet_lok, 0.3}};
+// The candidates for the default discretisation (docs/discretisation.md, "Rotation study on the
+// default granite"): the hexagonal lattice at h = 1.3 dx, plain and with bonet_lok.
+inline constexpr PairOptions kDiscretisationCandidates[] = {
+    {"hexagonal, h = 1.3 dx", KernelCorrection::none, 0.0, Arrangement::hexagonal, 1.3},
+    {"hexagonal, h = 1.3 dx, bonet_lok", KernelCorrection::bonet_lok, 0.0, Arrangement::hexagonal,
+     1.3}};
 
 // A model with its state and scratch, ready to step.
 struct Simulation {

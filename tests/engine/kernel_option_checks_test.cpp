@@ -67,5 +67,31 @@ TEST(KernelOptionChecks, BrazilianDiscCentreStressMatchesTheClosedForm) {
   });
 }
 
+// The same checks on the candidates for the default discretisation (issue 10 acceptance 4),
+// each check printing its [measured] line for docs/verification.md. Check 4 runs at the candidate's
+// h/dx, whose wider free-edge band slows the pulse (tolerance 3 % x h/dx, as
+// ElasticWave.PulseInTheStripSlowsWithTheWidthOfTheEdgeBandAtWiderKernels).
+TEST(DiscretisationCandidateChecks, ClosedFormChecksThreeToSeven) {
+  for (const PairOptions& o : testing::kDiscretisationCandidates) {
+    std::printf("[candidate] %s\n", o.label);
+    // Fails check 3 (measured 1.34e-3 and 1.32e-3 against its 1e-3; the paper's lattice 7.7e-4):
+    // asserted as measured, so that a change is noticed (docs/verification.md).
+    const double energy = testing::band_limited_energy_error(o);
+    EXPECT_GT(energy, 1.0e-3) << o.label;
+    EXPECT_LT(energy, 2.0e-3) << o.label;
+    EXPECT_NEAR(testing::pulse_speed_error(o.smoothing_length_ratio, o), 0.0,
+                0.03 * o.smoothing_length_ratio)
+        << o.label;
+    int checked = 0;
+    EXPECT_LT(testing::rigid_rotation_principal_stress_error(checked, o), 0.01) << o.label;
+    EXPECT_GT(checked, 200) << o.label;
+    EXPECT_NEAR(testing::block_slope_over_youngs_modulus(o), 1.0, 0.05) << o.label;
+    const testing::DiscCentre d = testing::disc_centre_stress(o);
+    EXPECT_NEAR(d.sxx_ratio, 1.0, 0.10) << o.label;
+    EXPECT_NEAR(d.syy_ratio, 1.0, 0.10) << o.label;
+    EXPECT_NEAR(d.top_over_bottom, 1.0, 0.05) << o.label;
+  }
+}
+
 }  // namespace
 }  // namespace rockfrac
