@@ -98,12 +98,16 @@ void AnimationStream::feed(Feed& f) {
   if (input >= 0) close(input);  // the end of the encoder's input: it finishes its files
 }
 
-void AnimationStream::close_feeds(bool kill_encoders) {
+void AnimationStream::begin_closing() {
   {
     std::lock_guard lock(mutex_);
     closing_ = true;
   }
   changed_.notify_all();
+}
+
+void AnimationStream::close_feeds(bool kill_encoders) {
+  begin_closing();
   if (kill_encoders)
     for (const std::unique_ptr<Feed>& f : feeds_)
       if (f->encoder.pid > 0) {
@@ -146,11 +150,7 @@ void AnimationStream::remove_temporaries() const {
 std::optional<AnimationResult> AnimationStream::finish(std::int64_t frames,
                                                       const std::function<bool()>& interrupted) {
   finished_ = true;
-  {
-    std::lock_guard lock(mutex_);
-    closing_ = true;
-  }
-  changed_.notify_all();
+  begin_closing();
   raise_encoders_priority();
   // the encoders end once their feeders have closed the pipes; an interrupt kills them, which
   // ends a feeder blocked in a write (EPIPE)

@@ -71,6 +71,7 @@ class AnimationStream {
 
   AnimationStream(std::filesystem::path dir, std::vector<std::string> fields, double fps);
   void feed(Feed& f);                  // a feeder thread: waiting frames into the pipe
+  void begin_closing();                  // no frame comes after those waiting: feeders drain
   void close_feeds(bool kill_encoders);  // ends the feeders (and the encoders)
   std::vector<int> reap(const std::function<bool()>& interrupted);
   // The solver is done: the encoders' threads back to this thread's nice value, so that the

@@ -15,24 +15,14 @@
 #include "engine/material.h"
 #include "engine/materials/material_point.h"
 #include "engine/state.h"
+#include "tests/materials/tensile_point.h"
 
 namespace rockfrac {
 namespace {
 
 constexpr double kMPa = 1.0e6;
 
-MaterialPointConfig tensile_point(const MineralProperties& k, MaterialPointPath path,
-                                  double smoothing_length, const CrackConfig& crack) {
-  MaterialPointConfig c;
-  c.material = "utss_tensile_damage";
-  c.mineral = k;
-  c.path = path;
-  c.smoothing_length = smoothing_length;
-  c.crack = crack;
-  c.free_lateral = true;
-  c.increments = 4000;
-  return c;
-}
+using testing::tensile_point;
 
 std::vector<CrackConfig> well_posed_options() {
   CrackConfig directional_stress;
@@ -53,15 +43,9 @@ TEST(TensileCrack, SofteningCurveDissipatesTheFractureEnergyAtTwoResolutions) {
         SCOPED_TRACE(k.name + ", h = " + std::to_string(h) + ", " +
                      (crack.model == CrackModel::isotropic ? "isotropic" : "directional") +
                      (crack.driver == CrackDriver::strain ? " strain" : " stress"));
-        MaterialPointConfig c = tensile_point(k, MaterialPointPath::uniaxial_tension, h, crack);
-        const double ultimate = crack::ultimate_crack_strain(k.fracture_energy,
-                                                             k.tensile_strength, h);
-        c.final_strain = 1.2 * ultimate + k.tensile_strength / k.youngs_modulus;
-        const MaterialPointResult r = run_material_point(c);
-        double peak = 0.0;
-        for (const auto& row : r.rows) peak = std::max(peak, row.sxx);
+        const MaterialPointResult r = testing::tension_past_softening(k, h, crack);
         const MaterialPointRow& last = r.rows.back();
-        EXPECT_NEAR(peak, k.tensile_strength, 0.01 * k.tensile_strength);
+        EXPECT_NEAR(testing::peak_sxx(r), k.tensile_strength, 0.01 * k.tensile_strength);
         EXPECT_NEAR(last.dissipation * 2.0 * h, k.fracture_energy, 0.05 * k.fracture_energy);
         EXPECT_EQ(last.tensile_damage, 1.0);
         EXPECT_NEAR(last.sxx, 0.0, 1e-6 * k.tensile_strength);

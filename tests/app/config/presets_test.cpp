@@ -4,13 +4,11 @@
 // back exactly, so that the paper's study stays reproducible bit for bit.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <string>
 
 #include "app/config/scenario.h"
 #include "app/config/sweep.h"
-#include "engine/materials/material_point.h"
-#include "engine/materials/tensile_crack.h"
+#include "tests/materials/tensile_point.h"
 #include "tests/app/support/test_support.h"
 
 namespace rockfrac::app {
@@ -103,20 +101,9 @@ TEST(DefaultGranite, SofteningCurveDissipatesTheFractureEnergyAtTwoResolutions) 
   for (const MineralProperties& k : shipped.minerals) {
     for (const double h : {0.4e-3, 0.2e-3}) {
       SCOPED_TRACE(k.name + ", h = " + std::to_string(h));
-      MaterialPointConfig c;
-      c.material = shipped.solver.material;
-      c.mineral = k;
-      c.crack = shipped.solver.crack;
-      c.path = MaterialPointPath::uniaxial_tension;
-      c.smoothing_length = h;
-      c.free_lateral = true;
-      c.increments = 4000;
-      const double ultimate = crack::ultimate_crack_strain(k.fracture_energy, k.tensile_strength, h);
-      c.final_strain = 1.2 * ultimate + k.tensile_strength / k.youngs_modulus;
-      const MaterialPointResult r = run_material_point(c);
-      double peak = 0.0;
-      for (const MaterialPointRow& row : r.rows) peak = std::max(peak, row.sxx);
-      EXPECT_NEAR(peak, k.tensile_strength, 0.01 * k.tensile_strength);
+      ASSERT_EQ(shipped.solver.material, "utss_tensile_damage");
+      const MaterialPointResult r = testing::tension_past_softening(k, h, shipped.solver.crack);
+      EXPECT_NEAR(testing::peak_sxx(r), k.tensile_strength, 0.01 * k.tensile_strength);
       EXPECT_NEAR(r.rows.back().dissipation * 2.0 * h, k.fracture_energy, 0.05 * k.fracture_energy);
       EXPECT_EQ(r.rows.back().tensile_damage, 1.0);
     }
