@@ -107,9 +107,11 @@ struct ProbeConfig {
   int fragment_min_particles = 10;  // fragments of the summary count from this size up
   // The first gap (the paper's "blank areas formed by particle separations"): a connected set
   // of gap_pairs neighbour pairs whose separation grew by more than gap_opening dx (engine/
-  // analysis.h find_gaps), checked with the crack. [DEFAULT: 0.1 dx, 20-100 x the elastic
-  // stretch at the peak; P: at least 5]
-  double gap_opening = 0.1;
+  // analysis.h find_gaps), checked with the crack. [DEFAULT: 0.02 dx = 8 um at the paper's
+  // dx = 0.4 mm, about the critical opening w_c = 2 G_f / f_t of the default granite's
+  // feldspar (7.1 um), where a crack band is traction-free; 4-20 x the elastic stretch of a
+  // pair at the peak; docs/tensile_rates.md. Before issue 11's choice: 0.1 dx. P: at least 5]
+  double gap_opening = 0.02;
   int gap_pairs = 5;
   // The damage onset: the first onset_particles particles with D > 0 (engine/analysis.h
   // damage_onset), checked every step until found [DEFAULT: issue 11 acceptance 3].

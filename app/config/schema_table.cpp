@@ -469,9 +469,11 @@ void add_probe_keys(std::vector<Param>& t) {
                        Reload::live, "[P: docs/materials.md §1.5]",
                        "Damage from which a particle counts as cracked."));
   t.push_back(quantity("probes.gap_opening", FIELD(probes.gap_opening), "", left_open(0, 10),
-                       Reload::live, "[DEFAULT]",
+                       Reload::live, "[DEFAULT: about w_c = 2 G_f / f_t at dx = 0.4 mm]",
                        "A neighbour pair has opened when its separation grew by this fraction "
-                       "of dx (the first gap, docs/usage.md \"Probes\")."));
+                       "of dx (the first gap, docs/usage.md \"Probes\"); 0.02 dx = 8 um at the "
+                       "paper's dx, about the critical opening of a traction-free crack band "
+                       "(feldspar 7.1 um, docs/tensile_rates.md); 0.1 before issue 11's choice."));
   t.push_back(integer("probes.gap_pairs", FIELD(probes.gap_pairs), closed(1, 1e9), Reload::live,
                       "[P: 5]", "The first gap: a connected set of this many opened pairs."));
   t.push_back(integer("probes.onset_particles", FIELD(probes.onset_particles), closed(1, 1e9),

@@ -50,19 +50,24 @@ std::vector<ReportCheck> disc_fragments(const TestSeries& s) {
                    " fragments of >= " + std::to_string(low.summary.fragment_min_particles) +
                    " particles";
   checks.push_back(split);
-  ReportCheck more{"3b", "at the highest rate the disc breaks into more fragments, with damaged "
+  // "Crushed zones at the two loading boundaries": UTSS (shear/crushing) damage, not the split
+  // crack, which crosses both platen zones at every rate (report_runs.h).
+  ReportCheck more{"3b", "at the highest rate the disc breaks into more fragments, with crushed "
                    "zones at the platens", "", false};
   more.holds = high.summary.fragments > low.summary.fragments &&
-               high.platen_zone_cracked > low.platen_zone_cracked &&
-               high.platen_zone_cracked > high.interior_cracked;
+               high.platen_zone_crushed > low.platen_zone_crushed &&
+               high.platen_zone_crushed > high.interior_crushed;
+  auto percent = [](double share) { return fixed(100 * share, 1) + " %"; };
   more.measured = "fragments " + std::to_string(high.summary.fragments) + " at " +
                   rate_text(high.summary.strain_rate) + " vs " +
                   std::to_string(low.summary.fragments) + " at " +
-                  rate_text(low.summary.strain_rate) + "; cracked within 5 mm of the platens " +
-                  fixed(100 * high.platen_zone_cracked, 1) + " % vs " +
-                  fixed(100 * low.platen_zone_cracked, 1) + " %, elsewhere " +
-                  fixed(100 * high.interior_cracked, 1) + " % vs " +
-                  fixed(100 * low.interior_cracked, 1) + " %";
+                  rate_text(low.summary.strain_rate) + "; crushed (D_s >= 0.99) within 5 mm of "
+                  "the platens " + percent(high.platen_zone_crushed) + " vs " +
+                  percent(low.platen_zone_crushed) + ", elsewhere " +
+                  percent(high.interior_crushed) + " vs " + percent(low.interior_crushed) +
+                  "; cracked (D >= 0.99) within 5 mm " + percent(high.platen_zone_cracked) +
+                  " vs " + percent(low.platen_zone_cracked) + ", elsewhere " +
+                  percent(high.interior_cracked) + " vs " + percent(low.interior_cracked);
   checks.push_back(more);
   return checks;
 }

@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include "app/config/scenario.h"
 #include "app/run/checkpoint.h"
@@ -79,24 +81,34 @@ void measure_curves(const std::vector<CurveRow>& curves, const RunResult& r, Rep
     }
 }
 
+// The fractions of particles with field >= cracked_damage within platen_zone_depth of the
+// top-most or bottom-most particle (first) and elsewhere (second).
+std::pair<double, double> platen_zone_shares(const State& s, const std::vector<double>& field) {
+  const double y_top = *std::max_element(s.y.begin(), s.y.end());
+  const double y_bottom = *std::min_element(s.y.begin(), s.y.end());
+  std::size_t zone = 0, zone_hits = 0, hits = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const bool in_zone = s.y[i] > y_top - platen_zone_depth || s.y[i] < y_bottom + platen_zone_depth;
+    const bool hit = field[i] >= cracked_damage;
+    zone += in_zone;
+    zone_hits += in_zone && hit;
+    hits += hit;
+  }
+  const std::size_t rest = s.size() - zone;
+  return {zone ? static_cast<double>(zone_hits) / static_cast<double>(zone) : 0.0,
+          rest ? static_cast<double>(hits - zone_hits) / static_cast<double>(rest) : 0.0};
+}
+
 void measure_final_state(const State& s, const RunResult& r, ReportRun& run) {
   const std::size_t n = s.size();
   if (n == 0) return;
-  const double y_top = *std::max_element(s.y.begin(), s.y.end());
-  const double y_bottom = *std::min_element(s.y.begin(), s.y.end());
-  std::size_t zone = 0, zone_cracked = 0, cracked = 0;
+  std::tie(run.platen_zone_cracked, run.interior_cracked) = platen_zone_shares(s, s.damage);
+  // The UTSS (shear/crushing) damage: its own field beside the tensile channel, D otherwise.
+  const bool two_channels = run.config.simulation.solver.material == "utss_tensile_damage";
+  std::tie(run.platen_zone_crushed, run.interior_crushed) =
+      platen_zone_shares(s, two_channels ? s.shear_damage : s.damage);
   double x_mean = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool in_zone = s.y[i] > y_top - platen_zone_depth || s.y[i] < y_bottom + platen_zone_depth;
-    const bool is_cracked = s.damage[i] >= cracked_damage;
-    zone += in_zone;
-    zone_cracked += in_zone && is_cracked;
-    cracked += is_cracked;
-    x_mean += s.x[i] / static_cast<double>(n);
-  }
-  run.platen_zone_cracked = zone ? static_cast<double>(zone_cracked) / zone : 0.0;
-  run.interior_cracked =
-      n > zone ? static_cast<double>(cracked - zone_cracked) / static_cast<double>(n - zone) : 0.0;
+  for (std::size_t i = 0; i < n; ++i) x_mean += s.x[i] / static_cast<double>(n);
 
   const Components c = fragment_components(s, r.spacing, cracked_damage);
   std::vector<int> order(c.size.size());

@@ -16,6 +16,12 @@
 // - platen zone damage: the fraction of cracked particles (D >= 0.99) within
 //   platen_zone_depth (5 mm) of the top-most or bottom-most particle at the end, and the
 //   same fraction in the rest of the specimen;
+// - platen zone crushing: the same two fractions for the UTSS (shear/crushing) damage,
+//   D_s >= 0.99: the field shear_damage of utss_tensile_damage, whose tensile cracks are the
+//   separate channel, and D itself for the one-mechanism models (utss_damage), where every
+//   crack is UTSS damage. The paper's "crushed zones at the two loading boundaries" (A3) are
+//   this measure; the cracked share also counts the split crack, which runs through both
+//   platen zones at every rate;
 // - main fragments: fragments (engine/analysis.h) of at least main_fragment_share (10 %) of
 //   the particles; for the disc, whether the two largest lie on opposite sides of the
 //   loaded (vertical) diameter through the specimen's centroid.
@@ -61,6 +67,8 @@ struct ReportRun {
   bool damage_onset_before_peak = false;
   double platen_zone_cracked = 0.0;    // fraction cracked within platen_zone_depth
   double interior_cracked = 0.0;       // fraction cracked elsewhere
+  double platen_zone_crushed = 0.0;    // fraction with D_s >= 0.99 within platen_zone_depth
+  double interior_crushed = 0.0;       // the same elsewhere
   int main_fragments = 0;
   bool split_along_loaded_diameter = false;  // the two largest main fragments either side
 };

@@ -13,7 +13,8 @@
 //   pressure_dif_by_reference*, fragments, status, stop_reason, nominal_strain_at_peak*,
 //   strain_rate_at_peak_per_s*, first_crack_before_peak*, damage_onset_fraction_of_peak*,
 //   main_fragments*, largest_fragment*, platen_force_mismatch*, rising_branch_mismatch*,
-//   platen_zone_cracked*, interior_cracked*, particles*, steps*, wall_s*
+//   platen_zone_cracked*, interior_cracked*, platen_zone_crushed*, interior_crushed*,
+//   particles*, steps*, wall_s*
 // The CSV holds SI values (the shortest text that reads back exactly; ratios with 4
 // decimals), an empty cell where a value is unknown; the markdown holds display units (kN/m,
 // MPa, us; 4 significant digits) and "-" where a value is unknown.

@@ -54,7 +54,7 @@ TEST(RunTracker, RecordsTheOnsetTheFirstGapAndThePlatenBalanceUpToThePeak) {
   // on until the halves have moved apart (the force stop would end it first)
   c.simulation.loading.stop_post_peak_fraction = 0.0;
   c.simulation.loading.stop_post_peak_strain_ratio = 3.0;
-  c.probes.gap_opening = 0.05;  // the default 0.1 dx (0.1 mm here) does not open within 3 x
+  c.probes.gap_opening = 0.05;  // 0.05 dx = 50 um here: a gap that has opened well past w_c
   const Model m = build_model(c.simulation, build_specimen(c.simulation));
   State s = initial_state(m);
   Scratch w = make_scratch(m);

@@ -141,6 +141,8 @@ TEST(ReportChecks, EachFindingCanFail) {
   rising.dynamic.back().summary.fragments = 9;
   rising.dynamic.back().platen_zone_cracked = 0.3;
   rising.dynamic.back().interior_cracked = 0.1;
+  rising.dynamic.back().platen_zone_crushed = 0.2;  // A3's crushed zones (3b)
+  rising.dynamic.back().interior_crushed = 0.05;
   rising.dynamic.front().main_fragments = 2;
   rising.dynamic.front().split_along_loaded_diameter = true;
   rising.dynamic.front().summary.fragments = 2;
@@ -160,6 +162,27 @@ TEST(ReportChecks, EachFindingCanFail) {
     EXPECT_FALSE(check(failing, id).holds) << id << ": " << check(failing, id).measured;
   EXPECT_NE(check(failing, "5-brazilian").measured.find("6.0 % at 10 /s"), std::string::npos)
       << check(failing, "5-brazilian").measured;
+}
+
+// A3's crushed zones are the UTSS (shear/crushing) damage at the platens: a high-rate disc whose
+// platen zones hold more of the split crack (D >= 0.99) but less crushing does not show them.
+TEST(ReportChecks, CrushedZonesAreShearDamageNotTheSplitCrack) {
+  TestSeries s = study({4.0, 5.0, 6.0});
+  s.dynamic.back().summary.fragments = 9;
+  s.dynamic.front().summary.fragments = 2;
+  s.dynamic.back().platen_zone_cracked = 0.4;  // more cracked at the platens than at the low rate
+  s.dynamic.front().platen_zone_cracked = 0.2;
+  s.dynamic.back().platen_zone_crushed = 0.01;  // but less crushed
+  s.dynamic.front().platen_zone_crushed = 0.02;
+  EXPECT_FALSE(check(report_checks({s}), "3b").holds) << check(report_checks({s}), "3b").measured;
+  s.dynamic.back().platen_zone_crushed = 0.05;
+  s.dynamic.back().interior_crushed = 0.06;  // crushed everywhere, not at the platens
+  EXPECT_FALSE(check(report_checks({s}), "3b").holds);
+  s.dynamic.back().interior_crushed = 0.001;
+  const ReportCheck held = check(report_checks({s}), "3b");
+  EXPECT_TRUE(held.holds) << held.measured;
+  EXPECT_NE(held.measured.find("crushed (D_s >= 0.99) within 5 mm of the platens 5.0 % vs 2.0 %"),
+            std::string::npos) << held.measured;
 }
 
 }  // namespace
