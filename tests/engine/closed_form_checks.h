@@ -247,17 +247,27 @@ inline double worst_energy_error(Simulation& sim, int steps) {
 // random velocity field: the largest relative error of the total energy over 1000 steps. The
 // semi-discrete equations conserve sum m (v^2/2 + e) exactly (stages.cpp); what is left is the
 // O(dt^2) error of the leap-frog scheme at the paper's Courant number 0.3.
-inline double band_limited_energy_error(const PairOptions& options = {}) {
+// With same_time_step, a discretisation with h = r dx runs at the Courant number 0.3 / r and
+// for 1000 r steps: the paper's time step dt = 0.3 dx / c over the paper's simulated time, so
+// the error compares the discretisations and not their time steps (dt = C h / c grows with h).
+inline double band_limited_energy_error(const PairOptions& options = {},
+                                        bool same_time_step = false) {
   SimulationConfig c = homogeneous_config(SampleShape::rectangle, LoadingTest::none);
   c.sample.rectangle_width = 16e-3;  // 40 x 40 particles
   c.sample.rectangle_height = 16e-3;
   c.solver.smoothing = 0.0;
   options.apply(c);
+  int steps = 1000;
+  if (same_time_step) {
+    const double r = c.solver.smoothing_length_ratio;
+    c.solver.courant /= r;
+    steps = static_cast<int>(std::lround(1000 * r / 10)) * 10;
+  }
   Simulation sim(c);
   set_band_limited_random_velocity(sim, 42);
-  const double worst = worst_energy_error(sim, 1000);
-  std::printf("[measured] band-limited random field: energy error over 1000 steps %.3e\n",
-              worst);
+  const double worst = worst_energy_error(sim, steps);
+  std::printf("[measured] band-limited random field: energy error over %d steps at C = %.4f %.3e\n",
+              steps, c.solver.courant, worst);
   return worst;
 }
 

@@ -72,6 +72,7 @@ TEST(KernelOptionChecks, BrazilianDiscCentreStressMatchesTheClosedForm) {
 // h/dx, whose wider free-edge band slows the pulse (tolerance 3 % x h/dx, as
 // ElasticWave.PulseInTheStripSlowsWithTheWidthOfTheEdgeBandAtWiderKernels).
 TEST(DiscretisationCandidateChecks, ClosedFormChecksThreeToSeven) {
+  const double paper_energy_error = testing::band_limited_energy_error();  // square, h = dx
   for (const PairOptions& o : testing::kDiscretisationCandidates) {
     std::printf("[candidate] %s\n", o.label);
     // Fails check 3 (measured 1.34e-3 and 1.32e-3 against its 1e-3; the paper's lattice 7.7e-4):
@@ -79,6 +80,11 @@ TEST(DiscretisationCandidateChecks, ClosedFormChecksThreeToSeven) {
     const double energy = testing::band_limited_energy_error(o);
     EXPECT_GT(energy, 1.0e-3) << o.label;
     EXPECT_LT(energy, 2.0e-3) << o.label;
+    // The excess is the time step's, not the discretisation's: dt = C h / c is 1.3 times the
+    // paper's, and the leap-frog error is O(dt^2) (1.3^2 x 7.7e-4 = 1.30e-3). At the paper's
+    // time step over the paper's time (C = 0.3 / 1.3, 1300 steps) the error is the paper's or
+    // smaller (measured 7.65e-4 and 7.30e-4 against 7.70e-4).
+    EXPECT_LE(testing::band_limited_energy_error(o, true), paper_energy_error) << o.label;
     EXPECT_NEAR(testing::pulse_speed_error(o.smoothing_length_ratio, o), 0.0,
                 0.03 * o.smoothing_length_ratio)
         << o.label;
