@@ -21,3 +21,12 @@ rockfrac_add_test(reproduction_checks
   FIXTURE reproduction)
 target_compile_definitions(reproduction_checks PRIVATE
   ROCKFRAC_REPRODUCTION_DIR="${ROCKFRAC_REPRODUCTION_DIR}")
+
+# scripts/compare_studies.py (the side-by-side tables of docs/reproduction.md) on the copies of
+# the dx = 1 mm reports kept in docs/: the paper preset's and the default's 200 /s disc strengths.
+add_test(NAME compare_studies.script
+  COMMAND python3 "${PROJECT_SOURCE_DIR}/scripts/compare_studies.py"
+          "${PROJECT_SOURCE_DIR}/docs/images/reproduction_1mm/paper_"
+          "${PROJECT_SOURCE_DIR}/docs/images/reproduction_1mm/default_")
+set_tests_properties(compare_studies.script PROPERTIES LABELS app
+  PASS_REGULAR_EXPRESSION "[|] brazilian [|] 200 [|] 15[.]54 / [*][*]60[.]08[*][*] [|]")
