@@ -341,7 +341,9 @@ std::string dif_script(const FigureInputs& in, const fs::path& png, const fs::pa
   }
   std::ostringstream s;
   s << gp_terminal(png, 1400, 620) << "set key inside top left font ',10' box opaque\n"
-       "set yrange [0:*]\nset multiplot layout 1,2 title 'Dynamic increase factors "
+       // headroom above the largest DIF for the key, which sits over the top of the panel
+       "set yrange [0:*]\nset offsets 0, 0, graph 0.3, 0\n"
+       "set multiplot layout 1,2 title 'Dynamic increase factors "
        "(paper Fig. 14)' font ',14'\nset logscale x\nset xrange [0.05:400]\n"
        "set xlabel 'strain rate [1/s]'\nset ylabel 'DIF'\n";
   if (fcs > 0)
