@@ -83,8 +83,12 @@ ReportCheck first_crack_earlier(const TestSeries& s) {
   };
   const RunResult& low = s.dynamic.front().summary;
   const RunResult& high = s.dynamic.back().summary;
-  c.holds = low.first_crack_before_peak && high.first_crack_before_peak &&
-            high.first_crack_fraction < low.first_crack_fraction;
+  // The high-rate crack must come before its peak (the paper's 58-85 % of P_max). It is earlier
+  // than a low-rate crack that comes after its own peak (on the falling branch, whatever the
+  // fraction there), and than one before the peak at a higher fraction.
+  c.holds = high.has_first_crack && high.first_crack_before_peak &&
+            (!low.has_first_crack || !low.first_crack_before_peak ||
+             high.first_crack_fraction < low.first_crack_fraction);
   std::vector<std::string> all;
   for (const ReportRun& r : s.dynamic) all.push_back(describe(r.summary));
   c.measured = join(all, "; ");

@@ -164,6 +164,28 @@ TEST(ReportChecks, EachFindingCanFail) {
       << check(failing, "5-brazilian").measured;
 }
 
+// A4: a crack before the peak at the highest rate is earlier than one after the peak at the
+// lowest rate, whatever the fraction of the peak on the falling branch; one after the peak at
+// the highest rate is never earlier.
+TEST(ReportChecks, ACrackBeforeThePeakIsEarlierThanOneAfterIt) {
+  TestSeries s = study({4.0, 5.0, 6.0});
+  RunResult& low = s.dynamic.front().summary;
+  RunResult& high = s.dynamic.back().summary;
+  low.first_crack_before_peak = false;
+  low.first_crack_fraction = 0.5;  // after the peak, on the falling branch
+  high.first_crack_fraction = 0.7;
+  EXPECT_TRUE(check(report_checks({s}), "4-brazilian").holds);
+  high.first_crack_before_peak = false;
+  EXPECT_FALSE(check(report_checks({s}), "4-brazilian").holds);
+  high.first_crack_before_peak = true;
+  low.first_crack_before_peak = true;  // both before: the fractions decide
+  EXPECT_FALSE(check(report_checks({s}), "4-brazilian").holds);
+  low.first_crack_fraction = 0.9;
+  EXPECT_TRUE(check(report_checks({s}), "4-brazilian").holds);
+  high.has_first_crack = false;
+  EXPECT_FALSE(check(report_checks({s}), "4-brazilian").holds);
+}
+
 // A3's crushed zones are the UTSS (shear/crushing) damage at the platens: a high-rate disc whose
 // platen zones hold more of the split crack (D >= 0.99) but less crushing does not show them.
 TEST(ReportChecks, CrushedZonesAreShearDamageNotTheSplitCrack) {
