@@ -13,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -89,6 +90,13 @@ struct CrackPlanes {
   std::array<int, crack_plane_bins> histogram{};  // particles per 5-degree bin
 };
 CrackPlanes crack_planes(const Model& m, const State& s, double threshold = 0.99);
+
+// The UTSS (shear/crushing) damage of a state under the material named `material`: the field
+// shear_damage of "utss_tensile_damage", whose tensile cracks are the other channel, and D of
+// the one-mechanism models ("utss_damage": every crack is UTSS damage; "elastic": 0).
+inline const std::vector<double>& crushing_damage(const State& s, std::string_view material) {
+  return material == "utss_tensile_damage" ? s.shear_damage : s.damage;
+}
 
 // Particles in the largest 8-connected set with D >= threshold (0 when none is cracked).
 int largest_crack(const Model& m, const State& s, double threshold = 0.99);

@@ -103,10 +103,8 @@ void measure_final_state(const State& s, const RunResult& r, ReportRun& run) {
   const std::size_t n = s.size();
   if (n == 0) return;
   std::tie(run.platen_zone_cracked, run.interior_cracked) = platen_zone_shares(s, s.damage);
-  // The UTSS (shear/crushing) damage: its own field beside the tensile channel, D otherwise.
-  const bool two_channels = run.config.simulation.solver.material == "utss_tensile_damage";
   std::tie(run.platen_zone_crushed, run.interior_crushed) =
-      platen_zone_shares(s, two_channels ? s.shear_damage : s.damage);
+      platen_zone_shares(s, crushing_damage(s, run.config.simulation.solver.material));
   double x_mean = 0.0;
   for (std::size_t i = 0; i < n; ++i) x_mean += s.x[i] / static_cast<double>(n);
 
