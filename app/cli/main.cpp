@@ -14,21 +14,27 @@
 
 namespace {
 
-// OpenMP threads that wait by spinning take the cores llvmpipe renders with, and on a
-// shared machine they made the solver 20x slower (docs/performance.md "Game loop").
-// libgomp reads OMP_WAIT_POLICY once, when it is loaded, so the variable is set and the
-// program started again when the caller did not choose a policy.
-void exec_with_passive_openmp_wait(char** argv) {
-  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
-  setenv("OMP_WAIT_POLICY", "passive", 1);
+// How OpenMP threads wait between the ~11 parallel loops of a step (docs/performance.md
+// "OpenMP waits"). libgomp's default spins ~300,000 times before sleeping: on a shared machine
+// that made the solver 20x slower (docs/performance.md "Game loop"). Sleeping at once
+// (OMP_WAIT_POLICY=passive, the choice until 2026-12-24) costs a wake-up of ~60 us per loop on
+// this VM, a third of a 2-thread step. A short spin (GOMP_SPINCOUNT=1000) before sleeping
+// keeps both: 1.37x the passive step on an idle 2-core machine, about 0.8x passive only
+// when two 2-thread runs share 2 cores. libgomp reads the variables once, when it is
+// loaded, so they are set and the program started again when the caller chose neither.
+constexpr const char* kOpenMpSpinCount = "1000";
+
+void exec_with_short_openmp_spin(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr) return;
+  setenv("GOMP_SPINCOUNT", kOpenMpSpinCount, 1);
   execv("/proc/self/exe", argv);  // returns only on failure: then go on as we are
 }
 
-// `run`, `sweep` and `calibrate` poll SIGINT and SIGTERM (app/sys/process.h InterruptSignals). They are
-// blocked from the first instruction, before the re-exec above (the mask survives execv)
-// and the reading of the scenario, so that a Ctrl-C in the first milliseconds is handled
-// like any later one (exit 130 after the first frame) instead of killing the process by the
-// default action. Every other command keeps the default: Ctrl-C ends it at once.
+// `run`, `sweep` and `calibrate` poll SIGINT and SIGTERM (app/sys/process.h InterruptSignals). They
+// are blocked from the first instruction, before the re-exec above (the mask survives execv) and
+// the reading of the scenario, so that a Ctrl-C in the first milliseconds is handled like any later
+// one (exit 130 after the first frame) instead of killing the process by the default action. Every
+// other command keeps the default: Ctrl-C ends it at once.
 void block_interrupts_for_polling_commands(int argc, char** argv) {
   const std::string_view command = argc > 1 ? argv[1] : "";
   sigset_t interrupts;
@@ -43,7 +49,7 @@ void block_interrupts_for_polling_commands(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   block_interrupts_for_polling_commands(argc, argv);
-  exec_with_passive_openmp_wait(argv);
+  exec_with_short_openmp_spin(argv);
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   rockfrac::app::CommandHooks hooks = rockfrac::app::standard_hooks(
