@@ -66,6 +66,25 @@ class CubicSplineKernel {
     }
   }
 
+  // evaluate() on every lane of a GCC vector of doubles V (the pair loop's four pairs at a
+  // time, issue 12). Each lane does evaluate()'s operations in the same order; both pieces are
+  // computed and each lane takes its own, so the results are bitwise evaluate()'s without a
+  // branch on q (at h = dx the nearest neighbours sit at q ~ 1, where that branch is a coin
+  // toss). A lane's unchosen piece may be infinite (r = 0); it is never read.
+  template <class V>
+  [[gnu::always_inline]] void evaluate_lanes(V r, V& w, V& gradient) const {
+    const V q = r * inv_h_;
+    const V t = 2.0 - q;
+    const V w_inner = norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const V gradient_inner = inner_gradient_ * (-3.0 + 2.25 * q);
+    const V w_outer = outer_w_ * t * t * t;
+    const V gradient_outer = outer_gradient_ * t * t / r;
+    const V zero = {};
+    const auto inner = q < 1.0, outer = q < 2.0;
+    w = inner ? w_inner : (outer ? w_outer : zero);
+    gradient = inner ? gradient_inner : (outer ? gradient_outer : zero);
+  }
+
   // (dW/dr) / r [1/m^4], so that grad_i W_ij = gradient_factor(r) * (x_i - x_j).
   // Finite at r -> 0 for q < 1: (dW/dr)/r = alpha_D/h^2 (-3 + 2.25 q).
   double gradient_factor(double r) const {

@@ -254,6 +254,7 @@ Scratch make_scratch(const Model& m, double skin_fraction) {
 #define ROCKFRAC_SIZE_PAIR_FIELD(name, unit, doc) p.name.assign(items, 0.0);
   ROCKFRAC_PAIR_INPUT_FIELDS(ROCKFRAC_SIZE_PAIR_FIELD)
 #undef ROCKFRAC_SIZE_PAIR_FIELD
+  w.pair_records.assign(static_cast<std::size_t>(items) * kPairRecordDoubles, 0.0);
   std::copy(m.mass.begin(), m.mass.end(), p.mass.begin());
   std::copy(m.sound_speed.begin(), m.sound_speed.end(), p.sound_speed.begin());
 #define ROCKFRAC_SIZE_SCRATCH_FIELD(name, extent, unit, doc) assign_zeros(w.name, n);

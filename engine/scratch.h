@@ -111,6 +111,10 @@ const char* stage_name(Stage stage);
   X(smooth_rho, , "kg/m^3", "smoothed density")                                         \
   X(smooth_e, , "J/kg", "smoothed specific internal energy")
 
+// Doubles per item of Scratch::pair_records: x, y, vx, vy | m, V, rho, c | sxx/rho^2, syy/rho^2,
+// sxy/rho^2, 0.
+inline constexpr int kPairRecordDoubles = 12;
+
 struct Scratch {
   CellGrid grid;
   CandidateRows candidates;
@@ -121,6 +125,10 @@ struct Scratch {
   std::vector<double> name extent;  // [unit] doc
   ROCKFRAC_SCRATCH_PARTICLE_FIELDS(ROCKFRAC_DECLARE_SCRATCH_FIELD)
 #undef ROCKFRAC_DECLARE_SCRATCH_FIELD
+  // Per item, the fields the default pair sums read of a neighbour, packed into one record of
+  // kPairRecordDoubles (stages.cpp store_pair_record): three 4-lane loads instead of eleven
+  // scattered ones.
+  std::vector<double> pair_records;
   PlatenForces platen_forces;
   double max_signal_speed = 0.0;  // max_i (c_i + |v_i|) after the last step [m/s]
   // wall-clock seconds spent in each stage since the scratch was made (profiling only)

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "engine/jaws.h"
@@ -391,6 +392,193 @@ template <KernelCorrection kCorrection, bool kArtificialStress>
   }
 }
 
+// --- Four pairs at a time (issue 12): the default pair sums (no kernel correction, no
+// artificial stress), bitwise those of add_pair<none, false>.
+// - Double4 holds one pair (i, j) per lane. Each lane does add_pair's operations in the same
+//   order. Both pieces of the kernel and the viscosity are computed, and each lane takes its own.
+// - A neighbour's fields come from its packed record (Scratch::pair_records): three 4-lane loads
+//   and a transpose, not eleven scattered loads and inserts.
+// - The lanes' terms are transposed back and added to the row's sums one lane at a time, in
+//   ascending j, four sums per vector add: each sum gets add_pair's terms in add_pair's order.
+// So the rates are bitwise the pair-by-pair loop's (the golden hashes and the Determinism tests
+// check it), with no branch on q or on the sign of v.x to mispredict.
+// The 4-lane helpers are always inlined into the two variants below, so no Double4 crosses a
+// call and GCC's note on the AVX calling convention (-Wpsabi) does not apply.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+using Double4 = double __attribute__((vector_size(32)));
+using Lanes4 = long long __attribute__((vector_size(32)));  // shuffle masks
+
+// The 4 x 4 transpose of the rows a, b, c, d (afterwards a holds their first elements, ...).
+[[gnu::always_inline]] inline void transpose(Double4& a, Double4& b, Double4& c, Double4& d) {
+  const Double4 t0 = __builtin_shuffle(a, b, Lanes4{0, 4, 2, 6});  // a0 b0 a2 b2
+  const Double4 t1 = __builtin_shuffle(a, b, Lanes4{1, 5, 3, 7});  // a1 b1 a3 b3
+  const Double4 t2 = __builtin_shuffle(c, d, Lanes4{0, 4, 2, 6});
+  const Double4 t3 = __builtin_shuffle(c, d, Lanes4{1, 5, 3, 7});
+  a = __builtin_shuffle(t0, t2, Lanes4{0, 1, 4, 5});
+  b = __builtin_shuffle(t1, t3, Lanes4{0, 1, 4, 5});
+  c = __builtin_shuffle(t0, t2, Lanes4{2, 3, 6, 7});
+  d = __builtin_shuffle(t1, t3, Lanes4{2, 3, 6, 7});
+}
+
+[[gnu::always_inline]] inline Double4 load4(const double* from) {
+  Double4 v;
+  std::memcpy(&v, from, sizeof v);
+  return v;
+}
+
+bool uses_pair_records(const Model& m) {
+  return m.solver.kernel_correction == KernelCorrection::none &&
+         !(m.solver.artificial_stress > 0.0);
+}
+
+// Item k's record (scratch.h kPairRecordDoubles).
+void store_pair_record(const PairInputs& p, double* records, int k) {
+  double* r = records + static_cast<std::size_t>(k) * kPairRecordDoubles;
+  r[0] = p.x[k], r[1] = p.y[k], r[2] = p.vx[k], r[3] = p.vy[k];
+  r[4] = p.mass[k], r[5] = p.volume[k], r[6] = p.rho[k], r[7] = p.sound_speed[k];
+  r[8] = p.sxx_rho2[k], r[9] = p.syy_rho2[k], r[10] = p.sxy_rho2[k], r[11] = 0.0;
+}
+
+// The records of the reals [r) and of this thread's share of the active ghosts; called by
+// every thread of the pair sums' parallel region, which waits for all of them before any row.
+void store_pair_records(Scratch& w, Range r) {
+  for (int i = r.begin; i < r.end; ++i) store_pair_record(w.pair, w.pair_records.data(), i);
+  const std::vector<int>& active = w.ghosts.active;
+#pragma omp for schedule(static) nowait
+  for (std::size_t k = 0; k < active.size(); ++k)
+    store_pair_record(w.pair, w.pair_records.data(), active[k]);
+#pragma omp barrier
+}
+
+// Four neighbours' fields, one neighbour per lane.
+struct FourNeighbours {
+  Double4 x, y, vx, vy, m, vol, rho, c, sxx, syy, sxy;
+};
+
+[[gnu::always_inline]] inline FourNeighbours load_neighbours(const double* records,
+                                                             const int (&j)[4]) {
+  Double4 a[4], b[4], c[4];
+  for (int l = 0; l < 4; ++l) {
+    const double* r = records + static_cast<std::size_t>(j[l]) * kPairRecordDoubles;
+    a[l] = load4(r), b[l] = load4(r + 4), c[l] = load4(r + 8);
+  }
+  transpose(a[0], a[1], a[2], a[3]);
+  transpose(b[0], b[1], b[2], b[3]);
+  transpose(c[0], c[1], c[2], c[3]);
+  return {a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[0], c[1], c[2]};
+}
+
+// Neighbour row i's items, select_row's choice (candidates with r^2 < (2h)^2, ascending)
+// without a branch: every candidate is written, the count moves on only for the chosen ones.
+[[gnu::always_inline]] inline int select_row_items(const IndexRows& candidates, const double* x,
+                                                   const double* y, double support2, int i,
+                                                   int* row) {
+  const int* cand = candidates.index.data() + static_cast<std::size_t>(i) * candidates.stride;
+  const int cand_count = candidates.count[i];
+  const double xi = x[i], yi = y[i];
+  int found = 0;
+  for (int k = 0; k < cand_count; ++k) {
+    const int j = cand[k];
+    const double dx = xi - x[j], dy = yi - y[j];
+    row[found] = j;
+    found += !(dx * dx + dy * dy >= support2);  // as select_row: a NaN distance is kept
+  }
+  return found;
+}
+
+// The terms of four pairs, one per lane, as add_pair<none, false> computes them.
+struct FourPairTerms {
+  Double4 drho, de, fx, fy, lxx, lxy, lyx, lyy;
+};
+
+// Pairs (i, j[l]): W_ij into w_ij, and their terms (add_pair<none, false>, line by line).
+[[gnu::always_inline]] inline FourPairTerms four_pair_terms(const RowOwn& o,
+                                                            const PairConstants& k,
+                                                            const CubicSplineKernel& kernel,
+                                                            const FourNeighbours& nj, double xi,
+                                                            double yi, Double4& w_ij) {
+  const Double4 dx = xi - nj.x, dy = yi - nj.y;  // x_i - x_j
+  const Double4 r2 = dx * dx + dy * dy;
+  const Double4 r = {std::sqrt(r2[0]), std::sqrt(r2[1]), std::sqrt(r2[2]), std::sqrt(r2[3])};
+  Double4 gradient;
+  kernel.evaluate_lanes(r, w_ij, gradient);
+  const Double4 gwx = gradient * dx, gwy = gradient * dy;
+  const Double4 vx = o.v_i[0] - nj.vx, vy = o.v_i[1] - nj.vy;  // v_ij
+  const Double4 v_dot_gw = vx * gwx + vy * gwy;
+
+  FourPairTerms t;
+  t.drho = nj.m * v_dot_gw;
+  const Double4 vj_vx = nj.vol * vx, vj_vy = nj.vol * vy;
+  t.lxx = vj_vx * gwx;
+  t.lxy = vj_vx * gwy;
+  t.lyx = vj_vy * gwx;
+  t.lyy = vj_vy * gwy;
+
+  const Double4 v_dot_x = vx * dx + vy * dy;
+  const Double4 mu = k.h * v_dot_x / (r2 + k.eta2);
+  const Double4 approaching =
+      (-k.alpha * 0.5 * (o.ci + nj.c) * mu + k.beta * mu * mu) / (0.5 * (o.rhoi + nj.rho));
+  const Double4 zero = {};
+  const Double4 visc = v_dot_x < 0.0 ? approaching : zero;  // Pi_ij
+
+  const Double4 txx = o.s_i[0] + nj.sxx - visc, tyy = o.s_i[1] + nj.syy - visc;
+  const Double4 txy = o.sxyi + nj.sxy;
+  t.fx = nj.m * (txx * gwx + txy * gwy);
+  t.fy = nj.m * (tyy * gwy + txy * gwx);
+  const Double4 s_v_gw_x = o.s_i[0] * vx * gwx, s_v_gw_y = o.s_i[1] * vy * gwy;
+  const Double4 shear = o.sxyi * (vx * gwy + vy * gwx);
+  t.de = -nj.m * (s_v_gw_x + shear + s_v_gw_y) + 0.5 * nj.m * visc * v_dot_gw;
+  return t;
+}
+
+// Row i's pair sums four neighbours at a time; the neighbour row (j, W_ij) is stored as
+// select_row stores it. The last group's unused lanes repeat the row's last neighbour and
+// are never added.
+[[gnu::always_inline]] inline void sum_row_four_pairs_at_a_time(
+    RowSums& a, const RowOwn& o, const PairConstants& k, const CubicSplineKernel kernel,
+    const PairInputs& p, const double* records, const IndexRows& candidates,
+    NeighbourList& list, int i) {
+  int* row = list.index.data() + static_cast<std::size_t>(i) * list.stride;
+  double* row_kernel = list.kernel.data() + static_cast<std::size_t>(i) * list.stride;
+  const double support2 = kernel.support() * kernel.support();
+  const int count = select_row_items(candidates, p.x.data(), p.y.data(), support2, i, row);
+  list.count[i] = count;
+  const double xi = p.x[i], yi = p.y[i];
+  Double4 rates = {};     // (drho, de, accel_x, accel_y)
+  Double4 gradient = {};  // (L_xx, L_xy, L_yx, L_yy)
+  for (int first = 0; first < count; first += 4) {
+    const int lanes = std::min(4, count - first);
+    int j[4];
+    for (int l = 0; l < 4; ++l) j[l] = row[first + std::min(l, lanes - 1)];
+    Double4 w_ij;
+    const FourNeighbours nj = load_neighbours(records, j);
+    const FourPairTerms t = four_pair_terms(o, k, kernel, nj, xi, yi, w_ij);
+    Double4 r[4] = {t.drho, t.de, t.fx, t.fy}, g[4] = {t.lxx, t.lxy, t.lyx, t.lyy};
+    transpose(r[0], r[1], r[2], r[3]);  // r[l]: lane l's terms
+    transpose(g[0], g[1], g[2], g[3]);
+    for (int l = 0; l < lanes; ++l) {  // add_pair's sums, in ascending j
+      row_kernel[first + l] = w_ij[l];
+      rates += r[l];
+      gradient -= g[l];
+    }
+    if (j[3] >= k.n)  // a wall ghost among them (ghost_item): wall (j - n) % 2
+      for (int l = 0; l < lanes; ++l) {
+        if (j[l] < k.n) continue;
+        const Double2 f = {t.fx[l], t.fy[l]};
+        if ((j[l] - k.n) % 2 == 0)
+          a.top += f;
+        else
+          a.bottom += f;
+      }
+  }
+  a.drho = rates[0], a.de = rates[1];
+  a.accel = Double2{rates[2], rates[3]};
+  a.l_x = Double2{gradient[0], gradient[1]};
+  a.l_y = Double2{gradient[2], gradient[3]};
+}
+#pragma GCC diagnostic pop
+
 RowOwn row_own(const PairInputs& p, int i) {
   RowOwn o;
   o.v_i = Double2{p.vx[i], p.vy[i]};
@@ -467,6 +655,9 @@ template <KernelCorrection kCorrection, bool kArtificialStress>
                        };
     if constexpr (kCorrection == KernelCorrection::bonet_lok)
       for_each_listed_neighbour(w.neighbours, p.x.data(), p.y.data(), m.kernel, i, on_pair);
+    else if constexpr (kCorrection == KernelCorrection::none && !kArtificialStress)
+      sum_row_four_pairs_at_a_time(a, o, k, m.kernel, p, w.pair_records.data(), w.candidates.rows,
+                                   w.neighbours, i);
     else
       select_row(w.candidates.rows, p.x.data(), p.y.data(), m.kernel, w.neighbours, i, on_pair);
     store_row<kCorrection>(m, s, w, i, a, o);
@@ -572,7 +763,9 @@ PairLoopIsa set_pair_loop_isa(PairLoopIsa isa) {
 void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
   prepare_pair_terms(m, w);
   const bool avx2 = pair_loop_isa() == PairLoopIsa::avx2;
+  const bool records = uses_pair_records(m);
   for_each_chunk(m.particle_count, [&](Range r) {
+    if (records) store_pair_records(w, r);
     if (avx2)
       pair_rows_avx2(m, s, w, r);
     else
