@@ -11,6 +11,7 @@
 #include "app/cli/cli.h"
 #include "app/cli/commands.h"
 #include "app/cli/diff_command.h"
+#include "app/cli/requests.h"
 
 namespace {
 
@@ -45,6 +46,19 @@ void block_interrupts_for_polling_commands(int argc, char** argv) {
   pthread_sigmask(polls ? SIG_BLOCK : SIG_UNBLOCK, &interrupts, nullptr);
 }
 
+// The polling commands keep SIGINT and SIGTERM blocked until the process ends, so a signal
+// after their last poll (app/cli/commands.cpp run_command's, once its threads are gone) would
+// stay pending and be dropped at exit, and the command would end 0. It ends as interrupted
+// instead, like one that came just before that poll; its files are complete.
+int end_interrupted_if_signalled(std::string_view command, int code) {
+  sigset_t pending;
+  if (code != 0 || sigpending(&pending) != 0) return code;
+  if (!sigismember(&pending, SIGINT) && !sigismember(&pending, SIGTERM)) return code;
+  std::cerr << "rockfrac " << command << ": interrupt after the " << command
+            << " had ended complete: its files are complete, there is nothing to resume\n";
+  return rockfrac::app::exit_interrupted;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,5 +69,6 @@ int main(int argc, char** argv) {
   rockfrac::app::CommandHooks hooks = rockfrac::app::standard_hooks(
       std::cout, std::cerr, ec ? std::filesystem::path(argv[0]) : self);
   hooks.diff = [](int argc, char** argv) { return rockfrac::app::diff_command(argc, argv); };
-  return rockfrac::app::run_cli(argc, argv, hooks, std::cout, std::cerr);
+  const int code = rockfrac::app::run_cli(argc, argv, hooks, std::cout, std::cerr);
+  return end_interrupted_if_signalled(argc > 1 ? argv[1] : "", code);
 }

@@ -1,5 +1,6 @@
 // SIGINT and SIGTERM at random moments of a small run of the real executable, the
-// animation encoding included: exit 130 each time, every file complete (no temporary, the
+// animation encoding included: exit 130 each time (or 0 for a signal that came while the
+// process was already exiting, its files final), every file complete (no temporary, the
 // frames and curve rows the checkpoint claims, every animation decodable), and --resume ends
 // bit for bit in the uninterrupted run's state (summary.json state_hash).
 //
@@ -140,6 +141,7 @@ TEST(ROCKFRAC_SIGNAL_MOMENTS_SUITE, EveryMomentEndsWith130CompleteFilesAndAnExac
                                 " after " + std::to_string(delay) + " s";
     int status = 0;
     bool signalled = false;
+    fs::file_time_type signalled_at;  // on the clock of the files' times
     // a run slower than the reference may not have got there: try again earlier
     for (int attempt = 0; attempt < 6 && !signalled; ++attempt, delay /= 2) {
       fs::remove_all(run);
@@ -149,21 +151,35 @@ TEST(ROCKFRAC_SIGNAL_MOMENTS_SUITE, EveryMomentEndsWith130CompleteFilesAndAnExac
         continue;
       const auto t0 = Clock::now();
       if (!wait_while_running(pid, status, [&] { return seconds_since(t0) >= delay; })) continue;
+      // it may have ended during the last sleep of the wait: a signal to its zombie would be
+      // lost (exit 0), so such a run counts as ended before the signal too
+      if (waitpid(pid, &status, WNOHANG) == pid) continue;
+      signalled_at = fs::file_time_type::clock::now();
       kill(pid, signal);
       waitpid(pid, &status, 0);
       signalled = true;
     }
     ASSERT_TRUE(signalled) << context << ": the run always ended before the signal";
     ASSERT_TRUE(WIFEXITED(status)) << context << "\n" << test::read_text(log);
-    EXPECT_EQ(WEXITSTATUS(status), 130) << context << "\n" << test::read_text(log);
     expect_complete_files(run, context);
 
     const nlohmann::json summary = nlohmann::json::parse(test::read_text(run / "summary.json"));
-    if (summary["status"] == "complete") {  // the signal came after the last file
-      EXPECT_NE(test::read_text(log).find("interrupt after the run had ended complete"),
-                std::string::npos)
-          << context;
+    const bool told = test::read_text(log).find("interrupt after the run had ended complete") !=
+                      std::string::npos;
+    if (WEXITSTATUS(status) == 0) {
+      // Only a signal that came once every file was final may end 0: the process was then
+      // past its last poll, in its exit (threads ending, then the kernel's exit_group, some
+      // 10 ms here), where no code can see a signal any more. One that came before the
+      // summary's last write was lost: a bug. (File times tick coarsely, a few ms.)
+      EXPECT_EQ(summary["status"], "complete") << context;
+      EXPECT_GT(signalled_at, fs::last_write_time(run / "summary.json"))
+          << context << ": the signal came before the summary was final, and the run ended 0";
+      EXPECT_FALSE(told) << context;
+    } else if (summary["status"] == "complete") {  // the signal came after the last file
+      EXPECT_EQ(WEXITSTATUS(status), 130) << context << "\n" << test::read_text(log);
+      EXPECT_TRUE(told) << context;
     } else {
+      EXPECT_EQ(WEXITSTATUS(status), 130) << context << "\n" << test::read_text(log);
       EXPECT_EQ(summary["status"], "interrupted") << context;
       const test::ExeResult resumed =
           test::run_executable({"run", scenario.string(), "--resume", run.string()}, dir.path());
