@@ -255,6 +255,7 @@ Scratch make_scratch(const Model& m, double skin_fraction) {
   ROCKFRAC_PAIR_INPUT_FIELDS(ROCKFRAC_SIZE_PAIR_FIELD)
 #undef ROCKFRAC_SIZE_PAIR_FIELD
   w.pair_records.assign(static_cast<std::size_t>(items) * kPairRecordDoubles, 0.0);
+  w.smooth_records.assign(4 * static_cast<std::size_t>(n), 0.0);
   std::copy(m.mass.begin(), m.mass.end(), p.mass.begin());
   std::copy(m.sound_speed.begin(), m.sound_speed.end(), p.sound_speed.begin());
 #define ROCKFRAC_SIZE_SCRATCH_FIELD(name, extent, unit, doc) assign_zeros(w.name, n);

@@ -104,12 +104,7 @@ const char* stage_name(Stage stage);
   /* elastic trial stress before the material update, for the dissipation */            \
   X(trial_sxx, , "Pa", "trial stress xx")                                               \
   X(trial_syy, , "Pa", "trial stress yy")                                               \
-  X(trial_sxy, , "Pa", "trial stress xy")                                               \
-  /* Jacobi copies for conservative smoothing (docs/engine.md §3.8) */                 \
-  X(smooth_vx, , "m/s", "smoothed velocity x")                                          \
-  X(smooth_vy, , "m/s", "smoothed velocity y")                                          \
-  X(smooth_rho, , "kg/m^3", "smoothed density")                                         \
-  X(smooth_e, , "J/kg", "smoothed specific internal energy")
+  X(trial_sxy, , "Pa", "trial stress xy")
 
 // Doubles per item of Scratch::pair_records: x, y, vx, vy | m, V, rho, c | sxx/rho^2, syy/rho^2,
 // sxy/rho^2, 0.
@@ -129,6 +124,9 @@ struct Scratch {
   // kPairRecordDoubles (stages.cpp store_pair_record): three 4-lane loads instead of eleven
   // scattered ones.
   std::vector<double> pair_records;
+  // The Jacobi copies for conservative smoothing (docs/engine.md §3.8), 4 per particle:
+  // vx [m/s], vy [m/s], rho [kg/m^3], e [J/kg] before the smoothing of this step.
+  std::vector<double> smooth_records;
   PlatenForces platen_forces;
   double max_signal_speed = 0.0;  // max_i (c_i + |v_i|) after the last step [m/s]
   // wall-clock seconds spent in each stage since the scratch was made (profiling only)

@@ -402,8 +402,8 @@ template <KernelCorrection kCorrection, bool kArtificialStress>
 //   ascending j, four sums per vector add: each sum gets add_pair's terms in add_pair's order.
 // So the rates are bitwise the pair-by-pair loop's (the golden hashes and the Determinism tests
 // check it), with no branch on q or on the sign of v.x to mispredict.
-// The 4-lane helpers are always inlined into the two variants below, so no Double4 crosses a
-// call and GCC's note on the AVX calling convention (-Wpsabi) does not apply.
+// The 4-lane helpers (down to smooth_rows) are always inlined into the two variants below, so no
+// Double4 crosses a call and GCC's note on the AVX calling convention (-Wpsabi) does not apply.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
 using Double4 = double __attribute__((vector_size(32)));
@@ -546,7 +546,7 @@ struct FourPairTerms {
   list.count[i] = count;
   const double xi = p.x[i], yi = p.y[i];
   Double4 rates = {};     // (drho, de, accel_x, accel_y)
-  Double4 gradient = {};  // (L_xx, L_xy, L_yx, L_yy)
+  Double4 l_rows = {};    // (L_xx, L_xy, L_yx, L_yy)
   for (int first = 0; first < count; first += 4) {
     const int lanes = std::min(4, count - first);
     int j[4];
@@ -560,7 +560,7 @@ struct FourPairTerms {
     for (int l = 0; l < lanes; ++l) {  // add_pair's sums, in ascending j
       row_kernel[first + l] = w_ij[l];
       rates += r[l];
-      gradient -= g[l];
+      l_rows -= g[l];
     }
     if (j[3] >= k.n)  // a wall ghost among them (ghost_item): wall (j - n) % 2
       for (int l = 0; l < lanes; ++l) {
@@ -574,10 +574,9 @@ struct FourPairTerms {
   }
   a.drho = rates[0], a.de = rates[1];
   a.accel = Double2{rates[2], rates[3]};
-  a.l_x = Double2{gradient[0], gradient[1]};
-  a.l_y = Double2{gradient[2], gradient[3]};
+  a.l_x = Double2{l_rows[0], l_rows[1]};
+  a.l_y = Double2{l_rows[2], l_rows[3]};
 }
-#pragma GCC diagnostic pop
 
 RowOwn row_own(const PairInputs& p, int i) {
   RowOwn o;
@@ -684,33 +683,46 @@ template <KernelCorrection kCorrection>
   }
 }
 
-// Conservative smoothing of rows [r) from the Jacobi copies; always inlined into each
-// instruction-set variant below.
+// Conservative smoothing of rows [r) from the Jacobi copies (Scratch::smooth_records); always
+// inlined into each instruction-set variant below. Four neighbours at a time: one division
+// gives their four weights, each lane's as the scalar expression
+// 2 m_j / (rho_i + rho_j) W_ij, and then each neighbour's (vx, vy, rho, e) difference is added,
+// in ascending j, to the four sums at once: each sum gets the terms of the pair-by-pair loop in
+// its order, so the bits are the same.
 [[gnu::always_inline]] inline void smooth_rows(const Model& m, State& s, const Scratch& w,
                                                Range r) {
   const int n = m.particle_count;
   const double alpha = m.solver.smoothing;
   const NeighbourList& nb = w.neighbours;
-  const double *vx = w.smooth_vx.data(), *vy = w.smooth_vy.data();
-  const double *rho = w.smooth_rho.data(), *e = w.smooth_e.data();
+  const double* copies = w.smooth_records.data();  // (vx, vy, rho, e) of each particle
+  const double* mass = m.mass.data();
   for (int i = r.begin; i < r.end; ++i) {
-    const Double2 v_i = {vx[i], vy[i]}, q_i = {rho[i], e[i]};
-    const double rhoi = rho[i];
-    Double2 dv = {0, 0}, dq = {0, 0};  // (dvx, dvy), (drho, de): lane by lane as in scalar code
-    const int row = i * nb.stride;
-    for (int k = row; k < row + nb.count[i]; ++k) {
-      const int j = nb.index[k];
-      if (j >= n) break;  // real pairs only: wall ghosts (items >= n) end the ascending row
-      const double weight = 2.0 * m.mass[j] / (rhoi + rho[j]) * nb.kernel[k];
-      dv += weight * (Double2{vx[j], vy[j]} - v_i);
-      dq += weight * (Double2{rho[j], e[j]} - q_i);
+    const Double4 q_i = load4(copies + 4 * static_cast<std::size_t>(i));
+    const double rhoi = q_i[2];
+    Double4 dq = {};  // (dvx, dvy, drho, de)
+    const int* row = nb.index.data() + static_cast<std::size_t>(i) * nb.stride;
+    const double* row_kernel = nb.kernel.data() + static_cast<std::size_t>(i) * nb.stride;
+    int reals = nb.count[i];  // real pairs only: wall ghosts (items >= n) end the ascending row
+    while (reals > 0 && row[reals - 1] >= n) --reals;
+    for (int first = 0; first < reals; first += 4) {
+      const int lanes = std::min(4, reals - first);
+      int k[4];  // the last group's unused lanes repeat its last neighbour and are never added
+      for (int l = 0; l < 4; ++l) k[l] = first + std::min(l, lanes - 1);
+      Double4 q_j[4];
+      for (int l = 0; l < 4; ++l) q_j[l] = load4(copies + 4 * static_cast<std::size_t>(row[k[l]]));
+      const Double4 m_j = {mass[row[k[0]]], mass[row[k[1]]], mass[row[k[2]]], mass[row[k[3]]]};
+      const Double4 rho_j = {q_j[0][2], q_j[1][2], q_j[2][2], q_j[3][2]};
+      const Double4 w_ij = {row_kernel[k[0]], row_kernel[k[1]], row_kernel[k[2]], row_kernel[k[3]]};
+      const Double4 weight = 2.0 * m_j / (rhoi + rho_j) * w_ij;
+      for (int l = 0; l < lanes; ++l) dq += weight[l] * (q_j[l] - q_i);
     }
-    s.vx[i] = v_i[0] + alpha * dv[0];
-    s.vy[i] = v_i[1] + alpha * dv[1];
-    s.rho[i] = q_i[0] + alpha * dq[0];
-    s.e[i] = q_i[1] + alpha * dq[1];
+    s.vx[i] = q_i[0] + alpha * dq[0];
+    s.vy[i] = q_i[1] + alpha * dq[1];
+    s.rho[i] = q_i[2] + alpha * dq[2];
+    s.e[i] = q_i[3] + alpha * dq[3];
   }
 }
+#pragma GCC diagnostic pop  // -Wpsabi, above
 
 // The pair loops compiled twice: for any x86-64 (SSE2) and for AVX2. The AVX2 variant is the
 // same source with VEX three-operand instructions (about 10 % fewer instructions per step, no
@@ -856,12 +868,13 @@ void smooth_conservatively(const Model& m, State& s, Scratch& w) {
   const double alpha = m.solver.smoothing;
   if (alpha == 0.0) return;
   const int n = m.particle_count;
-  std::copy(s.vx.begin(), s.vx.end(), w.smooth_vx.begin());
-  std::copy(s.vy.begin(), s.vy.end(), w.smooth_vy.begin());
-  std::copy(s.rho.begin(), s.rho.end(), w.smooth_rho.begin());
-  std::copy(s.e.begin(), s.e.end(), w.smooth_e.begin());
   const bool avx2 = pair_loop_isa() == PairLoopIsa::avx2;
   for_each_chunk(n, [&](Range r) {
+    for (int i = r.begin; i < r.end; ++i) {  // the Jacobi copies, read by every row
+      double* copy = w.smooth_records.data() + 4 * static_cast<std::size_t>(i);
+      copy[0] = s.vx[i], copy[1] = s.vy[i], copy[2] = s.rho[i], copy[3] = s.e[i];
+    }
+#pragma omp barrier
     if (avx2)
       smooth_rows_avx2(m, s, w, r);
     else
