@@ -557,10 +557,16 @@ struct FourPairTerms {
     Double4 r[4] = {t.drho, t.de, t.fx, t.fy}, g[4] = {t.lxx, t.lxy, t.lyx, t.lyy};
     transpose(r[0], r[1], r[2], r[3]);  // r[l]: lane l's terms
     transpose(g[0], g[1], g[2], g[3]);
-    for (int l = 0; l < lanes; ++l) {  // add_pair's sums, in ascending j
-      row_kernel[first + l] = w_ij[l];
-      rates += r[l];
-      l_rows -= g[l];
+    if (lanes == 4) {  // add_pair's sums, in ascending j (straight code: r and g in registers)
+      std::memcpy(row_kernel + first, &w_ij, sizeof w_ij);
+      rates += r[0], rates += r[1], rates += r[2], rates += r[3];
+      l_rows -= g[0], l_rows -= g[1], l_rows -= g[2], l_rows -= g[3];
+    } else {
+      for (int l = 0; l < lanes; ++l) {
+        row_kernel[first + l] = w_ij[l];
+        rates += r[l];
+        l_rows -= g[l];
+      }
     }
     if (j[3] >= k.n)  // a wall ghost among them (ghost_item): wall (j - n) % 2
       for (int l = 0; l < lanes; ++l) {
