@@ -83,8 +83,25 @@ target_compile_definitions(rockfrac_app_lib PRIVATE ROCKFRAC_VERSION="${PROJECT_
 option(ROCKFRAC_MPI "Build the MPI sweep when MPI is found" ON)
 set(ROCKFRAC_HAVE_MPI OFF CACHE INTERNAL "whether the MPI sweep is built (tests/ reads it)")
 if(ROCKFRAC_MPI)
-  find_package(MPI COMPONENTS CXX)
-  if(MPI_CXX_FOUND)
+  # Debian's openmpi-bin (which tests/bench/peers/peer_bench.sh installs for LAMMPS) brings the
+  # mpicxx wrapper without the headers (libopenmpi-dev), and FindMPI then stops the configure
+  # with an error on their missing include path. So MPI is looked for only when the wrapper can
+  # compile '#include <mpi.h>'.
+  find_program(ROCKFRAC_MPI_WRAPPER NAMES mpicxx mpic++ mpiCC)
+  set(rockfrac_mpi_headers OFF)
+  if(ROCKFRAC_MPI_WRAPPER)
+    set(probe "${CMAKE_CURRENT_BINARY_DIR}/mpi_header_probe.cpp")
+    file(WRITE "${probe}" "#include <mpi.h>\nint main() { return 0; }\n")
+    execute_process(COMMAND "${ROCKFRAC_MPI_WRAPPER}" -fsyntax-only "${probe}"
+                    RESULT_VARIABLE probe_result OUTPUT_QUIET ERROR_QUIET)
+    if(probe_result EQUAL 0)
+      set(rockfrac_mpi_headers ON)
+    endif()
+  endif()
+  if(rockfrac_mpi_headers)
+    find_package(MPI COMPONENTS CXX)
+  endif()
+  if(rockfrac_mpi_headers AND MPI_CXX_FOUND)
     # An object library of its own, so that MPI's flags reach sweep_mpi.cpp only (and the
     # rest of the app keeps its ccache hits); the one define goes to sweep_runner.cpp.
     add_library(rockfrac_sweep_mpi OBJECT study/sweep_mpi.cpp)
@@ -98,6 +115,10 @@ if(ROCKFRAC_MPI)
     set(ROCKFRAC_MPIEXEC "${MPIEXEC_EXECUTABLE}" CACHE INTERNAL "the MPI launcher of the tests")
     message(STATUS "rockfrac: the MPI sweep is built (${MPIEXEC_EXECUTABLE})")
   else()
+    if(ROCKFRAC_MPI_WRAPPER AND NOT rockfrac_mpi_headers)
+      message(STATUS "rockfrac: ${ROCKFRAC_MPI_WRAPPER} cannot include mpi.h (openmpi-bin "
+                     "without libopenmpi-dev?): the MPI sweep is not built")
+    endif()
     message(STATUS "rockfrac: MPI not found; sweeps run on one machine (install libopenmpi-dev "
                    "for mpirun -np N rockfrac sweep)")
   endif()
