@@ -18,6 +18,8 @@
 #
 # LAMMPS and OpenMPI come from Debian's packages (lammps, openmpi-bin); they are installed with
 # apt-get when missing. The machine and date go with the numbers into docs/performance.md.
+# openmpi-bin brings an mpicxx wrapper without MPI's headers; rockfrac's configure then leaves the
+# MPI sweep out and says so (app/CMakeLists.txt; scripts/install-deps.sh --with-mpi adds the headers).
 set -euo pipefail
 
 rounds=3
