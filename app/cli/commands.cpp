@@ -29,6 +29,11 @@ namespace rockfrac::app {
 
 namespace fs = std::filesystem;
 
+void report_interrupt_after_end(std::ostream& err, std::string_view command) {
+  err << "rockfrac " << command << ": interrupt after the " << command
+      << " had ended complete: its files are complete, there is nothing to resume\n";
+}
+
 int run_command(const RunRequest& request, std::ostream& out, std::ostream& err) {
   InterruptSignals signals;  // before the loop starts any thread (OpenMP, PNG writer)
   std::optional<FileWatcher> watcher;
@@ -65,8 +70,7 @@ int run_command(const RunRequest& request, std::ostream& out, std::ostream& err)
   // still ends the command as interrupted; the run's files are complete. Later than this
   // line, the restored mask lets the signal's default action end the process.
   if (signals.take() > 0 && code == exit_ok) {
-    err << "rockfrac run: interrupt after the run had ended complete: its files are complete, "
-           "there is nothing to resume\n";
+    report_interrupt_after_end(err, "run");
     code = exit_interrupted;
   }
   return code;

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <string_view>
 
 #include "app/cli/cli.h"
 
@@ -17,6 +18,10 @@ namespace rockfrac::app {
 // `rockfrac run`: blocks SIGINT/SIGTERM for the loop, watches the scenario files with
 // --watch, redraws the progress line when stderr is a terminal.
 int run_command(const RunRequest& request, std::ostream& out, std::ostream& err);
+
+// The line for a SIGINT/SIGTERM that came after `command` (run, sweep, ...) had ended complete,
+// its files complete: run_command's after its loop, main.cpp's for one still pending at exit.
+void report_interrupt_after_end(std::ostream& err, std::string_view command);
 
 // `rockfrac specimen SCENARIO [--out DIR]`: in DIR, grains.csv and particles.csv (the
 // scenario's sample), mineral_fractions.md (targets, N1, disc and block: the paper's Table

@@ -54,8 +54,7 @@ int end_interrupted_if_signalled(std::string_view command, int code) {
   sigset_t pending;
   if (code != 0 || sigpending(&pending) != 0) return code;
   if (!sigismember(&pending, SIGINT) && !sigismember(&pending, SIGTERM)) return code;
-  std::cerr << "rockfrac " << command << ": interrupt after the " << command
-            << " had ended complete: its files are complete, there is nothing to resume\n";
+  rockfrac::app::report_interrupt_after_end(std::cerr, command);
   return rockfrac::app::exit_interrupted;
 }
 
