@@ -41,16 +41,40 @@ std::string sample_text(const SimulationConfig& s) {
   return "";
 }
 
+// "square lattice 125 x 250", "hexagonal lattice (N1 points)", "blue noise ...", with the
+// rotation when there is one (docs/discretisation.md).
+std::string arrangement_text(const LatticeConfig& config, const Lattice& lattice) {
+  std::ostringstream text;
+  switch (config.arrangement) {
+    case Arrangement::square:
+      text << "square lattice";
+      break;
+    case Arrangement::hexagonal:
+      text << "hexagonal lattice";
+      break;
+    case Arrangement::blue_noise:
+      text << "blue noise (seed " << config.arrangement_seed << ")";
+      break;
+  }
+  if (lattice.is_square())
+    text << " " << lattice.nx << " x " << lattice.ny;
+  else
+    text << ", " << lattice.size() << " points in N1";
+  if (config.rotation_degrees != 0)
+    text << ", rotated by " << format_number(config.rotation_degrees) << " degrees";
+  return text.str();
+}
+
 void describe_specimen(std::ostream& out, const SimulationConfig& s) {
   const Lattice lattice = n1_lattice(s.lattice, relaxation_cuts(s.sample));
   const std::size_t particles = cut_sample(lattice, s.sample).size();
   out << "specimen:  " << sample_text(s)
       << (s.sample.shape == SampleShape::n1 ? ", " : ", cut from N1 ") << mm(s.lattice.width)
       << " x " << mm(s.lattice.height) << "\n"
-      << "           lattice " << lattice.nx << " x " << lattice.ny
-      << " at dx = " << mm(s.lattice.spacing)
-      << ", h = " << format_number(s.solver.smoothing_length_ratio)
-      << " dx = " << mm(s.solver.smoothing_length_ratio * s.lattice.spacing) << "; " << particles
+      << "           " << arrangement_text(s.lattice, lattice) << " at dx = "
+      << mm(s.lattice.spacing) << ", h = " << format_number(s.solver.smoothing_length_ratio)
+      << " dx = " << approx(s.solver.smoothing_length_ratio * s.lattice.spacing, "mm")
+      << ", Courant number " << format_number(s.solver.courant) << "; " << particles
       << " particles in the sample\n";
   const std::vector<std::string> names = mineral_names();
   if (s.polycrystal.enabled) {

@@ -29,13 +29,14 @@ std::size_t line_count(const std::string& text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
-// The paper's specimen: N1 (31250 particles), the disc (12281) and the block (9375).
+// The paper's specimen (the paper preset's square lattice): N1 (31250 particles), the disc
+// (12281) and the block (9375).
 TEST(SpecimenCommand, WritesGrainsParticlesTableTwoAndMineralMaps) {
   ScratchDir dir;
   const fs::path out = dir.path() / "specimen";
-  const CliResult r =
-      rockfrac({"specimen", (test::source_dir() / "scenarios" / "brazilian.toml").string(), "--out",
-                out.string()});
+  const CliResult r = rockfrac(
+      {"specimen", (test::source_dir() / "scenarios" / "paper" / "brazilian_paper.toml").string(),
+       "--out", out.string()});
   ASSERT_EQ(r.code, exit_ok) << r.err;
   // particles.csv: a header and one row per disc particle (the paper's 12281)
   EXPECT_EQ(line_count(test::read_text(out / "particles.csv")), 12282u);

@@ -1,7 +1,9 @@
-// The shipped granites (issue 11): the default one (scenarios/base/granite.toml: the calibrated
-// Lac du Bonnet granite with the tensile crack channel) and the paper preset
-// (scenarios/paper/granite.toml), which must put the built-in table of docs/materials.md §3.1
-// back exactly, so that the paper's study stays reproducible bit for bit.
+// The shipped granites (issue 11) and discretisations (issue 10): the default ones
+// (scenarios/base/granite.toml: the calibrated Lac du Bonnet granite with the tensile crack
+// channel, on base/discretisation.toml's hexagonal lattice at h = 1.3 dx) and the paper preset
+// (scenarios/paper/granite.toml with paper/discretisation.toml), which must put the built-in
+// table of docs/materials.md §3.1 and the built-in square lattice at h = dx back exactly, so
+// that the paper's study stays reproducible bit for bit.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -20,6 +22,23 @@ SimulationConfig load_simulation(const fs::path& relative) {
   return load_scenario(test::source_dir() / "scenarios" / relative).config.simulation;
 }
 
+// What the paper preset may change: the granite (minerals, material, crack channel) and the
+// discretisation (arrangement, h/dx, Courant number). Copies those of `shipped` into `paper`.
+void adopt_granite_and_discretisation(SimulationConfig& paper, const SimulationConfig& shipped) {
+  paper.minerals = shipped.minerals;
+  paper.solver.material = shipped.solver.material;
+  paper.solver.crack = shipped.solver.crack;
+  paper.lattice.arrangement = shipped.lattice.arrangement;
+  paper.solver.smoothing_length_ratio = shipped.solver.smoothing_length_ratio;
+  paper.solver.courant = shipped.solver.courant;
+}
+
+void expect_built_in_discretisation(const SimulationConfig& paper) {
+  EXPECT_EQ(paper.lattice, LatticeConfig{});
+  EXPECT_EQ(paper.solver.smoothing_length_ratio, SolverConfig{}.smoothing_length_ratio);
+  EXPECT_EQ(paper.solver.courant, SolverConfig{}.courant);
+}
+
 TEST(PaperPreset, PutsTheBuiltInMineralsAndTheUtssDamageBack) {
   for (const char* file : {"paper/brazilian_disc.toml", "paper/compression_block.toml",
                            "paper/tension_plate.toml", "paper/brazilian_paper.toml"}) {
@@ -28,17 +47,31 @@ TEST(PaperPreset, PutsTheBuiltInMineralsAndTheUtssDamageBack) {
     EXPECT_EQ(paper.minerals, default_granite_minerals());
     EXPECT_EQ(paper.solver.material, "utss_damage");
     EXPECT_EQ(paper.solver.crack, CrackConfig{});
+    expect_built_in_discretisation(paper);
   }
 }
 
-TEST(PaperPreset, DiffersFromTheDefaultScenarioInTheGraniteAlone) {
+TEST(PaperPreset, DiffersFromTheDefaultScenarioInTheGraniteAndTheDiscretisationAlone) {
   SimulationConfig paper = load_simulation("paper/brazilian_disc.toml");
   const SimulationConfig shipped = load_simulation("base/brazilian_disc.toml");
   EXPECT_NE(paper, shipped);
-  paper.minerals = shipped.minerals;
-  paper.solver.material = shipped.solver.material;
-  paper.solver.crack = shipped.solver.crack;
+  adopt_granite_and_discretisation(paper, shipped);
   EXPECT_EQ(paper, shipped);
+}
+
+// The default discretisation (docs/discretisation.md "The default discretisation"): hexagonal,
+// h = 1.3 dx, C = 0.23 so that C h = 0.299 dx is the paper's step 0.3 dx.
+TEST(DefaultDiscretisation, IsHexagonalAtOnePointThreeDxWithThePapersTimeStep) {
+  for (const char* file : {"base/brazilian_disc.toml", "base/compression_block.toml",
+                           "base/tension_plate.toml", "brazilian.toml", "n1.toml"}) {
+    SCOPED_TRACE(file);
+    const SimulationConfig shipped = load_simulation(file);
+    EXPECT_EQ(shipped.lattice.arrangement, Arrangement::hexagonal);
+    EXPECT_EQ(shipped.lattice.rotation_degrees, 0.0);
+    EXPECT_EQ(shipped.solver.smoothing_length_ratio, 1.3);
+    EXPECT_EQ(shipped.solver.courant, 0.23);
+    EXPECT_EQ(shipped.solver.kernel_correction, SolverConfig{}.kernel_correction);
+  }
 }
 
 // scripts/reproduce.sh --preset paper runs scenarios/paper/sweeps/: the same runs, rates and
@@ -56,9 +89,8 @@ TEST(PaperPreset, SweepsRunTheDefaultStudyOnThePapersGranite) {
       EXPECT_EQ(run.minerals, default_granite_minerals());
       EXPECT_EQ(run.solver.material, "utss_damage");
       const SimulationConfig& default_run = shipped.runs[k].scenario.config.simulation;
-      run.minerals = default_run.minerals;
-      run.solver.material = default_run.solver.material;
-      run.solver.crack = default_run.solver.crack;
+      expect_built_in_discretisation(run);
+      adopt_granite_and_discretisation(run, default_run);
       EXPECT_EQ(run, default_run) << paper.runs[k].name;
     }
   }

@@ -31,8 +31,9 @@ TEST(Scenarios, EveryFileLoadsAndValidates) {
   const std::vector<fs::path> files = scenario_files();
   // 4 bases, the main job, 2 x 5 rates, tension_50, 2 quasi-static, n1, 4 fast, 6 rate sweeps,
   // 4 ensemble sweeps, 2 tensile-channel presets, the Lac du Bonnet granite, 1 calibration
-  // target file, and the paper preset (its granite, 3 bases, the main job, 2 sweeps).
-  EXPECT_EQ(files.size(), 44u);
+  // target file, the default discretisation, and the paper preset (its granite, its
+  // discretisation, 3 bases, the main job, 2 sweeps).
+  EXPECT_EQ(files.size(), 46u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     try {
@@ -112,10 +113,12 @@ TEST(Scenarios, MainJobIsTheDiscAtTenPerSecond) {
   EXPECT_EQ(s.config.scenario.name, "brazilian");
   EXPECT_EQ(s.config.simulation.sample.shape, SampleShape::disc);
   EXPECT_EQ(s.config.simulation.loading.strain_rate, 10.0);
-  // brazilian -> brazilian_10 -> brazilian_disc -> granite -> lac_du_bonnet (issue 11)
-  ASSERT_EQ(s.files.size(), 5u);
+  // brazilian -> brazilian_10 -> brazilian_disc -> granite -> lac_du_bonnet (issue 11),
+  // discretisation (issue 10)
+  ASSERT_EQ(s.files.size(), 6u);
   EXPECT_EQ(s.files[3].filename(), "granite.toml");
   EXPECT_EQ(s.files[4].filename(), "lac_du_bonnet.toml");
+  EXPECT_EQ(s.files[5].filename(), "discretisation.toml");
   EXPECT_EQ(s.config.simulation.solver.material, "utss_tensile_damage");
 }
 

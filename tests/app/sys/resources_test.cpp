@@ -145,11 +145,12 @@ TEST(MemoryLimits, MemAvailableIsReadFromMeminfo) {
   EXPECT_EQ(available_memory_bytes(dir.path() / "missing"), std::nullopt);
 }
 
-// The case: dx = 0.01 mm gives 19.6 M disc particles and ~40 GB, refused on a
-// 24 GB machine with the keys that set the size; the default job fits.
+// The case, on the paper's discretisation: dx = 0.01 mm gives 19.6 M disc particles
+// and ~40 GB, refused on a 24 GB machine with the keys that set the size; the paper's job and
+// the default job (hexagonal, h = 1.3 dx: more neighbours per row) fit.
 TEST(MemoryLimits, FineLatticeIsRefusedNamingTheKeysAndTheEstimate) {
   const LoadedScenario fine = load_scenario(
-      scenario_path("brazilian.toml"),
+      scenario_path("paper/brazilian_paper.toml"),
       {parse_override("lattice.spacing=0.01 mm"), parse_override("sample.disc_centre_y=50 mm")});
   const auto violation = memory_violation(fine.config, 24e9);
   ASSERT_TRUE(violation);
@@ -167,9 +168,12 @@ TEST(MemoryLimits, FineLatticeIsRefusedNamingTheKeysAndTheEstimate) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.diagnostics().front().file, "--set lattice.spacing=0.01 mm");
   }
-  const LoadedScenario paper = load_scenario(scenario_path("brazilian.toml"));
+  const LoadedScenario paper = load_scenario(scenario_path("paper/brazilian_paper.toml"));
   EXPECT_FALSE(memory_violation(paper.config, 24e9));
   EXPECT_NEAR(estimate_memory(paper.config).bytes, 150e6, 5e6);  // measured: 150.0 MB
+  const LoadedScenario shipped = load_scenario(scenario_path("brazilian.toml"));
+  EXPECT_FALSE(memory_violation(shipped.config, 24e9));
+  EXPECT_NEAR(estimate_memory(shipped.config).bytes, 155e6, 5e6);  // measured: 155.0 MB
 }
 
 // Whatever this machine has: a 700 mm x 700 mm N1 at dx = 0.1 mm and h/dx = 3 needs ~340 GB.
