@@ -12,7 +12,8 @@
 #                (scenarios/paper/sweeps/), the study as it was before issue 11
 #   --out DIR    where the runs and the report go (default runs/reproduction, or
 #                runs/reproduction_paper for --preset paper)
-#   --jobs N     runs at the same time, one OpenMP thread each (default: nproc)
+#   --jobs N     runs at the same time, one OpenMP thread each (default: nproc); when one
+#                sweep is done, the other goes on with the freed cores as threads of its runs
 #   --build DIR  build folder (default build)
 #   --set K=V    passed to every run, e.g. --set lattice.spacing=1e-3 for a coarse study
 #
@@ -35,7 +36,7 @@ while [ $# -gt 0 ]; do
     --out) out="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
-    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "reproduce.sh: unknown option '$1' (--help lists them)" >&2; exit 2 ;;
   esac
 done
@@ -58,15 +59,41 @@ rockfrac=$(study_frozen_binary "$build" "$out")
 # sweep runner keeps complete runs, resumes interrupted ones and forwards Ctrl-C.
 per_sweep=$(( jobs / 2 > 0 ? jobs / 2 : 1 ))
 status=0
-pids=()
-for test in brazilian ucs; do
-  "$rockfrac" sweep "$sweeps/${test}_reproduction.toml" --out "$out/$test" \
-    --jobs "$per_sweep" --set run.threads=1 "${sets[@]}" > "$out/$test.log" 2>&1 &
-  pids+=($!)
-  echo "reproduce.sh: $test sweep started, log $out/$test.log"
+declare -A sweep_of   # pid -> test
+start_sweep() {  # start_sweep TEST JOBS THREADS: one sweep in the background, log appended
+  "$rockfrac" sweep "$sweeps/${1}_reproduction.toml" --out "$out/$1" \
+    --jobs "$2" --set run.threads="$3" "${sets[@]}" >> "$out/$1.log" 2>&1 &
+  sweep_of[$!]=$1
+  echo "reproduce.sh: $1 sweep started ($2 at a time, $3 thread(s) each), log $out/$1.log"
+}
+for test in brazilian ucs; do : > "$out/$test.log"; start_sweep "$test" "$per_sweep" 1; done
+trap 'kill -INT "${!sweep_of[@]}" 2>/dev/null; wait; exit 130' INT TERM
+# When one sweep ends, the other's runs (usually its quasi-static reference, the longest run)
+# would leave the freed cores idle: interrupt that sweep (its runs checkpoint) and start it again
+# with the threads of both halves. A run resumes bit for bit on any thread count (docs/engine.md,
+# determinism), so the results are the same; only the wall time drops.
+widening=        # the test of the sweep interrupted to be widened, until it has stopped
+widened=false
+while [ ${#sweep_of[@]} -gt 0 ]; do
+  rc=0
+  wait -n -p ended "${!sweep_of[@]}" || rc=$?
+  test=${sweep_of[$ended]}
+  unset "sweep_of[$ended]"
+  if [ "$test" = "$widening" ]; then
+    widening=
+    # 130: its runs checkpointed; 0: it ended before the signal reached a run.
+    if [ "$rc" -eq 130 ]; then start_sweep "$test" "$per_sweep" $(( jobs / per_sweep )); continue; fi
+    [ "$rc" -eq 0 ] && continue
+  fi
+  [ "$rc" -ne 0 ] && status=$rc
+  if [ "$widened" = false ] && [ "$rc" -eq 0 ] && [ ${#sweep_of[@]} -eq 1 ] && [ "$jobs" -ge 2 ]; then
+    widened=true
+    other=${!sweep_of[*]}
+    widening=${sweep_of[$other]}
+    echo "reproduce.sh: $test sweep done; the $widening sweep goes on with $(( jobs / per_sweep )) threads per run"
+    kill -INT "$other"
+  fi
 done
-trap 'kill -INT "${pids[@]}" 2>/dev/null; wait; exit 130' INT TERM
-for pid in "${pids[@]}"; do wait "$pid" || status=$?; done
 trap - INT TERM
 
 "$rockfrac" report "$out" --out "$out/report" || status=$?
