@@ -15,7 +15,8 @@ View particle_view(const Particles& particles, const FigureFrame& frame,
   View view;
   view.x = particles.x;
   view.y = particles.y;
-  view.splat_radius = 0.5 * particles.spacing;
+  view.splat_radius =
+      particles.splat_half_width > 0.0 ? particles.splat_half_width : 0.5 * particles.spacing;
   view.plot_area = layout.plot_area;
   // The title sits at the top-left of the plot area: fit the specimen below it.
   const int title_band = title.empty() ? 0 : 22;  // one ProggyClean line with padding [px]

@@ -9,10 +9,12 @@
 
 namespace rockfrac::render {
 
-// Particle centres and the lattice spacing dx (splats have half-width dx/2).
+// Particle centres and the lattice spacing dx; the splats' half-width is splat_half_width, or
+// dx/2 (the square lattice's) where that is 0.
 struct Particles {
-  std::vector<double> x, y;  // [m]
-  double spacing = 0.0;      // dx [m]
+  std::vector<double> x, y;        // [m]
+  double spacing = 0.0;            // dx [m]
+  double splat_half_width = 0.0;   // [m] (engine/specimen/lattice.h splat_half_width)
 };
 
 // Where the figure goes: the frame size, and whether the overlay panels take space.

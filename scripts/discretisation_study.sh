@@ -8,7 +8,8 @@
 #
 #   scripts/discretisation_study.sh [DX_MM] [PRESETS...]
 #     DX_MM    lattice spacing in mm (default 1: 0.8 mm does not divide the 50 mm width of N1)
-#     PRESETS  any of: paper square13 hexagonal13 blue_noise13 (default: these four), and the
+#     PRESETS  any of: paper square13 hexagonal13 blue_noise13 (default: these four), default
+#              (the shipped discretisation: hexagonal13 at the Courant number 0.23), and the
 #              kernel options on hexagonal13: hexagonal13_rl (randles_libersky), hexagonal13_bl
 #              (bonet_lok), hexagonal13_as (artificial stress 0.3; hexagonal13_as01: 0.1), hexagonal13_bl_as (both);
 #              blue_noise13_rl
@@ -35,13 +36,17 @@ case "${GRANITE:-paper}" in
   *) echo "GRANITE='${GRANITE}' is not one of: paper, default" >&2; exit 2 ;;
 esac
 
+# Every preset but `default` runs at the paper's Courant number 0.3, as the studies of
+# docs/discretisation.md before the default changed were measured (the shipped scenarios now
+# carry 0.23); `default` is the shipped discretisation, scenarios/base/discretisation.toml.
 preset_keys() {
   case "$1" in
-    paper) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1" ;;
-    square13) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1.3" ;;
-    hexagonal13) echo "--set lattice.arrangement=hexagonal --set solver.smoothing_length_ratio=1.3" ;;
-    blue_noise13) echo "--set lattice.arrangement=blue_noise --set solver.smoothing_length_ratio=1.3" ;;
-    blue_noise13_rl) echo "--set lattice.arrangement=blue_noise --set solver.smoothing_length_ratio=1.3 --set solver.kernel_correction=randles_libersky" ;;
+    paper) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1 --set solver.courant=0.3" ;;
+    square13) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
+    hexagonal13) echo "--set lattice.arrangement=hexagonal --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
+    default) echo "--set lattice.arrangement=hexagonal --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.23" ;;
+    blue_noise13) echo "--set lattice.arrangement=blue_noise --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
+    blue_noise13_rl) echo "$(preset_keys blue_noise13) --set solver.kernel_correction=randles_libersky" ;;
     hexagonal13_rl) echo "$(preset_keys hexagonal13) --set solver.kernel_correction=randles_libersky" ;;
     hexagonal13_bl) echo "$(preset_keys hexagonal13) --set solver.kernel_correction=bonet_lok" ;;
     hexagonal13_as) echo "$(preset_keys hexagonal13) --set solver.artificial_stress=0.3" ;;

@@ -21,6 +21,7 @@
 #include "app/sys/process.h"
 #include "app/sys/resources.h"
 #include "engine/format.h"
+#include "engine/specimen/lattice.h"
 #include "engine/specimen/specimen_io.h"
 #include "engine/step.h"
 #include "render/figures.h"
@@ -94,7 +95,9 @@ WorkMonitor progress_monitor(std::ostream& err, const std::string& command) {
   return monitor;
 }
 
-render::Particles particles_of(const Specimen& s) { return {s.x, s.y, s.spacing}; }
+render::Particles particles_of(const Specimen& s, const LatticeConfig& lattice) {
+  return {s.x, s.y, s.spacing, splat_half_width(lattice)};
+}
 
 // A figure frame with the specimen's aspect ratio: its plot area about 1024 px on the larger
 // side, plus the legend column; sizes even.
@@ -111,10 +114,11 @@ render::FigureFrame figure_frame(const Specimen& s) {
   return f;
 }
 
-void write_map(const Specimen& s, const std::vector<std::string>& names, const std::string& title,
+void write_map(const Specimen& s, const LatticeConfig& lattice,
+               const std::vector<std::string>& names, const std::string& title,
                const fs::path& file) {
   const render::FigureFrame frame = figure_frame(s);
-  render::write_figure(render::mineral_map_view(particles_of(s), s.mineral, names, frame, title),
+  render::write_figure(render::mineral_map_view(particles_of(s, lattice), s.mineral, names, frame, title),
                        frame.width, frame.height, file.string());
 }
 
@@ -160,12 +164,12 @@ int specimen_command(const SpecimenRequest& request, std::ostream& out, std::ost
       }
     });
     written.push_back("mineral_fractions.md");
-    write_map(n1, names, "N1: " + std::to_string(n1.size()) + " particles",
+    write_map(n1, c.lattice, names, "N1: " + std::to_string(n1.size()) + " particles",
               dir / "minerals_n1.png");
     written.push_back("minerals_n1.png");
     if (c.sample.shape != SampleShape::n1) {
       const std::string file = std::string("minerals_") + shape_name(c.sample.shape) + ".png";
-      write_map(sample, names,
+      write_map(sample, c.lattice, names,
                 std::string(shape_name(c.sample.shape)) + ": " + std::to_string(sample.size()) +
                     " particles",
                 dir / file);

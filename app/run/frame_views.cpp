@@ -57,7 +57,7 @@ struct WorldBox {
 };
 WorldBox framed_box(const Model& m, double platen_thickness) {
   const Extent& e = m.sample_extent;
-  const double half = 0.5 * m.spacing;
+  const double half = m.splat_half_width;
   WorldBox b{e.x_min - half, e.x_max + half, e.y_min - half, e.y_max + half};
   if (m.platens.enabled) {  // show the platens' start planes and part of the bars
     b.y_max = std::max(b.y_max, m.platens.start_y[0] + 0.5 * platen_thickness);
@@ -110,7 +110,7 @@ render::View field_view(RenderField field, const Model& m, const State& s,
     view.x.push_back(s.x[i]);
     view.y.push_back(s.y[i]);
   }
-  view.splat_radius = 0.5 * m.spacing;
+  view.splat_radius = m.splat_half_width;
   view.camera = g.camera;
   view.plot_area = g.layout.plot_area;
   view.color_bar.area = g.layout.color_bar;
@@ -176,7 +176,8 @@ render::Overlay run_overlay(const OverlayInputs& in) {
     o.load = o.curve.y.back();
   }
   for (const char* key : {"loading.strain_rate", "solver.av_alpha", "solver.av_beta",
-                          "solver.smoothing", "lattice.spacing", "solver.material"})
+                          "solver.smoothing", "lattice.spacing", "lattice.arrangement",
+                          "solver.smoothing_length_ratio", "solver.material"})
     add_parameter(o.parameters, c, key);
   add_parameter(o.parameters, c,
                 c.output.frame_every == FrameSchedule::strain ? "output.frame_strain_interval"

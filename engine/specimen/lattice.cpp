@@ -39,6 +39,14 @@ Lattice n1_lattice(const LatticeConfig& config, const std::vector<double>& relax
   return lattice;
 }
 
+double splat_half_width(const LatticeConfig& config) {
+  if (config.rotation_degrees == 0.0 && config.arrangement == Arrangement::square)
+    return 0.5 * config.spacing;
+  if (config.rotation_degrees == 0.0 && config.arrangement == Arrangement::hexagonal)
+    return config.spacing * std::sqrt(2.0 / std::sqrt(3.0)) / std::sqrt(3.0);
+  return 0.75 * config.spacing;
+}
+
 Rectangle lattice_rectangle(const Lattice& lattice) {
   return {lattice.origin_x, lattice.origin_y, lattice.origin_x + lattice.nx * lattice.spacing,
           lattice.origin_y + lattice.ny * lattice.spacing};

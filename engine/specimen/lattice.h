@@ -43,6 +43,14 @@ Rectangle lattice_rectangle(const Lattice& lattice);
 // the rotated arrangement gets flat faces at (rotated_points_in_bands, rotation_degrees != 0).
 Lattice n1_lattice(const LatticeConfig& config, const std::vector<double>& relaxation_cuts = {});
 
+// Half the side of the square a frame draws for each particle [m], centred on it (render/splat.h
+// keeps, per pixel, the nearest centre, so where squares overlap each particle shows its exact
+// Voronoi cell): large enough that intact material shows no gaps. The square lattice: dx/2, the
+// cells tile exactly [P]; the hexagonal lattice: its cells' circumradius a / sqrt(3) = 0.620 dx,
+// a = dx sqrt(2 / sqrt(3)) its spacing; rotated arrangements (their relaxed face bands
+// included) and blue noise: 0.75 dx, above the reach of their cells [DEFAULT].
+double splat_half_width(const LatticeConfig& config);
+
 // The heights a sample needs flat faces at: the block's y_min and y_max (the platen faces).
 std::vector<double> relaxation_cuts(const SampleConfig& sample);
 

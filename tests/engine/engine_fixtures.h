@@ -34,11 +34,14 @@ struct PairOptions {
   // the check's own h/dx (the paper's 1 unless the check sets another).
   Arrangement arrangement = Arrangement::square;
   double smoothing_length_ratio = 0.0;
+  // The Courant number; 0 leaves the check's own (the paper's 0.3).
+  double courant = 0.0;
   void apply(SimulationConfig& c) const {
     c.solver.kernel_correction = correction;
     c.solver.artificial_stress = artificial_stress;
     c.lattice.arrangement = arrangement;
     if (smoothing_length_ratio > 0.0) c.solver.smoothing_length_ratio = smoothing_length_ratio;
+    if (courant > 0.0) c.solver.courant = courant;
   }
 };
 // The paper's plain SPH first, then each correction, the artificial stress (0.3: Gray,
@@ -55,6 +58,12 @@ inline constexpr PairOptions kDiscretisationCandidates[] = {
     {"hexagonal, h = 1.3 dx", KernelCorrection::none, 0.0, Arrangement::hexagonal, 1.3},
     {"hexagonal, h = 1.3 dx, bonet_lok", KernelCorrection::bonet_lok, 0.0, Arrangement::hexagonal,
      1.3}};
+// The default discretisation chosen from them (scenarios/base/discretisation.toml, checked
+// against this by tests/app/config/presets_test.cpp): hexagonal, h = 1.3 dx, C = 0.23, so that
+// dt = C h / c = 0.299 dx / c is the paper's time step.
+inline constexpr PairOptions kDefaultDiscretisation = {
+    "default: hexagonal, h = 1.3 dx, C = 0.23", KernelCorrection::none, 0.0,
+    Arrangement::hexagonal, 1.3, 0.23};
 
 // A model with its state and scratch, ready to step.
 struct Simulation {

@@ -67,10 +67,26 @@ TEST(KernelOptionChecks, BrazilianDiscCentreStressMatchesTheClosedForm) {
   });
 }
 
-// The same checks on the candidates for the default discretisation (issue 10 acceptance 4),
-// each check printing its [measured] line for docs/verification.md. Check 4 runs at the candidate's
-// h/dx, whose wider free-edge band slows the pulse (tolerance 3 % x h/dx, as
+// Checks 4-7 on a candidate discretisation, each printing its [measured] line for
+// docs/verification.md. Check 4 runs at the candidate's h/dx, whose wider free-edge band slows
+// the pulse (tolerance 3 % x h/dx, as
 // ElasticWave.PulseInTheStripSlowsWithTheWidthOfTheEdgeBandAtWiderKernels).
+void expect_checks_four_to_seven(const PairOptions& o) {
+  EXPECT_NEAR(testing::pulse_speed_error(o.smoothing_length_ratio, o), 0.0,
+              0.03 * o.smoothing_length_ratio)
+      << o.label;
+  int checked = 0;
+  EXPECT_LT(testing::rigid_rotation_principal_stress_error(checked, o), 0.01) << o.label;
+  EXPECT_GT(checked, 200) << o.label;
+  EXPECT_NEAR(testing::block_slope_over_youngs_modulus(o), 1.0, 0.05) << o.label;
+  const testing::DiscCentre d = testing::disc_centre_stress(o);
+  EXPECT_NEAR(d.sxx_ratio, 1.0, 0.10) << o.label;
+  EXPECT_NEAR(d.syy_ratio, 1.0, 0.10) << o.label;
+  EXPECT_NEAR(d.top_over_bottom, 1.0, 0.05) << o.label;
+}
+
+// The same checks on the candidates for the default discretisation (issue 10 acceptance 4), at
+// the paper's Courant number 0.3.
 TEST(DiscretisationCandidateChecks, ClosedFormChecksThreeToSeven) {
   const double paper_energy_error = testing::band_limited_energy_error();  // square, h = dx
   for (const PairOptions& o : testing::kDiscretisationCandidates) {
@@ -85,18 +101,19 @@ TEST(DiscretisationCandidateChecks, ClosedFormChecksThreeToSeven) {
     // time step over the paper's time (C = 0.3 / 1.3, 1300 steps) the error is the paper's or
     // smaller (measured 7.65e-4 and 7.30e-4 against 7.70e-4).
     EXPECT_LE(testing::band_limited_energy_error(o, true), paper_energy_error) << o.label;
-    EXPECT_NEAR(testing::pulse_speed_error(o.smoothing_length_ratio, o), 0.0,
-                0.03 * o.smoothing_length_ratio)
-        << o.label;
-    int checked = 0;
-    EXPECT_LT(testing::rigid_rotation_principal_stress_error(checked, o), 0.01) << o.label;
-    EXPECT_GT(checked, 200) << o.label;
-    EXPECT_NEAR(testing::block_slope_over_youngs_modulus(o), 1.0, 0.05) << o.label;
-    const testing::DiscCentre d = testing::disc_centre_stress(o);
-    EXPECT_NEAR(d.sxx_ratio, 1.0, 0.10) << o.label;
-    EXPECT_NEAR(d.syy_ratio, 1.0, 0.10) << o.label;
-    EXPECT_NEAR(d.top_over_bottom, 1.0, 0.05) << o.label;
+    expect_checks_four_to_seven(o);
   }
+}
+
+// The default discretisation (C = 0.23, the paper's time step): checks 3-7 at its own time step,
+// check 3 within its 1e-3 and no worse than the paper's lattice over its 1000 steps.
+TEST(DefaultDiscretisationChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) {
+  const PairOptions& o = testing::kDefaultDiscretisation;
+  std::printf("[default] %s\n", o.label);
+  const double energy = testing::band_limited_energy_error(o);
+  EXPECT_LT(energy, 1.0e-3);
+  EXPECT_LE(energy, testing::band_limited_energy_error());  // square, h = dx, C = 0.3
+  expect_checks_four_to_seven(o);
 }
 
 }  // namespace

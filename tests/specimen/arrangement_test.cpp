@@ -159,6 +159,46 @@ INSTANTIATE_TEST_SUITE_P(Arrangements, EveryArrangement, testing::every_arrangem
 // lattice.rotation_degrees (rotated_points_in_bands): a block cut from a rotated square lattice
 // has its particle areas tiling it, one straight row of round(W/dx) particles dx/2 inside each
 // face, and an interior whose nearest-neighbour directions are the lattice's turned by theta.
+// A frame draws each particle as a square of half-width splat_half_width around its centre,
+// each pixel showing the nearest centre (render/splat.h): intact material shows no gap when
+// every point of the interior lies within that square of its nearest centre. Checked on 20,000
+// points of the interior of a 20 x 40 mm N1 (2 mm from the edges, where cells are whole), on
+// every arrangement and turned by 30 degrees; the square lattice's dx/2 must stay exact.
+TEST_P(EveryArrangement, FrameSplatsCoverEveryParticlesVoronoiCell) {
+  for (const double degrees : {0.0, 30.0}) {
+    LatticeConfig config = small_polycrystal(GetParam(), SampleShape::n1).lattice;
+    config.rotation_degrees = degrees;
+    const Lattice lattice = n1_lattice(config);
+    const Rectangle box = lattice_rectangle(lattice);
+    PointGrid grid(box, kSpacing);
+    for (int k = 0; k < lattice.size(); ++k) grid.insert({lattice.x(k), lattice.y(k)});
+    const double half = splat_half_width(config);
+    double worst = 0.0;  // the largest max(|dx|, |dy|) to the nearest centre [m]
+    std::uint64_t u = 12345;
+    for (int sample = 0; sample < 20000; ++sample) {
+      u = u * 6364136223846793005ULL + 1442695040888963407ULL;
+      const double fx = static_cast<double>(u >> 11) * 0x1.0p-53;
+      u = u * 6364136223846793005ULL + 1442695040888963407ULL;
+      const double fy = static_cast<double>(u >> 11) * 0x1.0p-53;
+      const Point2 p{box.x_min + 2e-3 + fx * (box.width() - 4e-3),
+                     box.y_min + 2e-3 + fy * (box.height() - 4e-3)};
+      double best = 1e9, extent = 0.0;
+      grid.for_each_near(p, 3, [&](int, const Point2& q) {
+        const double d = std::hypot(q[0] - p[0], q[1] - p[1]);
+        if (d < best) {
+          best = d;
+          extent = std::max(std::abs(q[0] - p[0]), std::abs(q[1] - p[1]));
+        }
+      });
+      worst = std::max(worst, extent);
+    }
+    std::printf("[measured] %s, turned %g deg: farthest cell point %.4f dx, splat half-width %.4f dx\n",
+                testing::arrangement_label(GetParam()), degrees, worst / kSpacing, half / kSpacing);
+    EXPECT_LE(worst, half) << degrees;
+    if (GetParam() == Arrangement::square && degrees == 0.0) EXPECT_EQ(half, 0.5 * kSpacing);
+  }
+}
+
 TEST(RotatedArrangement, BlockHasFlatFacesAreasThatTileItAndARotatedInterior) {
   for (const double degrees : {15.0, 30.0, 45.0}) {
     SimulationConfig c;
