@@ -36,7 +36,7 @@ while [ $# -gt 0 ]; do
     --out) out="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
-    -h|--help) sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "reproduce.sh: unknown option '$1' (--help lists them)" >&2; exit 2 ;;
   esac
 done
@@ -82,7 +82,11 @@ while [ ${#sweep_of[@]} -gt 0 ]; do
   if [ "$test" = "$widening" ]; then
     widening=
     # 130: its runs checkpointed; 0: it ended before the signal reached a run.
-    if [ "$rc" -eq 130 ]; then start_sweep "$test" "$per_sweep" $(( jobs / per_sweep )); continue; fi
+    if [ "$rc" -eq 130 ]; then
+      echo "reproduce.sh: widened" >> "$out/$test.log"   # the runs it skips below are this call's
+      start_sweep "$test" "$per_sweep" $(( jobs / per_sweep ))
+      continue
+    fi
     [ "$rc" -eq 0 ] && continue
   fi
   [ "$rc" -ne 0 ] && status=$rc
@@ -100,7 +104,9 @@ trap - INT TERM
 
 total=$(( $(date +%s) - start ))
 # One row per call, so a call that only kept complete runs does not hide the one that made them.
-kept=$(cat "$out"/brazilian.log "$out"/ucs.log 2>/dev/null | grep -c '^skipped' || true)
+kept=$(for log in "$out"/brazilian.log "$out"/ucs.log; do
+  if [ -f "$log" ]; then awk '/^reproduce.sh: widened/ { exit } /^skipped/ { n++ } END { print n + 0 }' "$log"; fi
+done | awk '{ k += $1 } END { print k + 0 }')
 if [ ! -f "$out/timings.md" ]; then
   {
     echo "# Reproduction wall times"
