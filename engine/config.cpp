@@ -5,6 +5,15 @@
 
 namespace rockfrac {
 
+const char* arrangement_name(Arrangement arrangement) {
+  switch (arrangement) {
+    case Arrangement::square: return "square";
+    case Arrangement::hexagonal: return "hexagonal";
+    case Arrangement::blue_noise: return "blue_noise";
+  }
+  return "unknown";
+}
+
 std::vector<MineralProperties> default_granite_minerals() {
   // docs/materials.md §3.1. Elastic constants from single-mineral aggregate moduli
   // (K, G) via E = 9KG/(3K+G), nu = (3K-2G)/(2(3K+G)); strengths are [DEFAULT].

@@ -48,6 +48,9 @@ enum class Arrangement {
   blue_noise,  // jittered square lattice relaxed by Lloyd iterations (centroidal Voronoi)
 };
 
+// The scenario name of an arrangement ("square", "hexagonal", "blue_noise": lattice.arrangement).
+const char* arrangement_name(Arrangement arrangement);
+
 // The SPH particle lattice of the parent specimen N1 (docs/specimen.md §1).
 struct LatticeConfig {
   double spacing = 0.4e-3;  // dx [m]          [D: 50 mm / 125]

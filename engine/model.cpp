@@ -15,7 +15,6 @@
 #include "engine/format.h"
 #include "engine/limits.h"
 #include "engine/scratch.h"
-#include "engine/specimen/lattice.h"
 #include "engine/state.h"
 
 namespace rockfrac {
@@ -200,7 +199,6 @@ Model build_model(const SimulationConfig& config, const Specimen& specimen) {
   Model m;
   m.particle_count = static_cast<int>(specimen.size());
   m.spacing = specimen.spacing;
-  m.splat_half_width = splat_half_width(config.lattice);
   m.smoothing_length = config.solver.smoothing_length_ratio * specimen.spacing;
   m.kernel = CubicSplineKernel(m.smoothing_length);
   m.solver = config.solver;

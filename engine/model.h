@@ -79,7 +79,6 @@ struct Model {
   // --- discretisation
   int particle_count = 0;        // n real particles
   double spacing = 0.0;          // lattice spacing dx [m]
-  double splat_half_width = 0.0; // what a frame draws per particle [m] (lattice.h)
   double smoothing_length = 0.0; // h [m]
   CubicSplineKernel kernel;
   double dt = 0.0;               // fixed leap-frog step [s]

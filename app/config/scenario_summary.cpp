@@ -45,17 +45,10 @@ std::string sample_text(const SimulationConfig& s) {
 // rotation when there is one (docs/discretisation.md).
 std::string arrangement_text(const LatticeConfig& config, const Lattice& lattice) {
   std::ostringstream text;
-  switch (config.arrangement) {
-    case Arrangement::square:
-      text << "square lattice";
-      break;
-    case Arrangement::hexagonal:
-      text << "hexagonal lattice";
-      break;
-    case Arrangement::blue_noise:
-      text << "blue noise (seed " << config.arrangement_seed << ")";
-      break;
-  }
+  if (config.arrangement == Arrangement::blue_noise)
+    text << "blue noise (seed " << config.arrangement_seed << ")";
+  else
+    text << arrangement_name(config.arrangement) << " lattice";
   if (lattice.is_square())
     text << " " << lattice.nx << " x " << lattice.ny;
   else

@@ -62,9 +62,9 @@ void add_lattice_keys(std::vector<Param>& t) {
                        "Height of N1 (the loading direction); a whole number of spacings."));
   t.push_back(choice<Arrangement>(
       "lattice.arrangement", FIELD(simulation.lattice.arrangement),
-      {{"square", Arrangement::square},
-       {"hexagonal", Arrangement::hexagonal},
-       {"blue_noise", Arrangement::blue_noise}},
+      {{arrangement_name(Arrangement::square), Arrangement::square},
+       {arrangement_name(Arrangement::hexagonal), Arrangement::hexagonal},
+       {arrangement_name(Arrangement::blue_noise), Arrangement::blue_noise}},
       Reload::restart, "[P: square]",
       "Particle arrangement filling N1: the paper's square lattice, a hexagonal (triangular) "
       "lattice (both of area dx^2 per particle), or blue noise (a jittered square lattice "

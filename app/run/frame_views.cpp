@@ -5,6 +5,7 @@
 
 #include "app/config/config_schema.h"
 #include "engine/format.h"
+#include "engine/specimen/lattice.h"
 #include "render/figures.h"
 
 namespace rockfrac::app {
@@ -55,9 +56,8 @@ namespace {
 struct WorldBox {
   double x_min, x_max, y_min, y_max;
 };
-WorldBox framed_box(const Model& m, double platen_thickness) {
+WorldBox framed_box(const Model& m, double platen_thickness, double half) {
   const Extent& e = m.sample_extent;
-  const double half = m.splat_half_width;
   WorldBox b{e.x_min - half, e.x_max + half, e.y_min - half, e.y_max + half};
   if (m.platens.enabled) {  // show the platens' start planes and part of the bars
     b.y_max = std::max(b.y_max, m.platens.start_y[0] + 0.5 * platen_thickness);
@@ -68,22 +68,24 @@ WorldBox framed_box(const Model& m, double platen_thickness) {
 
 }  // namespace
 
-FrameGeometry frame_geometry(const Model& m, const OutputConfig& output) {
+FrameGeometry frame_geometry(const Model& m, const ScenarioConfig& config) {
+  const OutputConfig& output = config.output;
   FrameGeometry g;
   g.width = output.image_width;
   g.height = output.image_height;
   g.layout = render::frame_layout(g.width, g.height, output.overlay);
   const Extent& e = m.sample_extent;
   g.platen_thickness = 0.04 * std::max(e.width(), e.height());
-  const WorldBox b = framed_box(m, g.platen_thickness);
+  g.splat_half_width = splat_half_width(config.simulation.lattice);
+  const WorldBox b = framed_box(m, g.platen_thickness, g.splat_half_width);
   g.camera = render::fit_camera(b.x_min, b.x_max, b.y_min, b.y_max, frame_margin_fraction,
                                 g.layout.plot_area);
   return g;
 }
 
-render::PixelRect specimen_pixels(const Model& m, const OutputConfig& output) {
-  const FrameGeometry g = frame_geometry(m, output);
-  const WorldBox b = framed_box(m, g.platen_thickness);
+render::PixelRect specimen_pixels(const Model& m, const ScenarioConfig& config) {
+  const FrameGeometry g = frame_geometry(m, config);
+  const WorldBox b = framed_box(m, g.platen_thickness, g.splat_half_width);
   const double margin = frame_margin_fraction * std::max(b.x_max - b.x_min, b.y_max - b.y_min);
   const render::PixelPoint top_left =
       render::world_to_pixel(g.camera, g.layout.plot_area, b.x_min - margin, b.y_max + margin);
@@ -110,7 +112,7 @@ render::View field_view(RenderField field, const Model& m, const State& s,
     view.x.push_back(s.x[i]);
     view.y.push_back(s.y[i]);
   }
-  view.splat_radius = m.splat_half_width;
+  view.splat_radius = g.splat_half_width;
   view.camera = g.camera;
   view.plot_area = g.layout.plot_area;
   view.color_bar.area = g.layout.color_bar;

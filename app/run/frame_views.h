@@ -21,16 +21,17 @@ struct FrameGeometry {
   render::FrameLayout layout;
   render::Camera camera;
   double platen_thickness = 0.0;  // drawn bar height [m]
+  double splat_half_width = 0.0;  // what each particle is drawn as [m] (lattice.h splat_half_width)
 };
 
 // Camera margin around the loaded specimen, of its larger extent [DEFAULT].
 inline constexpr double frame_margin_fraction = 0.08;
 
-FrameGeometry frame_geometry(const Model& model, const OutputConfig& output);
+FrameGeometry frame_geometry(const Model& model, const ScenarioConfig& config);
 
 // The pixels of a frame that show the specimen and the platens' start planes with the camera
 // margin: the box frame_geometry fits the camera to (what `rockfrac report` cuts its tiles from).
-render::PixelRect specimen_pixels(const Model& model, const OutputConfig& output);
+render::PixelRect specimen_pixels(const Model& model, const ScenarioConfig& config);
 
 // The view of one field of the state. Particles whose position is not finite (a diverged
 // step) are left out; non-finite values are drawn in the view's invalid colour.

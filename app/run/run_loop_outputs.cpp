@@ -36,7 +36,7 @@ void RunLoop::Impl::write_frame() {
 // draws them while the next frame's steps run, and hands the images to the writer.
 void RunLoop::Impl::render_fields(const State& s, std::int64_t frame) {
   if (!renderer) return;
-  const FrameGeometry geometry = frame_geometry(*model, config.output);
+  const FrameGeometry geometry = frame_geometry(*model, config);
   render::AsyncRenderer::Frame drawn;
   if (config.output.overlay)
     drawn.overlay = run_overlay(

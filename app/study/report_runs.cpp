@@ -137,7 +137,7 @@ ReportRun load_run(const fs::path& dir) {
   const ScenarioConfig& config = run.config;
   // The specimen is built again (seconds at most) for the exact frame geometry.
   const Model model = build_model(config.simulation, build_specimen(config.simulation));
-  run.tile_area = specimen_pixels(model, config.output);
+  run.tile_area = specimen_pixels(model, config);
   run.damage_frames = damage_frames(dir, run.summary, config);
   if (std::isfinite(run.summary.peak_force) && run.summary.peak_force > 0)
     measure_curves(run.curves, run.summary, run);

@@ -78,8 +78,10 @@ void add_straight_row(const Rectangle& box, double spacing, double y, std::vecto
 
 }  // namespace
 
+double hexagonal_spacing(double spacing) { return spacing * std::sqrt(2.0 / std::sqrt(3.0)); }
+
 std::vector<Point2> hexagonal_points(const Rectangle& box, double spacing) {
-  const double a = spacing * std::sqrt(2.0 / std::sqrt(3.0));  // a b = dx^2
+  const double a = hexagonal_spacing(spacing);  // a b = dx^2
   const double b = 0.5 * std::sqrt(3.0) * a;
   const int columns = std::max(1, static_cast<int>(std::lround(box.width() / a)));
   const int rows = std::max(1, static_cast<int>(std::lround(box.height() / b)));

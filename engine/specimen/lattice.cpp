@@ -43,7 +43,7 @@ double splat_half_width(const LatticeConfig& config) {
   if (config.rotation_degrees == 0.0 && config.arrangement == Arrangement::square)
     return 0.5 * config.spacing;
   if (config.rotation_degrees == 0.0 && config.arrangement == Arrangement::hexagonal)
-    return config.spacing * std::sqrt(2.0 / std::sqrt(3.0)) / std::sqrt(3.0);
+    return hexagonal_spacing(config.spacing) / std::sqrt(3.0);  // the cells' circumradius
   return 0.75 * config.spacing;
 }
 

@@ -155,8 +155,12 @@ TEST(KernelCorrection, EachOptionConservesMomentumAndEnergyBonetLokAlsoAngularMo
                   correction_label(k), as, b.force, b.torque, b.power);
       EXPECT_LT(b.force, 1e-13) << correction_label(k) << " " << as;
       EXPECT_LT(b.power, 1e-13) << correction_label(k) << " " << as;
-      if (k == KernelCorrection::bonet_lok && as == 0.0) EXPECT_LT(b.torque, 1e-13);
-      if (k == KernelCorrection::none) EXPECT_GT(b.torque, 1e-6);  // the test can tell
+      if (k == KernelCorrection::bonet_lok && as == 0.0) {
+        EXPECT_LT(b.torque, 1e-13);
+      }
+      if (k == KernelCorrection::none) {
+        EXPECT_GT(b.torque, 1e-6);  // the test can tell
+      }
     }
 }
 

@@ -9,10 +9,7 @@
 
 namespace rockfrac::testing {
 
-inline const char* arrangement_label(Arrangement a) {
-  static const char* const names[] = {"square", "hexagonal", "blue_noise"};
-  return names[static_cast<int>(a)];
-}
+inline const char* arrangement_label(Arrangement a) { return rockfrac::arrangement_name(a); }
 
 // For INSTANTIATE_TEST_SUITE_P: the arrangement's name as the test name's suffix.
 inline std::string arrangement_name(const ::testing::TestParamInfo<Arrangement>& info) {
