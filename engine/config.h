@@ -204,6 +204,20 @@ enum class BrazilianContact {
                 // (Wang, Jia, Kou et al. 2004) [L]
 };
 
+// How the flat platens' ghosts continue the particle arrangement beyond the plane (docs/engine.md
+// §5.4). The two differ only on the unrotated hexagonal lattice; on every other arrangement both
+// are the plain mirror at dx/2 beyond the outermost centres.
+enum class PlatenGhosts {
+  // The ghosts continue the lattice (a candidate, not yet shipped): on the hexagonal lattice the
+  // plane lies half a row pitch b/2 beyond the outermost row, and the ghost of particle i is the
+  // mirror image of the midpoint of i and its neighbour in the row (fields averaged), which is a
+  // site of the lattice's next row. The plain mirror stacks two rows over each other at the
+  // plane instead (a twin boundary), which seeds a row-by-row alternating sigma_xx of +-2-6 % of
+  // the axial stress (docs/discretisation.md, "The platen ghosts of the hexagonal lattice").
+  lattice,
+  mirror,  // the mirror image (x, 2 y_w - y) at dx/2 beyond the outermost centres [P; DEFAULT]
+};
+
 // Rigid platens and their velocity ramp (docs/engine.md §5.1-§5.4).
 struct LoadingConfig {
   LoadingTest test = LoadingTest::brazilian;
@@ -217,6 +231,7 @@ struct LoadingConfig {
   double ramp_transit_times = 2.0;
   bool one_platen_moving = false;      // false: both move, eps_dot = 2 v0 / L [DEFAULT]
   bool sticking_platens = false;       // false: free slip [DEFAULT]
+  PlatenGhosts platen_ghosts = PlatenGhosts::mirror;  // [P; DEFAULT]
   // The Brazilian contact (docs/engine.md §5.9); only for test = brazilian on a disc.
   BrazilianContact brazilian_contact = BrazilianContact::flat;  // [P: flat platens]
   // Radius of the curved jaws over the disc radius R [L: ISRM 1978 suggested methods, 1.5 R].

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
@@ -15,6 +16,7 @@
 #include "engine/format.h"
 #include "engine/limits.h"
 #include "engine/scratch.h"
+#include "engine/specimen/arrangement.h"
 #include "engine/state.h"
 
 namespace rockfrac {
@@ -160,16 +162,65 @@ void set_up_brazilian_contact(Model& m, const SimulationConfig& c) {
   p.jaw_contact_gap = c.loading.jaw_contact_gap;
 }
 
+// Whether the flat platens' ghosts continue the unrotated hexagonal lattice (docs/engine.md §5.4).
+bool ghosts_continue_hexagonal_lattice(const SimulationConfig& c) {
+  const bool curved = c.loading.test == LoadingTest::brazilian &&
+                      c.loading.brazilian_contact == BrazilianContact::curved_jaws;
+  return c.loading.platen_ghosts == PlatenGhosts::lattice && !curved &&
+         c.lattice.arrangement == Arrangement::hexagonal && c.lattice.rotation_degrees == 0.0;
+}
+
+// Each particle's row partner for the lattice-continuing ghosts (Platens::ghost_partner). The
+// hexagonal lattice's sites are at x = x_ref + k a/2, y = y_ref + r b with k + r of one parity
+// (arrangement.h): a row's sites have every other half-spacing k. The mirror image of a row in a
+// plane half a row pitch beyond it must land on the half-spacings the row does not have, so the
+// ghost of site k is built from the midpoint of k and k + 2s: s = +1 for the rows whose sites
+// have the parity of the leftmost particle's, s = -1 for the others (so the ghosts stay over the
+// sample). A site without that partner (a row's end) extrapolates from k - 2s.
+void set_up_hexagonal_ghosts(Model& m) {
+  const int n = m.particle_count;
+  const double a = hexagonal_spacing(m.spacing), b = 0.5 * std::sqrt(3.0) * a;
+  const double x_ref = *std::min_element(m.x0.begin(), m.x0.end());
+  const double y_ref = *std::min_element(m.y0.begin(), m.y0.end());
+  auto site = [&](int i) {
+    return std::pair<long, long>{std::lround(2.0 * (m.x0[i] - x_ref) / a),
+                                 std::lround((m.y0[i] - y_ref) / b)};
+  };
+  std::map<std::pair<long, long>, int> index_of_site;
+  for (int i = 0; i < n; ++i) index_of_site[site(i)] = i;
+  Platens& p = m.platens;
+  auto index = [&](long k, long r) {
+    const auto found = index_of_site.find({k, r});
+    return found == index_of_site.end() ? -1 : found->second;
+  };
+  p.ghost_partner.assign(n, -1);
+  p.ghost_back.assign(n, -1);
+  p.ghost_glide.assign(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const auto [k, r] = site(i);
+    const long s = (k % 2 == 0) ? 1 : -1;  // x_ref is a site of the leftmost particle's kind
+    p.ghost_glide[i] = 0.5 * a * static_cast<double>(s);
+    p.ghost_partner[i] = index(k + 2 * s, r);
+    p.ghost_back[i] = index(k - 2 * s, r);
+  }
+}
+
 void set_up_platens(Model& m, const SimulationConfig& c) {
   m.test = c.loading.test;
-  m.nominal_length = m.sample_extent.height() + m.spacing;  // plane to plane at t = 0
+  // docs/engine.md §5.4: the planes lie half a row pitch beyond the outermost particle centres:
+  // dx/2 on the square lattice [P], b/2 = (sqrt 3 / 4) a on the hexagonal lattice when the
+  // ghosts continue it.
+  const bool continue_hexagonal = ghosts_continue_hexagonal_lattice(c);
+  const double row_pitch =
+      continue_hexagonal ? 0.5 * std::sqrt(3.0) * hexagonal_spacing(m.spacing) : m.spacing;
+  m.nominal_length = m.sample_extent.height() + row_pitch;  // plane to plane at t = 0
   m.loaded_width = m.sample_extent.width() + m.spacing;
   Platens& p = m.platens;
   p.enabled = c.loading.test != LoadingTest::none;
   if (!p.enabled) return;
-  // docs/engine.md §5.4: planes at the outermost particle centres +- dx/2
-  p.start_y[0] = m.sample_extent.y_max + 0.5 * m.spacing;
-  p.start_y[1] = m.sample_extent.y_min - 0.5 * m.spacing;
+  p.start_y[0] = m.sample_extent.y_max + 0.5 * row_pitch;
+  p.start_y[1] = m.sample_extent.y_min - 0.5 * row_pitch;
+  if (continue_hexagonal) set_up_hexagonal_ghosts(m);
   if (c.loading.test == LoadingTest::tension) {  // the grips move outwards
     p.direction[0] = 1.0;
     p.direction[1] = -1.0;

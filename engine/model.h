@@ -25,6 +25,15 @@ struct Platens {
   double speed = 0.0;            // v0 of each moving platen after the ramp [m/s] (live)
   double ramp_time = 0.0;        // t0 [s]
   bool sticking = false;         // false: free slip (tangential velocity mirrored as is)
+  // Flat planes that continue the hexagonal lattice (loading.platen_ghosts = lattice, docs/
+  // engine.md §5.4), per real particle in engine order: the ghost of i mirrors the midpoint of
+  // i and ghost_partner[i], its neighbour a along its row. At a row's end (ghost_partner -1)
+  // the kinematics are extrapolated from i and ghost_back[i], its neighbour on the other side;
+  // a particle alone in its row (both -1) is moved by ghost_glide[i] = +-a/2 [m] along the
+  // plane. All empty: the plain mirror.
+  std::vector<int> ghost_partner;
+  std::vector<int> ghost_back;
+  std::vector<double> ghost_glide;
   // Curved jaws (docs/engine.md §5.9): platen w is then the circle of radius jaw_radius about
   // (jaw_centre_x, jaw_centre_y(w)), its apex (the point on the vertical through the centre)
   // at State::platen_y[w]. The top jaw is the part of its circle above the centre, the bottom

@@ -75,6 +75,8 @@ namespace {
 // Largest particle displacement plus platen travel since the candidate rows were built [m];
 // for curved jaws scaled by (1 + k)/2, k the ghosts' stretch (jaws.h ghost_stretch), so that
 // the rebuild test "travel >= skin/2" still bounds every pair's change of distance by the skin.
+// The lattice-continuing ghosts extrapolated at a row's end (1.5 f_i - 0.5 f_back) move up to
+// twice the largest displacement: k = 2.
 double travel_since_rebuild(const Model& m, const State& s, const CandidateRows& c) {
   double moved2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : moved2)
@@ -84,6 +86,7 @@ double travel_since_rebuild(const Model& m, const State& s, const CandidateRows&
   }
   const double travel = std::sqrt(moved2) + std::max(std::abs(s.platen_y[0] - c.platen_y[0]),
                                                       std::abs(s.platen_y[1] - c.platen_y[1]));
+  if (!m.platens.ghost_back.empty()) return 1.5 * travel;
   if (!m.platens.curved) return travel;
   return 0.5 * (1.0 + jaws::ghost_stretch(m, m.kernel.support() + c.skin)) * travel;
 }
@@ -141,6 +144,44 @@ void mirror_in_jaws(const Model& m, const State& s, Scratch& w) {
   }
 }
 
+// The flat planes' ghosts that continue the hexagonal lattice (Platens::ghost_partner,
+// docs/engine.md §5.4): ghost g of particle i is the mirror image of the midpoint of i and its
+// row partner q, with the pair's mean fields (mass, volume, density, sound speed, velocity and
+// sigma / rho^2), mirrored as the plain ghost's are. At a row's end the midpoint and the
+// kinematics (position, velocity) are extrapolated linearly from i and its neighbour on the other
+// side, 1.5 f_i - 0.5 f_back, and the other fields are i's. Both are exact for the linear fields
+// of a uniform strain, so the ghosts carry the lateral expansion of the lattice they continue.
+void continue_lattice_in_planes(const Model& m, const State& s, PairInputs& p,
+                                const std::vector<int>& active, const double (&wall_vy)[2],
+                                double shear_sign) {
+  const int n = m.particle_count;
+  const Platens& platens = m.platens;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < active.size(); ++k) {
+    const int g = active[k], i = (g - n) / 2, wall = (g - n) % 2;
+    const int partner = platens.ghost_partner[i], back = platens.ghost_back[i];
+    const int q = partner >= 0 ? partner : i;  // the fields other than the kinematics
+    // f at the ghost's site from the two particles either side (or from i and back)
+    auto site_value = [&](const std::vector<double>& f) {
+      if (partner >= 0) return 0.5 * (f[i] + f[partner]);
+      if (back >= 0) return 1.5 * f[i] - 0.5 * f[back];
+      return f[i];
+    };
+    auto mean = [&](const std::vector<double>& f) { return 0.5 * (f[i] + f[q]); };
+    p.x[g] = partner < 0 && back < 0 ? p.x[i] + platens.ghost_glide[i] : site_value(p.x);
+    p.y[g] = 2.0 * s.platen_y[wall] - site_value(p.y);
+    p.vx[g] = platens.sticking ? -site_value(p.vx) : site_value(p.vx);
+    p.vy[g] = 2.0 * wall_vy[wall] - site_value(p.vy);
+    p.rho[g] = mean(p.rho);
+    p.sxx_rho2[g] = mean(p.sxx_rho2);
+    p.syy_rho2[g] = mean(p.syy_rho2);
+    p.sxy_rho2[g] = shear_sign * mean(p.sxy_rho2);
+    p.volume[g] = mean(p.volume);
+    p.mass[g] = mean(p.mass);
+    p.sound_speed[g] = mean(p.sound_speed);
+  }
+}
+
 }  // namespace
 
 void make_wall_ghosts(const Model& m, const State& s, Scratch& w) {
@@ -157,6 +198,8 @@ void make_wall_ghosts(const Model& m, const State& s, Scratch& w) {
   PairInputs& p = w.pair;
   const double wall_vy[2] = {m.platens.velocity(0, s.time), m.platens.velocity(1, s.time)};
   const double shear_sign = m.platens.sticking ? 1.0 : -1.0;
+  if (!m.platens.ghost_partner.empty())
+    return continue_lattice_in_planes(m, s, p, active, wall_vy, shear_sign);
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < active.size(); ++k) {
     const int g = active[k], i = (g - n) / 2, wall = (g - n) % 2;

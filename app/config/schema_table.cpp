@@ -363,6 +363,17 @@ void add_loading_keys(std::vector<Param>& t) {
                    "false: both platens move, rate = 2 v0 / L; true: one moves, rate = v0 / L."));
   t.push_back(flag("loading.sticking_platens", FIELD(simulation.loading.sticking_platens),
                    Reload::restart, "[DEFAULT]", "false: free-slip platens; true: sticking."));
+  t.push_back(choice<PlatenGhosts>(
+      "loading.platen_ghosts", FIELD(simulation.loading.platen_ghosts),
+      {{"lattice", PlatenGhosts::lattice}, {"mirror", PlatenGhosts::mirror}},
+      Reload::restart, "[P: mirror; DEFAULT: mirror]",
+      "The flat platens' ghosts: lattice continues the particle arrangement beyond the plane "
+      "(on the unrotated hexagonal lattice: the plane half a row pitch beyond the outermost "
+      "row, each ghost the mirror image of the midpoint of its particle and the particle's "
+      "neighbour in the row); mirror is the plain mirror image at dx/2 on every arrangement. "
+      "They differ only on the unrotated hexagonal lattice, where the mirror seeds an "
+      "alternating sigma_xx of +-2-6 % of the load; lattice is a candidate, not yet shipped "
+      "(docs/discretisation.md)."));
   t.push_back(choice<BrazilianContact>(
       "loading.brazilian_contact", FIELD(simulation.loading.brazilian_contact),
       {{"flat", BrazilianContact::flat},

@@ -253,6 +253,29 @@ TEST_P(EveryArrangement, GoldenStateHashOfTheSmallDisc) {
 INSTANTIATE_TEST_SUITE_P(Arrangements, EveryArrangement, testing::every_arrangement(),
                          testing::arrangement_name);
 
+// The hexagonal lattice's lattice-continuing platen ghosts (loading.platen_ghosts = lattice,
+// docs/engine.md §5.4): determinism across thread counts, bitwise resume, and their own golden
+// hash of the small disc (the mirror's is the hexagonal golden above).
+SimulationConfig with_lattice_ghosts(SimulationConfig c) {
+  c.loading.platen_ghosts = PlatenGhosts::lattice;
+  return c;
+}
+
+TEST(LatticePlatenGhosts, AreDeterministicResumableAndPinned) {
+  const SimulationConfig disc =
+      with_lattice_ghosts(small_loaded(Arrangement::hexagonal, SampleShape::disc));
+  const std::string two_threads = hash_hex(hash_after_200_steps(disc, 2));
+  EXPECT_EQ(hash_hex(hash_after_200_steps(disc, 1)), two_threads);
+  EXPECT_NE(two_threads, hash_hex(disc_hash_after_200_steps(Arrangement::hexagonal, 2)));
+  EXPECT_EQ(two_threads, "3f7c94506c624dce");
+  const SimulationConfig block =
+      with_lattice_ghosts(small_loaded(Arrangement::hexagonal, SampleShape::block));
+  testing::Simulation straight(block);
+  straight.run(200);
+  EXPECT_EQ(hash_hex(testing::hash_after_resume(block, 100, 100)),
+            hash_hex(state_hash(straight.state)));
+}
+
 // --- lattice.rotation_degrees: the arrangement rotated inside the fixed specimen -----------
 
 SimulationConfig rotated(SimulationConfig c, double degrees) {

@@ -36,7 +36,10 @@ struct PairOptions {
   double smoothing_length_ratio = 0.0;
   // The Courant number; 0 leaves the check's own (the paper's 0.3).
   double courant = 0.0;
+  // The flat platens' ghosts (docs/engine.md §5.4); they differ only on the hexagonal lattice.
+  PlatenGhosts platen_ghosts = PlatenGhosts::mirror;
   void apply(SimulationConfig& c) const {
+    c.loading.platen_ghosts = platen_ghosts;
     c.solver.kernel_correction = correction;
     c.solver.artificial_stress = artificial_stress;
     c.lattice.arrangement = arrangement;
@@ -64,6 +67,17 @@ inline constexpr PairOptions kDiscretisationCandidates[] = {
 inline constexpr PairOptions kDefaultDiscretisation = {
     "default: hexagonal, h = 1.3 dx, C = 0.23", KernelCorrection::none, 0.0,
     Arrangement::hexagonal, 1.3, 0.23};
+
+// The candidate for the next default: the square lattice at h = 1.3 dx, C = 0.23 (docs/
+// discretisation.md, "The square lattice at h = 1.3 dx on the default granite").
+inline constexpr PairOptions kSquareCandidate = {
+    "square, h = 1.3 dx, C = 0.23", KernelCorrection::none, 0.0, Arrangement::square, 1.3, 0.23};
+
+// The default with the platen ghosts that continue the hexagonal lattice (the candidate of
+// docs/discretisation.md, "The platen ghosts of the hexagonal lattice").
+inline constexpr PairOptions kDefaultWithLatticeGhosts = {
+    "default with lattice ghosts", KernelCorrection::none, 0.0, Arrangement::hexagonal, 1.3, 0.23,
+    PlatenGhosts::lattice};
 
 // A model with its state and scratch, ready to step.
 struct Simulation {

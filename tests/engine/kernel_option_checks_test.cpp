@@ -105,15 +105,37 @@ TEST(DiscretisationCandidateChecks, ClosedFormChecksThreeToSeven) {
   }
 }
 
-// The default discretisation (C = 0.23, the paper's time step): checks 3-7 at its own time step,
-// check 3 within its 1e-3 and no worse than the paper's lattice over its 1000 steps.
-TEST(DefaultDiscretisationChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) {
-  const PairOptions& o = testing::kDefaultDiscretisation;
-  std::printf("[default] %s\n", o.label);
+// Checks 3-7 of a discretisation at its own time step (C = 0.23 at h = 1.3 dx: the paper's time
+// step), check 3 within its 1e-3 and no worse than the paper's lattice over its 1000 steps.
+void expect_checks_three_to_seven_at_own_time_step(const PairOptions& o) {
+  std::printf("[discretisation] %s\n", o.label);
   const double energy = testing::band_limited_energy_error(o);
   EXPECT_LT(energy, 1.0e-3);
   EXPECT_LE(energy, testing::band_limited_energy_error());  // square, h = dx, C = 0.3
   expect_checks_four_to_seven(o);
+}
+
+// The default discretisation (hexagonal, h = 1.3 dx, C = 0.23).
+TEST(DefaultDiscretisationChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) {
+  expect_checks_three_to_seven_at_own_time_step(testing::kDefaultDiscretisation);
+}
+
+// The candidate for the next default (square, h = 1.3 dx, C = 0.23).
+TEST(SquareCandidateChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) {
+  expect_checks_three_to_seven_at_own_time_step(testing::kSquareCandidate);
+}
+
+// The same with the lattice-continuing platen ghosts: checks 6 and 7 are the ones the ghosts
+// touch (the platens' block and disc); checks 3-5 have no platens.
+TEST(DefaultDiscretisationChecks, PlatenChecksSixAndSevenWithLatticeGhosts) {
+  const PairOptions& o = testing::kDefaultWithLatticeGhosts;
+  EXPECT_NEAR(testing::block_slope_over_youngs_modulus(o), 1.0, 0.05) << o.label;
+  const testing::DiscCentre d = testing::disc_centre_stress(o);
+  std::printf("[measured] %s: disc centre sxx %.3f, syy %.3f, top / bottom %.3f\n", o.label,
+              d.sxx_ratio, d.syy_ratio, d.top_over_bottom);
+  EXPECT_NEAR(d.sxx_ratio, 1.0, 0.10) << o.label;
+  EXPECT_NEAR(d.syy_ratio, 1.0, 0.10) << o.label;
+  EXPECT_NEAR(d.top_over_bottom, 1.0, 0.05) << o.label;
 }
 
 }  // namespace

@@ -64,8 +64,8 @@ TEST(Schema, KeysAreUniqueAndDocumented) {
     }
   }
   // 2 scenario + 7 lattice + 12 sample + 11 polycrystal + 3 x 13 minerals + 11 solver +
-  // 4 solver.crack + 11 loading + 5 stop + 13 output + 7 x 3 colour + 7 probes + 1 run.
-  EXPECT_EQ(schema().size(), 144u);
+  // 4 solver.crack + 12 loading + 5 stop + 13 output + 7 x 3 colour + 7 probes + 1 run.
+  EXPECT_EQ(schema().size(), 145u);
 }
 
 TEST(Schema, EveryMineralPropertyIsAddressedByName) {
