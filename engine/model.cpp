@@ -179,7 +179,7 @@ bool ghosts_continue_hexagonal_lattice(const SimulationConfig& c) {
 // sample). A site without that partner (a row's end) extrapolates from k - 2s.
 void set_up_hexagonal_ghosts(Model& m) {
   const int n = m.particle_count;
-  const double a = hexagonal_spacing(m.spacing), b = 0.5 * std::sqrt(3.0) * a;
+  const double a = hexagonal_spacing(m.spacing), b = hexagonal_row_pitch(m.spacing);
   const double x_ref = *std::min_element(m.x0.begin(), m.x0.end());
   const double y_ref = *std::min_element(m.y0.begin(), m.y0.end());
   auto site = [&](int i) {
@@ -211,8 +211,7 @@ void set_up_platens(Model& m, const SimulationConfig& c) {
   // dx/2 on the square lattice [P], b/2 = (sqrt 3 / 4) a on the hexagonal lattice when the
   // ghosts continue it.
   const bool continue_hexagonal = ghosts_continue_hexagonal_lattice(c);
-  const double row_pitch =
-      continue_hexagonal ? 0.5 * std::sqrt(3.0) * hexagonal_spacing(m.spacing) : m.spacing;
+  const double row_pitch = continue_hexagonal ? hexagonal_row_pitch(m.spacing) : m.spacing;
   m.nominal_length = m.sample_extent.height() + row_pitch;  // plane to plane at t = 0
   m.loaded_width = m.sample_extent.width() + m.spacing;
   Platens& p = m.platens;

@@ -80,9 +80,13 @@ void add_straight_row(const Rectangle& box, double spacing, double y, std::vecto
 
 double hexagonal_spacing(double spacing) { return spacing * std::sqrt(2.0 / std::sqrt(3.0)); }
 
+double hexagonal_row_pitch(double spacing) {
+  return 0.5 * std::sqrt(3.0) * hexagonal_spacing(spacing);
+}
+
 std::vector<Point2> hexagonal_points(const Rectangle& box, double spacing) {
   const double a = hexagonal_spacing(spacing);  // a b = dx^2
-  const double b = 0.5 * std::sqrt(3.0) * a;
+  const double b = hexagonal_row_pitch(spacing);
   const int columns = std::max(1, static_cast<int>(std::lround(box.width() / a)));
   const int rows = std::max(1, static_cast<int>(std::lround(box.height() / b)));
   // Centred: |columns a - W| <= a/2, so the outermost centres (a/4 inside the pattern's edge)

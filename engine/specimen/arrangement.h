@@ -24,6 +24,8 @@ namespace rockfrac {
 // The hexagonal lattice's nearest-neighbour spacing a = dx sqrt(2 / sqrt 3) = 1.0746 dx [m],
 // so that its site area (sqrt 3 / 2) a^2 is dx^2.
 double hexagonal_spacing(double spacing);
+// Its row pitch b = (sqrt 3 / 2) a = 0.9306 dx [m].
+double hexagonal_row_pitch(double spacing);
 
 std::vector<Point2> hexagonal_points(const Rectangle& box, double spacing);
 
