@@ -9,7 +9,8 @@
 #   scripts/discretisation_study.sh [DX_MM] [PRESETS...]
 #     DX_MM    lattice spacing in mm (default 1: 0.8 mm does not divide the 50 mm width of N1)
 #     PRESETS  any of: paper square13 hexagonal13 blue_noise13 (default: these four), default
-#              (the shipped discretisation: hexagonal13 at the Courant number 0.23), and the
+#              (the shipped discretisation: square13 at the Courant number 0.23), hexagonal_default
+#              (hexagonal13 at 0.23, the default of 2026-12-24's morning), and the
 #              kernel options on hexagonal13: hexagonal13_rl (randles_libersky), hexagonal13_bl
 #              (bonet_lok), hexagonal13_as (artificial stress 0.3; hexagonal13_as01: 0.1), hexagonal13_bl_as (both);
 #              blue_noise13_rl
@@ -44,7 +45,8 @@ preset_keys() {
     paper) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1 --set solver.courant=0.3" ;;
     square13) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
     hexagonal13) echo "--set lattice.arrangement=hexagonal --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
-    default) echo "--set lattice.arrangement=hexagonal --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.23" ;;
+    default) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.23" ;;
+    hexagonal_default) echo "--set lattice.arrangement=hexagonal --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.23" ;;
     blue_noise13) echo "--set lattice.arrangement=blue_noise --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
     blue_noise13_rl) echo "$(preset_keys blue_noise13) --set solver.kernel_correction=randles_libersky" ;;
     hexagonal13_rl) echo "$(preset_keys hexagonal13) --set solver.kernel_correction=randles_libersky" ;;

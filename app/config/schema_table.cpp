@@ -69,8 +69,8 @@ void add_lattice_keys(std::vector<Param>& t) {
       "Particle arrangement filling N1: the paper's square lattice, a hexagonal (triangular) "
       "lattice (both of area dx^2 per particle), or blue noise (a jittered square lattice "
       "relaxed by Lloyd iterations, Lloyd 1982; each particle has its Voronoi cell's area, "
-      "mean dx^2). The shipped scenarios set hexagonal (scenarios/base/discretisation.toml); "
-      "docs/discretisation.md."));
+      "mean dx^2). The shipped scenarios use square at h = 1.3 dx "
+      "(scenarios/base/discretisation.toml); docs/discretisation.md."));
   t.push_back(integer("lattice.arrangement_seed", FIELD(simulation.lattice.arrangement_seed),
                       closed(0, 9.2e18), Reload::restart, "[DEFAULT]",
                       "Seed of std::mt19937_64 for the blue-noise jitter (blue_noise only)."));

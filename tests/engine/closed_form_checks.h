@@ -26,8 +26,10 @@ inline double peak_time(const std::vector<double>& t, const std::vector<double>&
   return t[k] + shift * (t[k + 1] - t[k]);
 }
 
-// Check 4: measured pulse speed over sqrt(E/rho), minus 1, at smoothing length h = ratio dx.
-inline double pulse_speed_error(double smoothing_length_ratio, const PairOptions& options = {}) {
+// Check 4: measured pulse speed over sqrt(E/rho), minus 1, at smoothing length h = ratio dx, in
+// a strip 200 mm long and strip_width [m] wide (the check's 8 mm unless given).
+inline double pulse_speed_error(double smoothing_length_ratio, const PairOptions& options = {},
+                                double strip_width = 8e-3) {
   SimulationConfig c = homogeneous_config(SampleShape::rectangle, LoadingTest::none);
   c.solver.smoothing_length_ratio = smoothing_length_ratio;
   options.apply(c);
@@ -36,9 +38,9 @@ inline double pulse_speed_error(double smoothing_length_ratio, const PairOptions
   // within 2h of a free edge where the kernel is truncated (docs/verification.md: -5.2% at
   // 2 mm, -3.2% at 4 mm, -2.2% at 8 mm, 0.0% at 16 mm).
   c.sample.rectangle_width = 200e-3;
-  c.sample.rectangle_height = 8e-3;
+  c.sample.rectangle_height = strip_width;
   c.lattice.width = 200e-3;
-  c.lattice.height = 20e-3;
+  c.lattice.height = strip_width + 12e-3;
   Simulation sim(c);
   const Model& m = sim.model;
   const double x_mid = 0.5 * (m.sample_extent.x_min + m.sample_extent.x_max);
@@ -77,8 +79,9 @@ inline double pulse_speed_error(double smoothing_length_ratio, const PairOptions
   }
   const double speed =
       (stations[1] - stations[0]) / (peak_time(times, signal[1]) - peak_time(times, signal[0]));
-  std::printf("[measured] h = %.2f dx: pulse speed %.1f m/s, sqrt(E/rho) = %.1f m/s, error %.2f%%\n",
-              smoothing_length_ratio, speed, c_bar, 100 * (speed / c_bar - 1));
+  std::printf("[measured] h = %.2f dx, %.0f mm strip: pulse speed %.1f m/s, sqrt(E/rho) = %.1f m/s, "
+              "error %.2f%%\n",
+              smoothing_length_ratio, 1e3 * strip_width, speed, c_bar, 100 * (speed / c_bar - 1));
   return speed / c_bar - 1.0;
 }
 

@@ -61,23 +61,24 @@ inline constexpr PairOptions kDiscretisationCandidates[] = {
     {"hexagonal, h = 1.3 dx", KernelCorrection::none, 0.0, Arrangement::hexagonal, 1.3},
     {"hexagonal, h = 1.3 dx, bonet_lok", KernelCorrection::bonet_lok, 0.0, Arrangement::hexagonal,
      1.3}};
-// The default discretisation chosen from them (scenarios/base/discretisation.toml, checked
-// against this by tests/app/config/presets_test.cpp): hexagonal, h = 1.3 dx, C = 0.23, so that
-// dt = C h / c = 0.299 dx / c is the paper's time step.
+// The default discretisation (scenarios/base/discretisation.toml, checked against this by
+// tests/app/config/presets_test.cpp): square, h = 1.3 dx, C = 0.23, so that dt = C h / c
+// = 0.299 dx / c is the paper's time step (docs/discretisation.md, "The default discretisation").
 inline constexpr PairOptions kDefaultDiscretisation = {
-    "default: hexagonal, h = 1.3 dx, C = 0.23", KernelCorrection::none, 0.0,
-    Arrangement::hexagonal, 1.3, 0.23};
+    "default: square, h = 1.3 dx, C = 0.23", KernelCorrection::none, 0.0, Arrangement::square,
+    1.3, 0.23};
 
-// The candidate for the next default: the square lattice at h = 1.3 dx, C = 0.23 (docs/
-// discretisation.md, "The square lattice at h = 1.3 dx on the default granite").
-inline constexpr PairOptions kSquareCandidate = {
-    "square, h = 1.3 dx, C = 0.23", KernelCorrection::none, 0.0, Arrangement::square, 1.3, 0.23};
+// The hexagonal lattice at the same h and C: the default from 2026-12-24 until the square
+// lattice replaced it the same day (docs/discretisation.md, "two numerical mechanisms").
+inline constexpr PairOptions kHexagonalDiscretisation = {
+    "hexagonal, h = 1.3 dx, C = 0.23", KernelCorrection::none, 0.0, Arrangement::hexagonal, 1.3,
+    0.23};
 
-// The default with the platen ghosts that continue the hexagonal lattice (the candidate of
-// docs/discretisation.md, "The platen ghosts of the hexagonal lattice").
-inline constexpr PairOptions kDefaultWithLatticeGhosts = {
-    "default with lattice ghosts", KernelCorrection::none, 0.0, Arrangement::hexagonal, 1.3, 0.23,
-    PlatenGhosts::lattice};
+// The same with the platen ghosts that continue the hexagonal lattice (loading.platen_ghosts =
+// "lattice", docs/engine.md §5.4).
+inline constexpr PairOptions kHexagonalWithLatticeGhosts = {
+    "hexagonal with lattice ghosts", KernelCorrection::none, 0.0, Arrangement::hexagonal, 1.3,
+    0.23, PlatenGhosts::lattice};
 
 // A model with its state and scratch, ready to step.
 struct Simulation {

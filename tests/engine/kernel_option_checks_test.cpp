@@ -6,6 +6,8 @@
 // (docs/verification.md, "Discretisation options"). Paper resolution: label long.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tests/engine/closed_form_checks.h"
 
 namespace rockfrac {
@@ -115,20 +117,36 @@ void expect_checks_three_to_seven_at_own_time_step(const PairOptions& o) {
   expect_checks_four_to_seven(o);
 }
 
-// The default discretisation (hexagonal, h = 1.3 dx, C = 0.23).
+// The default discretisation (square, h = 1.3 dx, C = 0.23).
 TEST(DefaultDiscretisationChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) {
   expect_checks_three_to_seven_at_own_time_step(testing::kDefaultDiscretisation);
 }
 
-// The candidate for the next default (square, h = 1.3 dx, C = 0.23).
-TEST(SquareCandidateChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) {
-  expect_checks_three_to_seven_at_own_time_step(testing::kSquareCandidate);
+// Check 4 is the one the default does worse than the paper's discretisation (-3.23 % against
+// -2.18 % in the 8 mm strip, 20 particles across). Both errors shrink in a strip twice as wide,
+// where the edge bands of truncated kernels (2h deep) hold half the particles: the default's in
+// proportion (-1.33 % at 16 mm), the paper's to nothing (-0.03 %), which is not understood
+// (docs/verification.md). Asserted as measured, so that a change is noticed.
+TEST(DefaultDiscretisationChecks, PulseSpeedErrorShrinksInAWiderStripButStaysAboveThePapers) {
+  const PairOptions& o = testing::kDefaultDiscretisation;
+  const double paper_8 = testing::pulse_speed_error(1.0);
+  const double paper_16 = testing::pulse_speed_error(1.0, {}, 16e-3);
+  const double default_8 = testing::pulse_speed_error(o.smoothing_length_ratio, o);
+  const double default_16 = testing::pulse_speed_error(o.smoothing_length_ratio, o, 16e-3);
+  EXPECT_LT(std::abs(paper_16), 0.1 * std::abs(paper_8));
+  EXPECT_LT(std::abs(default_16), 0.5 * std::abs(default_8));
+  EXPECT_LT(default_16, paper_16 - 0.01);
+}
+
+// The hexagonal lattice at the same h and C (the default before the square lattice).
+TEST(HexagonalDiscretisationChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) {
+  expect_checks_three_to_seven_at_own_time_step(testing::kHexagonalDiscretisation);
 }
 
 // The same with the lattice-continuing platen ghosts: checks 6 and 7 are the ones the ghosts
 // touch (the platens' block and disc); checks 3-5 have no platens.
-TEST(DefaultDiscretisationChecks, PlatenChecksSixAndSevenWithLatticeGhosts) {
-  const PairOptions& o = testing::kDefaultWithLatticeGhosts;
+TEST(HexagonalDiscretisationChecks, PlatenChecksSixAndSevenWithLatticeGhosts) {
+  const PairOptions& o = testing::kHexagonalWithLatticeGhosts;
   EXPECT_NEAR(testing::block_slope_over_youngs_modulus(o), 1.0, 0.05) << o.label;
   const testing::DiscCentre d = testing::disc_centre_stress(o);
   std::printf("[measured] %s: disc centre sxx %.3f, syy %.3f, top / bottom %.3f\n", o.label,

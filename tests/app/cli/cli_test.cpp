@@ -243,13 +243,13 @@ TEST(CliCheck, PrintsTheResolvedSummary) {
   const CliResult r = run_rockfrac({"check", file.string()});
   EXPECT_EQ(r.code, exit_ok) << r.err;
   EXPECT_EQ(r.err, "");
-  // 12277 particles in the disc on the default hexagonal lattice (12281 on the paper's square
-  // one, docs/specimen.md §7); v0 = 10 /s * 50 mm / 2 = 0.25 m/s;
+  // 12281 particles in the disc on the default square lattice (the paper's count, docs/specimen.md
+  // §7; 12277 on the hexagonal lattice); v0 = 10 /s * 50 mm / 2 = 0.25 m/s;
   // t0 = max(0.1 * 2e-3 / 10, 2 * 50 mm / 6458 m/s) = max(2e-5, 1.55e-5) s; frames every
   // 2e-5 strain up to 6e-3: 300.
   for (const char* part : {"scenario 'brazilian'",
-                           "hexagonal lattice, 31204 points in N1 at dx = 0.4 mm, h = 1.3 dx = "
-                           "0.52 mm, Courant number 0.23; 12277 particles",
+                           "square lattice 125 x 250 at dx = 0.4 mm, h = 1.3 dx = "
+                           "0.52 mm, Courant number 0.23; 12281 particles",
                            "v0 = rate L / 2 = 0.25 m/s",
                            "t0 = max(0.1 eps_ref / rate, ramp_transit_times L / c_max) = 2e-5 s",
                            "(300 frames to the stop strain)",

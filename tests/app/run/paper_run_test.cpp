@@ -22,9 +22,9 @@ TEST(PaperRun, DefaultBrazilianDiscSplitsAndIsAnimated) {
                            dir.path());
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json s = nlohmann::json::parse(test::read_text(run / "summary.json"));
-  // The default hexagonal lattice's disc (docs/discretisation.md); the paper's square lattice
-  // gives 12281 (docs/specimen.md §7).
-  EXPECT_EQ(s["particles"], 12277);
+  // The default square lattice's disc: the paper's count (docs/specimen.md §7; the hexagonal
+  // lattice gives 12277, docs/discretisation.md).
+  EXPECT_EQ(s["particles"], 12281);
   EXPECT_EQ(s["status"], "complete");
   // the disc fails: a post-peak criterion (force below 0.1 of the peak, or 3 x the strain of
   // the peak: docs/usage.md "Stop criteria") ends it long before the 6e-3 strain stop
