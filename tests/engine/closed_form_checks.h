@@ -26,21 +26,30 @@ inline double peak_time(const std::vector<double>& t, const std::vector<double>&
   return t[k] + shift * (t[k + 1] - t[k]);
 }
 
+// The strip of check 4: its width and the lattice spacing (0: the check's 0.4 mm).
+struct PulseStrip {
+  double width = 8e-3;
+  double spacing = 0.0;
+};
+
 // Check 4: measured pulse speed over sqrt(E/rho), minus 1, at smoothing length h = ratio dx, in
-// a strip 200 mm long and strip_width [m] wide (the check's 8 mm unless given).
+// a strip 200 mm long (the check's 8 mm wide at 0.4 mm unless given).
 inline double pulse_speed_error(double smoothing_length_ratio, const PairOptions& options = {},
-                                double strip_width = 8e-3) {
+                                const PulseStrip& strip = {}) {
   SimulationConfig c = homogeneous_config(SampleShape::rectangle, LoadingTest::none);
   c.solver.smoothing_length_ratio = smoothing_length_ratio;
   options.apply(c);
-  // 500 x 20 particles, 200 x 8 mm: the pulse (sigma = 8 mm, wavelengths ~50 mm) is long
-  // against the width. Narrower strips are slower, because most of their particles sit
-  // within 2h of a free edge where the kernel is truncated (docs/verification.md: -5.2% at
-  // 2 mm, -3.2% at 4 mm, -2.2% at 8 mm, 0.0% at 16 mm).
+  if (strip.spacing > 0.0) c.lattice.spacing = strip.spacing;
+  // 500 x 20 particles, 200 x 8 mm: the pulse (sigma = 8 mm) is set up as a bar's simple wave.
+  // Narrower strips are slower, because more of their particles sit within 2h of a free edge
+  // where the kernel is truncated; wider ones are faster, because a strip as wide as the pulse
+  // is long no longer contracts freely across and the pulse runs towards the plate speed
+  // sqrt(E / (rho (1 - nu^2))), 6.7 % above the bar's (docs/verification.md: -5.2 % at 2 mm,
+  // -3.2 % at 4 mm, -2.2 % at 8 mm, 0.0 % at 16 mm, +5.7 % at 32 mm).
   c.sample.rectangle_width = 200e-3;
-  c.sample.rectangle_height = strip_width;
+  c.sample.rectangle_height = strip.width;
   c.lattice.width = 200e-3;
-  c.lattice.height = strip_width + 12e-3;
+  c.lattice.height = strip.width + 12e-3;
   Simulation sim(c);
   const Model& m = sim.model;
   const double x_mid = 0.5 * (m.sample_extent.x_min + m.sample_extent.x_max);
@@ -79,9 +88,10 @@ inline double pulse_speed_error(double smoothing_length_ratio, const PairOptions
   }
   const double speed =
       (stations[1] - stations[0]) / (peak_time(times, signal[1]) - peak_time(times, signal[0]));
-  std::printf("[measured] h = %.2f dx, %.0f mm strip: pulse speed %.1f m/s, sqrt(E/rho) = %.1f m/s, "
-              "error %.2f%%\n",
-              smoothing_length_ratio, 1e3 * strip_width, speed, c_bar, 100 * (speed / c_bar - 1));
+  std::printf("[measured] h = %.2f dx, dx = %.2f mm, %.0f mm strip: pulse speed %.1f m/s, "
+              "sqrt(E/rho) = %.1f m/s, error %.2f%%\n",
+              m.smoothing_length / m.spacing, 1e3 * m.spacing, 1e3 * strip.width, speed, c_bar,
+              100 * (speed / c_bar - 1));
   return speed / c_bar - 1.0;
 }
 

@@ -69,16 +69,23 @@ inline constexpr PairOptions kDefaultDiscretisation = {
     1.3, 0.23};
 
 // The hexagonal lattice at the same h and C: the default from 2026-12-24 until the square
-// lattice replaced it the same day (docs/discretisation.md, "two numerical mechanisms").
-inline constexpr PairOptions kHexagonalDiscretisation = {
-    "hexagonal, h = 1.3 dx, C = 0.23", KernelCorrection::none, 0.0, Arrangement::hexagonal, 1.3,
-    0.23};
+// lattice replaced it the same day (docs/discretisation.md, "two numerical mechanisms"); the
+// first candidate at the default's Courant number.
+inline constexpr PairOptions kHexagonalDiscretisation = [] {
+  PairOptions o = kDiscretisationCandidates[0];
+  o.label = "hexagonal, h = 1.3 dx, C = 0.23";
+  o.courant = kDefaultDiscretisation.courant;
+  return o;
+}();
 
 // The same with the platen ghosts that continue the hexagonal lattice (loading.platen_ghosts =
 // "lattice", docs/engine.md §5.4).
-inline constexpr PairOptions kHexagonalWithLatticeGhosts = {
-    "hexagonal with lattice ghosts", KernelCorrection::none, 0.0, Arrangement::hexagonal, 1.3,
-    0.23, PlatenGhosts::lattice};
+inline constexpr PairOptions kHexagonalWithLatticeGhosts = [] {
+  PairOptions o = kHexagonalDiscretisation;
+  o.label = "hexagonal with lattice ghosts";
+  o.platen_ghosts = PlatenGhosts::lattice;
+  return o;
+}();
 
 // A model with its state and scratch, ready to step.
 struct Simulation {

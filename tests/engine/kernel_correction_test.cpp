@@ -229,7 +229,9 @@ TEST(KernelCorrection, ParticlesWithSingularMStayFinite) {
           w.cyx[i] == 0.0 && w.cyy[i] == 1.0)
         ++fallback;
     }
-    if (k == KernelCorrection::bonet_lok) EXPECT_GE(fallback, 9);  // the row and the isolated one
+    if (k == KernelCorrection::bonet_lok) {
+      EXPECT_GE(fallback, 9);  // the row and the isolated one
+    }
   }
 }
 

@@ -123,19 +123,30 @@ TEST(DefaultDiscretisationChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) 
 }
 
 // Check 4 is the one the default does worse than the paper's discretisation (-3.23 % against
-// -2.18 % in the 8 mm strip, 20 particles across). Both errors shrink in a strip twice as wide,
-// where the edge bands of truncated kernels (2h deep) hold half the particles: the default's in
-// proportion (-1.33 % at 16 mm), the paper's to nothing (-0.03 %), which is not understood
-// (docs/verification.md). Asserted as measured, so that a change is noticed.
-TEST(DefaultDiscretisationChecks, PulseSpeedErrorShrinksInAWiderStripButStaysAboveThePapers) {
+// -2.18 % in the 8 mm strip, 20 particles across), by its wider band of truncated kernels
+// along the free edges (2h deep). That gap is a resolution effect: at half the spacing both
+// pulses are faster and the gap is smaller (measured -1.37 % and -2.02 %, a gap of 0.64
+// against 1.05 points; at 0.1 mm -1.06 % and -1.51 %). And the check's closed form holds only
+// in a thin strip: in one 32 mm wide, as wide as the pulse is long, both pulses run near the
+// plate speed, 6.7 % above the bar's (measured +5.68 % and +4.87 %), so the paper's 0.0 % at
+// 16 mm is the crossing from the bar to the plate, not an exact speed (docs/verification.md).
+// Asserted as measured, so that a change is noticed.
+TEST(DefaultDiscretisationChecks, PulseSpeedGapToThePapersIsTheFreeEdgesAndShrinksWithTheSpacing) {
   const PairOptions& o = testing::kDefaultDiscretisation;
-  const double paper_8 = testing::pulse_speed_error(1.0);
-  const double paper_16 = testing::pulse_speed_error(1.0, {}, 16e-3);
-  const double default_8 = testing::pulse_speed_error(o.smoothing_length_ratio, o);
-  const double default_16 = testing::pulse_speed_error(o.smoothing_length_ratio, o, 16e-3);
-  EXPECT_LT(std::abs(paper_16), 0.1 * std::abs(paper_8));
-  EXPECT_LT(std::abs(default_16), 0.5 * std::abs(default_8));
-  EXPECT_LT(default_16, paper_16 - 0.01);
+  const double paper = testing::pulse_speed_error(1.0);
+  const double paper_fine = testing::pulse_speed_error(1.0, {}, {.spacing = 0.2e-3});
+  const double default_coarse = testing::pulse_speed_error(o.smoothing_length_ratio, o);
+  const double default_fine =
+      testing::pulse_speed_error(o.smoothing_length_ratio, o, {.spacing = 0.2e-3});
+  EXPECT_LT(default_coarse, paper - 0.005) << "the default's wider edge band is slower";
+  EXPECT_GT(paper_fine, paper + 0.005) << "the edge bands narrow with the spacing";
+  EXPECT_GT(default_fine, default_coarse + 0.005);
+  EXPECT_LT(paper_fine - default_fine, 0.75 * (paper - default_coarse)) << "the gap shrinks";
+  EXPECT_GT(paper_fine - default_fine, 0.0);
+  for (const PairOptions& wide : {PairOptions{.label = "paper: square, h = dx"}, o}) {
+    EXPECT_GT(testing::pulse_speed_error(1.0, wide, {.width = 32e-3}), 0.04)
+        << wide.label << ": a 32 mm strip is no longer a bar for an 8 mm pulse";
+  }
 }
 
 // The hexagonal lattice at the same h and C (the default before the square lattice).
