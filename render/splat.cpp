@@ -7,19 +7,27 @@
 namespace rockfrac::render {
 namespace {
 
-// Splats reach this far past their nominal edge [pixels], so that two lattice neighbours
-// whose shared edge falls exactly on a pixel centre never leave that pixel empty through
-// rounding; the nearest-centre rule settles the overlap.
+// Splats reach past their nominal edge by kReachFraction of their half-width plus kEdgeSlack
+// pixels, so that a gap between two neighbours shows only where they moved apart by more than
+// 2 kReachFraction of the splat's half-width: 2 % of dx on the square lattice, four times
+// granite's strain at failure (~5e-3), so only opened cracks show. With kEdgeSlack alone the
+// dx/2 squares tiled the square lattice so exactly that any motion of one column against the
+// next, even the Poisson expansion of a block at strain 2.5e-5 (1e-4 pixels), left white pixels
+// wherever a shared edge sat on a pixel centre: white dashes that looked like particles leaving
+// their sites (docs/rendering.md, docs/discretisation.md). kEdgeSlack [pixels] keeps an edge that falls exactly on a
+// pixel centre from leaving that pixel empty through rounding. The nearest-centre rule settles
+// the overlap, so the reach changes no pixel that a splat already covered.
+constexpr double kReachFraction = 0.02;
 constexpr double kEdgeSlack = 1e-6;
 
 struct Span {
   int first = 0, last = -1;  // inclusive; empty when last < first
 };
 
-// Pixels whose centre (i + 0.5) lies within [centre - half, centre + half], clipped.
-Span covered(double centre, double half, int clip_first, int clip_last) {
-  const double lo = centre - half - kEdgeSlack - 0.5;
-  const double hi = centre + half + kEdgeSlack - 0.5;
+// Pixels whose centre (i + 0.5) lies within [centre - reach, centre + reach], clipped.
+Span covered(double centre, double reach, int clip_first, int clip_last) {
+  const double lo = centre - reach - 0.5;
+  const double hi = centre + reach - 0.5;
   return {std::max(clip_first, static_cast<int>(std::ceil(lo))),
           std::min(clip_last, static_cast<int>(std::floor(hi)))};
 }
@@ -62,12 +70,13 @@ std::pair<float, float> particle_texel(const View& view, std::size_t i) {
 void splat_particles(const View& view, FieldBuffer& b) {
   const PixelRect& plot = view.plot_area;
   const double half = view.splat_radius / view.camera.metres_per_pixel;
-  const double reach2 = (half + kEdgeSlack) * (half + kEdgeSlack);
+  const double reach = half * (1.0 + kReachFraction) + kEdgeSlack;  // [pixels]
+  const double reach2 = reach * reach;
   Box box;
   for (std::size_t i = 0; i < view.x.size(); ++i) {
     const PixelPoint p = world_to_pixel(view.camera, plot, view.x[i], view.y[i]);
-    const Span columns = covered(p.column, half, plot.x, plot.x + plot.width - 1);
-    const Span rows = covered(p.row, half, plot.y, plot.y + plot.height - 1);
+    const Span columns = covered(p.column, reach, plot.x, plot.x + plot.width - 1);
+    const Span rows = covered(p.row, reach, plot.y, plot.y + plot.height - 1);
     box.add(columns, rows);
     const auto [value, kind] = particle_texel(view, i);
     for (int row = rows.first; row <= rows.last; ++row) {
@@ -109,10 +118,10 @@ PixelRect world_rect_pixels(const View& view, double x0, double x1, double y0, d
   const PixelRect& plot = view.plot_area;
   const PixelPoint a = world_to_pixel(view.camera, plot, x0, y1);  // top-left
   const PixelPoint b = world_to_pixel(view.camera, plot, x1, y0);  // bottom-right
-  const Span columns = covered(0.5 * (a.column + b.column), 0.5 * (b.column - a.column), plot.x,
-                               plot.x + plot.width - 1);
-  const Span rows =
-      covered(0.5 * (a.row + b.row), 0.5 * (b.row - a.row), plot.y, plot.y + plot.height - 1);
+  const Span columns = covered(0.5 * (a.column + b.column), 0.5 * (b.column - a.column) + kEdgeSlack,
+                               plot.x, plot.x + plot.width - 1);
+  const Span rows = covered(0.5 * (a.row + b.row), 0.5 * (b.row - a.row) + kEdgeSlack, plot.y,
+                            plot.y + plot.height - 1);
   return {columns.first, rows.first, std::max(0, columns.last - columns.first + 1),
           std::max(0, rows.last - rows.first + 1)};
 }

@@ -115,6 +115,27 @@ TEST(Splat, SeparationShowsAsGap) {
   EXPECT_EQ(b.kind(33, 31), kTexelMapped);
 }
 
+// Two neighbours whose shared edge falls on a pixel centre (column 32's, x = 0.05 mm): moved
+// apart by 1 % of dx (elastic motion; 0.04 px) they leave no gap, where the old 1e-6 px reach
+// left that column white (the white dashes of docs/rendering.md); moved apart by 4 % of dx,
+// beyond the splats' reach of 1 % of dx each (kReachFraction), the gap shows.
+TEST(Splat, NeighboursMovedApartBySubPercentOfDxLeaveNoGapButAnOpeningDoes) {
+  const double dx = 4e-4;  // 4 px
+  for (const auto& [separation, gap] : {std::pair{0.01, false}, std::pair{0.04, true}}) {
+    View v = empty_view();
+    v.splat_radius = 0.5 * dx;
+    const double edge = 0.5e-4;  // the centre of pixel column 32
+    v.x = {edge - 0.5 * dx - 0.5 * separation * dx, edge + 0.5 * dx + 0.5 * separation * dx};
+    v.y = {0.0, 0.0};
+    v.scalar.values = {0.5, 0.5};
+    const FieldBuffer b = splat(v);
+    EXPECT_EQ(b.kind(32, 31), gap ? kTexelBackground : kTexelMapped)
+        << "moved apart by " << separation << " dx";
+    EXPECT_EQ(b.kind(31, 31), kTexelMapped);
+    EXPECT_EQ(b.kind(33, 31), kTexelMapped);
+  }
+}
+
 // Overlapping splats: each pixel takes the particle whose centre is nearest; an exact tie
 // goes to the lower index, so the result does not depend on anything but the data.
 TEST(Splat, NearestCentreWinsOverlaps) {
