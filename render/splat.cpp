@@ -14,9 +14,9 @@ namespace {
 // dx/2 squares tiled the square lattice so exactly that any motion of one column against the
 // next, even the Poisson expansion of a block at strain 2.5e-5 (1e-4 pixels), left white pixels
 // wherever a shared edge sat on a pixel centre: white dashes that looked like particles leaving
-// their sites (docs/rendering.md, docs/discretisation.md). kEdgeSlack [pixels] keeps an edge that falls exactly on a
-// pixel centre from leaving that pixel empty through rounding. The nearest-centre rule settles
-// the overlap, so the reach changes no pixel that a splat already covered.
+// their sites (docs/rendering.md, docs/discretisation.md). kEdgeSlack [pixels] keeps an edge
+// that falls exactly on a pixel centre from leaving that pixel empty through rounding. The
+// nearest-centre rule settles the overlap, so only pixels within the reach of an edge change.
 constexpr double kReachFraction = 0.02;
 constexpr double kEdgeSlack = 1e-6;
 
@@ -118,10 +118,11 @@ PixelRect world_rect_pixels(const View& view, double x0, double x1, double y0, d
   const PixelRect& plot = view.plot_area;
   const PixelPoint a = world_to_pixel(view.camera, plot, x0, y1);  // top-left
   const PixelPoint b = world_to_pixel(view.camera, plot, x1, y0);  // bottom-right
-  const Span columns = covered(0.5 * (a.column + b.column), 0.5 * (b.column - a.column) + kEdgeSlack,
-                               plot.x, plot.x + plot.width - 1);
-  const Span rows = covered(0.5 * (a.row + b.row), 0.5 * (b.row - a.row) + kEdgeSlack, plot.y,
-                            plot.y + plot.height - 1);
+  const double half_columns = 0.5 * (b.column - a.column) + kEdgeSlack;
+  const double half_rows = 0.5 * (b.row - a.row) + kEdgeSlack;
+  const Span columns =
+      covered(0.5 * (a.column + b.column), half_columns, plot.x, plot.x + plot.width - 1);
+  const Span rows = covered(0.5 * (a.row + b.row), half_rows, plot.y, plot.y + plot.height - 1);
   return {columns.first, rows.first, std::max(0, columns.last - columns.first + 1),
           std::max(0, rows.last - rows.first + 1)};
 }
