@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The noise floor of issue 10's acceptance 3 (docs/discretisation.md, "How large a KS distance
-# two equivalent runs give"): the polycrystal block at 50 and 200 /s with the particle arrangement
+# equivalent runs give"): the polycrystal block at 50 and 200 /s with the particle arrangement
 # turned by 0 and -30 degrees (the acceptance's pair), and pairs whose arrangements point the same
 # way to within 2 degrees or exactly (60 is -30 on a square lattice, which repeats every 90
 # degrees), so that any difference between them is the sampling of grains by particles, not the
@@ -16,10 +16,10 @@
 # OUT/PRESET/report.md, one table per rate (scripts/crack_orientation_ks.py's columns).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/lib/discretisation_presets.sh
 preset="${1:-default}"
 case "$preset" in
-  default) keys="" ;;
-  paper) keys="--set lattice.arrangement=square --set solver.smoothing_length_ratio=1 --set solver.courant=0.3" ;;
+  default|paper) keys="$(preset_keys "$preset")" ;;
   *) echo "PRESET '$preset' is not one of: default, paper" >&2; exit 2 ;;
 esac
 rockfrac="${ROCKFRAC:-build/app/rockfrac}"

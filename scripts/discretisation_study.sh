@@ -37,28 +37,7 @@ case "${GRANITE:-paper}" in
   *) echo "GRANITE='${GRANITE}' is not one of: paper, default" >&2; exit 2 ;;
 esac
 
-# Every preset but `default` runs at the paper's Courant number 0.3, as the studies of
-# docs/discretisation.md before the default changed were measured (the shipped scenarios now
-# carry 0.23); `default` is the shipped discretisation, scenarios/base/discretisation.toml.
-# A preset's keys at the shipped Courant number (scenarios/base/discretisation.toml) for its 0.3.
-at_shipped_courant() { preset_keys "$1" | sed 's/solver\.courant=0\.3$/solver.courant=0.23/'; }
-preset_keys() {
-  case "$1" in
-    paper) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1 --set solver.courant=0.3" ;;
-    square13) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
-    hexagonal13) echo "--set lattice.arrangement=hexagonal --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
-    default) at_shipped_courant square13 ;;
-    hexagonal_default) at_shipped_courant hexagonal13 ;;
-    blue_noise13) echo "--set lattice.arrangement=blue_noise --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
-    blue_noise13_rl) echo "$(preset_keys blue_noise13) --set solver.kernel_correction=randles_libersky" ;;
-    hexagonal13_rl) echo "$(preset_keys hexagonal13) --set solver.kernel_correction=randles_libersky" ;;
-    hexagonal13_bl) echo "$(preset_keys hexagonal13) --set solver.kernel_correction=bonet_lok" ;;
-    hexagonal13_as) echo "$(preset_keys hexagonal13) --set solver.artificial_stress=0.3" ;;
-    hexagonal13_as01) echo "$(preset_keys hexagonal13) --set solver.artificial_stress=0.1" ;;
-    hexagonal13_bl_as) echo "$(preset_keys hexagonal13_bl) --set solver.artificial_stress=0.3" ;;
-    *) echo "unknown preset '$1'" >&2; exit 2 ;;
-  esac
-}
+source scripts/lib/discretisation_presets.sh
 
 # test name -> scenario and its own keys: the compression block homogeneous, as the issue asks,
 # stopped at 1.5 x the strain of the peak (its 6 x would take 4 times as long); the tension
