@@ -8,7 +8,8 @@
 #
 #   scripts/crack_orientation_noise.sh [PRESET]
 #     PRESET  default (the shipped discretisation, the default) or paper (square, h = dx, C = 0.3,
-#             with the default granite, as acceptance 3's "paper preset" column)
+#             with the default granite, as acceptance 3's "paper preset" column) or square121 (h = 1.21 dx,
+#             C = 0.248)
 #   env: ROCKFRAC (default build/app/rockfrac), OUT (default runs/crack_orientation_noise),
 #        RATES (default "200 50"), SEEDS (default "1 2 3"; "" for none), JOBS (default 1)
 # About 3 minutes per rate and preset on 2 cores without seeds (the 50 /s block takes ~45 s a run,
@@ -17,10 +18,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/discretisation_presets.sh
+source scripts/lib/run_commands.sh
 preset="${1:-default}"
 case "$preset" in
-  default|paper) keys="$(preset_keys "$preset")" ;;
-  *) echo "PRESET '$preset' is not one of: default, paper" >&2; exit 2 ;;
+  default|paper|square121) keys="$(preset_keys "$preset")" ;;
+  *) echo "PRESET '$preset' is not one of: default, paper, square121" >&2; exit 2 ;;
 esac
 rockfrac="${ROCKFRAC:-build/app/rockfrac}"
 out="${OUT:-runs/crack_orientation_noise}/$preset"
@@ -48,9 +50,8 @@ for rate in $rates; do
     commands+=("$rockfrac run scenarios/ucs_$rate.toml --no-render $keys $(run_keys "$name") --out $dir")
   done
 done
-if [ ${#commands[@]} -gt 0 ]; then
-  printf '%s\n' "${commands[@]}" | xargs -P "$jobs" -I{} bash -c '{} > /dev/null 2>&1 || echo "failed: {}" >&2'
-fi
+run_commands "$jobs" "${commands[@]}"
+mkdir -p "$out"
 
 # the pairs: the acceptance's; the same direction of the lattice (exactly, or within 2 degrees);
 # other microstructures as is and turned; and other microstructures against each other.

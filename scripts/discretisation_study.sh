@@ -9,7 +9,7 @@
 #   scripts/discretisation_study.sh [DX_MM] [PRESETS...]
 #     DX_MM    lattice spacing in mm (default 1: 0.8 mm does not divide the 50 mm width of N1)
 #     PRESETS  any of: paper square13 hexagonal13 blue_noise13 (default: these four), default
-#              (the shipped discretisation: square13 at the Courant number 0.23), hexagonal_default
+#              (the shipped discretisation: square13 at the Courant number 0.23), square121 (h = 1.21 dx, C = 0.248), hexagonal_default
 #              (hexagonal13 at 0.23, the default of 2026-12-24's morning), and the
 #              kernel options on hexagonal13: hexagonal13_rl (randles_libersky), hexagonal13_bl
 #              (bonet_lok), hexagonal13_as (artificial stress 0.3; hexagonal13_as01: 0.1), hexagonal13_bl_as (both);
@@ -38,6 +38,7 @@ case "${GRANITE:-paper}" in
 esac
 
 source scripts/lib/discretisation_presets.sh
+source scripts/lib/run_commands.sh
 
 # test name -> scenario and its own keys: the compression block homogeneous, as the issue asks,
 # stopped at 1.5 x the strain of the peak (its 6 x would take 4 times as long); the tension
@@ -62,7 +63,8 @@ for test in compression tension; do
     done
   done
 done
-printf '%s\n' "${commands[@]}" | xargs -P "$jobs" -I{} bash -c '{} > /dev/null 2>&1 || echo "failed: {}" >&2' || true
+run_commands "$jobs" "${commands[@]}"
+mkdir -p "$out"
 
 python3 - "$out" "$dx" <<'PY'
 import json, pathlib, statistics, sys

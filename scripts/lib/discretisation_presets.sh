@@ -11,6 +11,9 @@ preset_keys() {
   case "$1" in
     paper) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1 --set solver.courant=0.3" ;;
     square13) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
+    # h = 1.21 dx at C = 0.248 (C h = 0.300 dx, the paper's step): the zero-energy modes stiffest under compression
+    # (scripts/lattice_modes.py, docs/discretisation.md "Why the zig-zag mode grows")
+    square121) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1.21 --set solver.courant=0.248" ;;
     hexagonal13) echo "--set lattice.arrangement=hexagonal --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
     default) at_shipped_courant square13 ;;
     hexagonal_default) at_shipped_courant hexagonal13 ;;

@@ -68,6 +68,15 @@ inline constexpr PairOptions kDefaultDiscretisation = {
     "default: square, h = 1.3 dx, C = 0.23", KernelCorrection::none, 0.0, Arrangement::square,
     1.3, 0.23};
 
+// The candidate to replace it: square, h = 1.21 dx, C = 0.248 (C h = 0.300 dx, the paper's time
+// step), the same 20 neighbours, with h/dx in the middle of the window 1.20-1.24 where a
+// compression does not make the lattice's zero-energy modes grow, as it makes the checkerboard
+// grow at 1.3 dx (scripts/lattice_modes.py; docs/discretisation.md, "Why the zig-zag mode
+// grows").
+inline constexpr PairOptions kSquare121Discretisation = {
+    "candidate: square, h = 1.21 dx, C = 0.248", KernelCorrection::none, 0.0, Arrangement::square,
+    1.21, 0.248};
+
 // The hexagonal lattice at the same h and C: the default from 2026-12-24 until the square
 // lattice replaced it the same day (docs/discretisation.md, "two numerical mechanisms"); the
 // first candidate at the default's Courant number.

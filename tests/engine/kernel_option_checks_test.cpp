@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "tests/engine/closed_form_checks.h"
+#include "tests/engine/lattice_sums.h"
 
 namespace rockfrac {
 namespace {
@@ -69,14 +70,17 @@ TEST(KernelOptionChecks, BrazilianDiscCentreStressMatchesTheClosedForm) {
   });
 }
 
-// Checks 4-7 on a candidate discretisation, each printing its [measured] line for
-// docs/verification.md. Check 4 runs at the candidate's h/dx, whose wider free-edge band slows
-// the pulse (tolerance 3 % x h/dx, as
+// Check 4 on a candidate discretisation, printing its [measured] line for docs/verification.md.
+// It runs at the candidate's h/dx (tolerance 3 % x h/dx, as
 // ElasticWave.PulseInTheStripSlowsWithTheWidthOfTheEdgeBandAtWiderKernels).
-void expect_checks_four_to_seven(const PairOptions& o) {
+void expect_check_four(const PairOptions& o) {
   EXPECT_NEAR(testing::pulse_speed_error(o.smoothing_length_ratio, o), 0.0,
               0.03 * o.smoothing_length_ratio)
       << o.label;
+}
+
+// Checks 5-7 on a candidate discretisation, each printing its [measured] line.
+void expect_checks_five_to_seven(const PairOptions& o) {
   int checked = 0;
   EXPECT_LT(testing::rigid_rotation_principal_stress_error(checked, o), 0.01) << o.label;
   EXPECT_GT(checked, 200) << o.label;
@@ -85,6 +89,11 @@ void expect_checks_four_to_seven(const PairOptions& o) {
   EXPECT_NEAR(d.sxx_ratio, 1.0, 0.10) << o.label;
   EXPECT_NEAR(d.syy_ratio, 1.0, 0.10) << o.label;
   EXPECT_NEAR(d.top_over_bottom, 1.0, 0.05) << o.label;
+}
+
+void expect_checks_four_to_seven(const PairOptions& o) {
+  expect_check_four(o);
+  expect_checks_five_to_seven(o);
 }
 
 // The same checks on the candidates for the default discretisation (issue 10 acceptance 4), at
@@ -107,13 +116,17 @@ TEST(DiscretisationCandidateChecks, ClosedFormChecksThreeToSeven) {
   }
 }
 
-// Checks 3-7 of a discretisation at its own time step (C = 0.23 at h = 1.3 dx: the paper's time
-// step), check 3 within its 1e-3 and no worse than the paper's lattice over its 1000 steps.
-void expect_checks_three_to_seven_at_own_time_step(const PairOptions& o) {
+// Check 3 of a discretisation at its own time step (C h = 0.3 dx, the paper's time step): within
+// its 1e-3 and no worse than the paper's lattice over its 1000 steps.
+void expect_check_three_at_own_time_step(const PairOptions& o) {
   std::printf("[discretisation] %s\n", o.label);
   const double energy = testing::band_limited_energy_error(o);
   EXPECT_LT(energy, 1.0e-3);
   EXPECT_LE(energy, testing::band_limited_energy_error());  // square, h = dx, C = 0.3
+}
+
+void expect_checks_three_to_seven_at_own_time_step(const PairOptions& o) {
+  expect_check_three_at_own_time_step(o);
   expect_checks_four_to_seven(o);
 }
 
@@ -122,31 +135,80 @@ TEST(DefaultDiscretisationChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) 
   expect_checks_three_to_seven_at_own_time_step(testing::kDefaultDiscretisation);
 }
 
-// Check 4 is the one the default does worse than the paper's discretisation (-3.23 % against
-// -2.18 % in the 8 mm strip, 20 particles across), by its wider band of truncated kernels
-// along the free edges (2h deep). That gap is a resolution effect: at half the spacing both
-// pulses are faster and the gap is smaller (measured -1.37 % and -2.02 %, a gap of 0.64
-// against 1.05 points; at 0.1 mm -1.06 % and -1.51 %). And the check's closed form holds only
-// in a thin strip: in one 32 mm wide, as wide as the pulse is long, both pulses run near the
-// plate speed, 6.7 % above the bar's (measured +5.68 % and +4.87 %), so the paper's 0.0 % at
-// 16 mm is the crossing from the bar to the plate, not an exact speed (docs/verification.md).
-// Asserted as measured, so that a change is noticed.
-TEST(DefaultDiscretisationChecks, PulseSpeedGapToThePapersIsTheFreeEdgesAndShrinksWithTheSpacing) {
-  const PairOptions& o = testing::kDefaultDiscretisation;
-  const double paper = testing::pulse_speed_error(1.0);
-  const double paper_fine = testing::pulse_speed_error(1.0, {}, {.spacing = 0.2e-3});
-  const double default_coarse = testing::pulse_speed_error(o.smoothing_length_ratio, o);
-  const double default_fine =
-      testing::pulse_speed_error(o.smoothing_length_ratio, o, {.spacing = 0.2e-3});
-  EXPECT_LT(default_coarse, paper - 0.005) << "the default's wider edge band is slower";
-  EXPECT_GT(paper_fine, paper + 0.005) << "the edge bands narrow with the spacing";
-  EXPECT_GT(default_fine, default_coarse + 0.005);
-  EXPECT_LT(paper_fine - default_fine, 0.75 * (paper - default_coarse)) << "the gap shrinks";
-  EXPECT_GT(paper_fine - default_fine, 0.0);
-  for (const PairOptions& wide : {PairOptions{.label = "paper: square, h = dx"}, o}) {
-    EXPECT_GT(testing::pulse_speed_error(1.0, wide, {.width = 32e-3}), 0.04)
-        << wide.label << ": a 32 mm strip is no longer a bar for an 8 mm pulse";
+// The candidate default (square, h = 1.21 dx, C = 0.248): checks 3 and 5-7 within their
+// tolerances and no worse than the paper's discretisation (measured: energy 7.13e-4 against
+// 7.70e-4; block slope -1.94 % against +2.24 %; disc centre 0.973 / 0.990 against 0.947 / 0.971).
+// Check 4 fails its 3 % x h/dx = 3.6 % (measured -4.66 %, the paper's -2.18 %): the interior of the
+// lattice at 1.21 dx is 0.7 % slow (its first moment M = 0.9927) where the paper's is 1.3 % fast
+// (M = 1.0131), and in the thin strip, which its free edges and its width slow anyway, the
+// paper's too stiff interior cancels part of that slowing and the candidate's adds to it
+// (DefaultDiscretisationChecks.PulseGapToThePapersIsFirstMomentsPlusAShareShrinkingWithDx).
+// Asserted as measured.
+TEST(Square121DiscretisationChecks, ClosedFormChecksThreeAndFiveToSevenAtItsOwnTimeStep) {
+  const PairOptions& o = testing::kSquare121Discretisation;
+  const PairOptions paper{.label = "paper: square, h = dx"};
+  expect_check_three_at_own_time_step(o);
+  const double pulse = testing::pulse_speed_error(o.smoothing_length_ratio, o);
+  EXPECT_LT(pulse, testing::pulse_speed_error(1.0) - 0.02) << "check 4 fails, as measured";
+  EXPECT_GT(pulse, -0.05);
+  expect_checks_five_to_seven(o);
+  EXPECT_LE(std::abs(testing::block_slope_over_youngs_modulus(o) - 1.0),
+            std::abs(testing::block_slope_over_youngs_modulus(paper) - 1.0));
+  const testing::DiscCentre d = testing::disc_centre_stress(o);
+  const testing::DiscCentre p = testing::disc_centre_stress(paper);
+  EXPECT_LE(std::abs(d.sxx_ratio - 1.0), std::abs(p.sxx_ratio - 1.0));
+  EXPECT_LE(std::abs(d.syy_ratio - 1.0), std::abs(p.syy_ratio - 1.0));
+}
+
+// What check 4 measures between discretisations. The pulse's error against sqrt(E/rho) in the
+// 8 mm strip (20 particles across at 0.4 mm) is, for the default and the paper's h = dx:
+//                          8 mm, 0.4 mm   16 mm, 0.4 mm   8 mm, 0.2 mm   first moment M
+//   paper, h = dx             -2.18 %        -0.03 %        -1.37 %          1.0131
+//   default, h = 1.3 dx       -3.24 %        -1.33 %        -2.02 %          1.0105
+//   candidate, h = 1.21 dx    -4.66 %        -2.70 %        -3.59 %          0.9927
+// The gap to the paper's has two parts. One is the difference of the lattices' first moments
+// M = -V sum_j x_j dW/dx (the interior's long waves run at M times their speed;
+// scripts/lattice_modes.py, CubicSplineKernel.SquareLatticeFirstMomentIsTheStabilityScripts),
+// which neither the spacing nor the strip's width changes: 0.26 points for 1.3 dx, 2.04 for
+// 1.21 dx. The rest shrinks with the spacing but not in a strip twice as wide (so it is not simply
+// the share of particles within 2h of a free edge, as this test's predecessor had it). And the
+// closed form holds only in a thin strip: in one 32 mm wide, as wide as the pulse is long, every
+// pulse runs about 8 points faster than in the 8 mm strip, towards the plate speed 6.7 % above
+// the bar's, so the paper's 0.0 % at 16 mm is the crossing from the bar to the plate, not an
+// exact speed (docs/verification.md). Asserted as measured, so that a change is noticed.
+TEST(DefaultDiscretisationChecks, PulseGapToThePapersIsFirstMomentsPlusAShareShrinkingWithDx) {
+  const PairOptions paper{.label = "paper: square, h = dx"};
+  const double paper_8mm = testing::pulse_speed_error(1.0);
+  const double paper_16mm = testing::pulse_speed_error(1.0, paper, {.width = 16e-3});
+  const double paper_fine = testing::pulse_speed_error(1.0, paper, {.spacing = 0.2e-3});
+  EXPECT_GT(paper_fine, paper_8mm + 0.005) << "the pulses run faster at the finer spacing";
+  // Each discretisation with the least speed of its 32 mm strip (measured +4.87 % and +3.21 %).
+  struct Case {
+    PairOptions options;
+    double wide_strip_at_least;
+  };
+  for (const auto& [o, wide_strip_at_least] : {Case{testing::kDefaultDiscretisation, 0.04},
+                                               Case{testing::kSquare121Discretisation, 0.03}}) {
+    SCOPED_TRACE(o.label);
+    const double moment_gap = testing::square_lattice_first_moment(1.0) -
+                              testing::square_lattice_first_moment(o.smoothing_length_ratio);
+    const double own_8mm = testing::pulse_speed_error(1.0, o);
+    const double gap_8mm = paper_8mm - own_8mm;
+    const double gap_16mm = paper_16mm - testing::pulse_speed_error(1.0, o, {.width = 16e-3});
+    const double gap_fine = paper_fine - testing::pulse_speed_error(1.0, o, {.spacing = 0.2e-3});
+    std::printf(
+        "[measured] %s: gap to the paper's pulse %.2f (8 mm), %.2f (16 mm), %.2f (8 mm at "
+        "0.2 mm) points; first moments differ by %.2f\n",
+        o.label, 100 * gap_8mm, 100 * gap_16mm, 100 * gap_fine, 100 * moment_gap);
+    EXPECT_GT(gap_fine, moment_gap) << "the first moments' share does not shrink with dx";
+    EXPECT_LT(gap_fine, gap_8mm - 0.001) << "the rest does";
+    EXPECT_GT(gap_16mm, gap_8mm - 0.001) << "a wider strip, with half the edge share, keeps it";
+    // 8.1 and 7.9 points above their 8 mm pulses: the crossing from the bar to the plate.
+    const double own_32mm = testing::pulse_speed_error(1.0, o, {.width = 32e-3});
+    EXPECT_GT(own_32mm, wide_strip_at_least) << "a 32 mm strip is no longer a bar for the pulse";
+    EXPECT_GT(own_32mm, own_8mm + 0.07);
   }
+  EXPECT_GT(testing::pulse_speed_error(1.0, paper, {.width = 32e-3}), 0.04);  // measured +5.67 %
 }
 
 // The hexagonal lattice at the same h and C (the default before the square lattice).

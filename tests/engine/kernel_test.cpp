@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "engine/kernel.h"
+#include "tests/engine/lattice_sums.h"
 
 namespace rockfrac {
 namespace {
@@ -32,6 +33,18 @@ TEST(CubicSplineKernel, ShepardSumOnThePaperLatticeIs1_0009) {
     for (int j = -3; j <= 3; ++j) sum += dx * dx * kernel.value(dx * std::hypot(i, j));
   std::printf("[measured] Shepard sum = %.6f\n", sum);
   EXPECT_NEAR(sum, 1.0009, 1e-4);
+}
+
+// The lattice sum's first moment, which sets the interior's wave speed (M times the continuum's)
+// and stiffness (M^2 E) on the square lattice: scripts/lattice_modes.py's last column, from the
+// engine's kernel. It is above 1 for the paper's h = dx and the default's 1.3 dx and below 1 for
+// the candidate 1.21 dx (docs/discretisation.md, "Why the zig-zag mode grows";
+// DefaultDiscretisationChecks.PulseGapToThePapersIsFirstMomentsPlusAShareShrinkingWithDx).
+TEST(CubicSplineKernel, SquareLatticeFirstMomentIsTheStabilityScripts) {
+  EXPECT_NEAR(testing::square_lattice_first_moment(1.0), 1.0131, 1e-4);
+  EXPECT_NEAR(testing::square_lattice_first_moment(1.21), 0.9927, 1e-4);
+  EXPECT_NEAR(testing::square_lattice_first_moment(1.24), 0.9989, 1e-4);
+  EXPECT_NEAR(testing::square_lattice_first_moment(1.3), 1.0105, 1e-4);
 }
 
 TEST(CubicSplineKernel, GradientIsAntisymmetricAndMatchesTheDerivative) {
