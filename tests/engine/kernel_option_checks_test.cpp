@@ -6,7 +6,11 @@
 // (docs/verification.md, "Discretisation options"). Paper resolution: label long.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
 
 #include "tests/engine/closed_form_checks.h"
 #include "tests/engine/lattice_sums.h"
@@ -209,6 +213,71 @@ TEST(DefaultDiscretisationChecks, PulseGapToThePapersIsFirstMomentsPlusAShareShr
     EXPECT_GT(own_32mm, own_8mm + 0.07);
   }
   EXPECT_GT(testing::pulse_speed_error(1.0, paper, {.width = 32e-3}), 0.04);  // measured +5.67 %
+}
+
+// The zig-zag mode (docs/discretisation.md, "Why the zig-zag mode grows"): the rms non-affine
+// residual / dx of the square lattice's interior particles, r_i = x_i - (the mean of its four
+// lattice neighbours), less its value at t = 0; zero for any affine deformation.
+double rms_non_affine_residual(const testing::Simulation& sim) {
+  const Model& m = sim.model;
+  const auto key = [&](int i) {
+    return std::pair{std::lround(2.0 * m.x0[i] / m.spacing),
+                     std::lround(2.0 * m.y0[i] / m.spacing)};
+  };
+  std::map<std::pair<long, long>, int> site;
+  for (int i = 0; i < m.particle_count; ++i) site[key(i)] = i;
+  const auto residual = [&](int i, const std::array<int, 4>& n, const std::vector<double>& x,
+                            const std::vector<double>& y) {
+    return std::array{x[i] - 0.25 * (x[n[0]] + x[n[1]] + x[n[2]] + x[n[3]]),
+                      y[i] - 0.25 * (y[n[0]] + y[n[1]] + y[n[2]] + y[n[3]])};
+  };
+  double sum = 0.0;
+  int count = 0;
+  for (int i = 0; i < m.particle_count; ++i) {
+    const auto [a, b] = key(i);
+    const auto n0 = site.find({a + 2, b}), n1 = site.find({a - 2, b}), n2 = site.find({a, b + 2}),
+               n3 = site.find({a, b - 2});
+    if (n0 == site.end() || n1 == site.end() || n2 == site.end() || n3 == site.end()) continue;
+    const std::array<int, 4> n{n0->second, n1->second, n2->second, n3->second};
+    const auto now = residual(i, n, sim.state.x, sim.state.y), then = residual(i, n, m.x0, m.y0);
+    sum += (now[0] - then[0]) * (now[0] - then[0]) + (now[1] - then[1]) * (now[1] - then[1]);
+    ++count;
+  }
+  return std::sqrt(sum / count) / m.spacing;
+}
+
+// The residual at 10 and 20 ms of the elastic polycrystal block (the built-in granite, 50 x 30
+// mm at dx = 1 mm, 1,500 particles) compressed at 0.1 /s.
+std::array<double, 2> zig_zag_residuals(const PairOptions& o) {
+  SimulationConfig c;
+  c.sample.shape = SampleShape::block;
+  c.loading.test = LoadingTest::ucs;
+  c.loading.strain_rate = 0.1;
+  c.lattice.spacing = 1e-3;
+  c.solver.material = "elastic";
+  o.apply(c);
+  testing::Simulation sim(c);
+  std::array<double, 2> r{};
+  for (int k = 0; k < 2; ++k) {
+    while (sim.state.time < 10e-3 * (k + 1)) sim.run(1);
+    r[k] = rms_non_affine_residual(sim);
+  }
+  std::printf("[measured] %s: rms non-affine residual %.2e dx at 10 ms, %.2e dx at 20 ms\n",
+              o.label, r[0], r[1]);
+  return r;
+}
+
+// From 10 to 20 ms the load grows 2.1-fold (the ramp ends at ~1 ms), and so does a residual that
+// only follows it. At h = 1.3 dx compression makes the checkerboard grow (measured 2.82e-3 and
+// 3.49e-2 dx at 10 and 20 ms, 12.4-fold); at the candidate's 1.21 dx it does not (1.31e-3 and
+// 2.79e-3, 2.1-fold). Both run the paper's time step. About 7 minutes alone.
+TEST(DefaultDiscretisationChecks, CompressionGrowsTheZigZagModeAtOnePointThreeNotAtTheCandidate) {
+  const std::array<double, 2> candidate = zig_zag_residuals(testing::kSquare121Discretisation);
+  const std::array<double, 2> shipped = zig_zag_residuals(testing::kDefaultDiscretisation);
+  EXPECT_LT(candidate[1] / candidate[0], 3.0) << "the candidate's residual follows the load";
+  EXPECT_LT(candidate[1], 5e-3);
+  EXPECT_GT(shipped[1] / shipped[0], 5.0) << "the default's grows faster than the load";
+  EXPECT_GT(shipped[1], 5.0 * candidate[1]);
 }
 
 // The hexagonal lattice at the same h and C (the default before the square lattice).
