@@ -21,6 +21,9 @@ namespace {
 using testing::kPairOptions;
 using testing::PairOptions;
 
+// The paper's discretisation (square, h = dx, C = 0.3: the checks' own), named for the reports.
+const PairOptions kPaper{.label = "paper: square, h = dx"};
+
 // The options only, without the paper's plain SPH (its checks are the tests of issue 2).
 template <class F>
 void for_each_option(F&& check) {
@@ -83,16 +86,25 @@ void expect_check_four(const PairOptions& o) {
       << o.label;
 }
 
+// What checks 6 and 7 measured, for the tests that compare them with the paper's.
+struct SpecimenChecks {
+  double block_slope_ratio;
+  testing::DiscCentre disc_centre;
+};
+
 // Checks 5-7 on a candidate discretisation, each printing its [measured] line.
-void expect_checks_five_to_seven(const PairOptions& o) {
+SpecimenChecks expect_checks_five_to_seven(const PairOptions& o) {
   int checked = 0;
   EXPECT_LT(testing::rigid_rotation_principal_stress_error(checked, o), 0.01) << o.label;
   EXPECT_GT(checked, 200) << o.label;
-  EXPECT_NEAR(testing::block_slope_over_youngs_modulus(o), 1.0, 0.05) << o.label;
-  const testing::DiscCentre d = testing::disc_centre_stress(o);
+  const SpecimenChecks measured{testing::block_slope_over_youngs_modulus(o),
+                                testing::disc_centre_stress(o)};
+  EXPECT_NEAR(measured.block_slope_ratio, 1.0, 0.05) << o.label;
+  const testing::DiscCentre& d = measured.disc_centre;
   EXPECT_NEAR(d.sxx_ratio, 1.0, 0.10) << o.label;
   EXPECT_NEAR(d.syy_ratio, 1.0, 0.10) << o.label;
   EXPECT_NEAR(d.top_over_bottom, 1.0, 0.05) << o.label;
+  return measured;
 }
 
 void expect_checks_four_to_seven(const PairOptions& o) {
@@ -150,16 +162,15 @@ TEST(DefaultDiscretisationChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) 
 // Asserted as measured.
 TEST(Square121DiscretisationChecks, ClosedFormChecksThreeAndFiveToSevenAtItsOwnTimeStep) {
   const PairOptions& o = testing::kSquare121Discretisation;
-  const PairOptions paper{.label = "paper: square, h = dx"};
   expect_check_three_at_own_time_step(o);
   const double pulse = testing::pulse_speed_error(o.smoothing_length_ratio, o);
   EXPECT_LT(pulse, testing::pulse_speed_error(1.0) - 0.02) << "check 4 fails, as measured";
   EXPECT_GT(pulse, -0.05);
-  expect_checks_five_to_seven(o);
-  EXPECT_LE(std::abs(testing::block_slope_over_youngs_modulus(o) - 1.0),
-            std::abs(testing::block_slope_over_youngs_modulus(paper) - 1.0));
-  const testing::DiscCentre d = testing::disc_centre_stress(o);
-  const testing::DiscCentre p = testing::disc_centre_stress(paper);
+  const SpecimenChecks candidate = expect_checks_five_to_seven(o);
+  EXPECT_LE(std::abs(candidate.block_slope_ratio - 1.0),
+            std::abs(testing::block_slope_over_youngs_modulus(kPaper) - 1.0));
+  const testing::DiscCentre& d = candidate.disc_centre;
+  const testing::DiscCentre p = testing::disc_centre_stress(kPaper);
   EXPECT_LE(std::abs(d.sxx_ratio - 1.0), std::abs(p.sxx_ratio - 1.0));
   EXPECT_LE(std::abs(d.syy_ratio - 1.0), std::abs(p.syy_ratio - 1.0));
 }
@@ -181,7 +192,7 @@ TEST(Square121DiscretisationChecks, ClosedFormChecksThreeAndFiveToSevenAtItsOwnT
 // the bar's, so the paper's 0.0 % at 16 mm is the crossing from the bar to the plate, not an
 // exact speed (docs/verification.md). Asserted as measured, so that a change is noticed.
 TEST(DefaultDiscretisationChecks, PulseGapToThePapersIsFirstMomentsPlusAShareShrinkingWithDx) {
-  const PairOptions paper{.label = "paper: square, h = dx"};
+  const PairOptions& paper = kPaper;
   const double paper_8mm = testing::pulse_speed_error(1.0);
   const double paper_16mm = testing::pulse_speed_error(1.0, paper, {.width = 16e-3});
   const double paper_fine = testing::pulse_speed_error(1.0, paper, {.spacing = 0.2e-3});
