@@ -7,9 +7,10 @@
 # lattice's direction; and, with SEEDS, other microstructures (polycrystal.seed), as is and turned.
 #
 #   scripts/crack_orientation_noise.sh [PRESET]
-#     PRESET  default (the shipped discretisation, the default) or paper (square, h = dx, C = 0.3,
-#             with the default granite, as acceptance 3's "paper preset" column) or square121 (h = 1.21 dx,
-#             C = 0.248)
+#     PRESET  default (the shipped discretisation, the default: square121, h = 1.21 dx,
+#             C = 0.248), previous_default (square, h = 1.3 dx, C = 0.23, the default of
+#             2026-12-24/25, as docs/discretisation.md's noise floor was measured) or paper (square,
+#             h = dx, C = 0.3, with the default granite, as acceptance 3's "paper preset" column)
 #   env: ROCKFRAC (default build/app/rockfrac), OUT (default runs/crack_orientation_noise),
 #        RATES (default "200 50"), SEEDS (default "1 2 3"; "" for none), JOBS (default 1)
 # About 3 minutes per rate and preset on 2 cores without seeds (the 50 /s block takes ~45 s a run,
@@ -21,8 +22,9 @@ source scripts/lib/discretisation_presets.sh
 source scripts/lib/run_commands.sh
 preset="${1:-default}"
 case "$preset" in
-  default|paper|square121) keys="$(preset_keys "$preset")" ;;
-  *) echo "PRESET '$preset' is not one of: default, paper, square121" >&2; exit 2 ;;
+  default|previous_default|paper|square121) keys="$(preset_keys "$preset")" ;;
+  *) echo "PRESET '$preset' is not one of: default, previous_default, paper, square121" >&2
+     exit 2 ;;
 esac
 rockfrac="${ROCKFRAC:-build/app/rockfrac}"
 out="${OUT:-runs/crack_orientation_noise}/$preset"

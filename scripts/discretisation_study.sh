@@ -8,9 +8,11 @@
 #
 #   scripts/discretisation_study.sh [DX_MM] [PRESETS...]
 #     DX_MM    lattice spacing in mm (default 1: 0.8 mm does not divide the 50 mm width of N1)
-#     PRESETS  any of: paper square13 hexagonal13 blue_noise13 (default: these four), default
-#              (the shipped discretisation: square13 at the Courant number 0.23), square121 (h = 1.21 dx, C = 0.248), hexagonal_default
-#              (hexagonal13 at 0.23, the default of 2026-12-24's morning), and the
+#     PRESETS  any of: paper square13 hexagonal13 blue_noise13 (default: these four), square121
+#              (h = 1.21 dx, C = 0.248), default (the shipped discretisation: square121),
+#              previous_default (square13 at the Courant number 0.23, the default of
+#              2026-12-24/25), hexagonal_default (hexagonal13 at 0.23, the default of
+#              2026-12-24's morning), and the
 #              kernel options on hexagonal13: hexagonal13_rl (randles_libersky), hexagonal13_bl
 #              (bonet_lok), hexagonal13_as (artificial stress 0.3; hexagonal13_as01: 0.1), hexagonal13_bl_as (both);
 #              blue_noise13_rl

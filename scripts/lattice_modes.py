@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Linear stability of rockfrac's SPH solid scheme on an infinite, uniformly stressed lattice.
 
-Why: the default's square lattice at h = 1.3 dx grows a zig-zag (checkerboard) mode in the slowly
-compressed block that h = dx does not (docs/discretisation.md, "Why the zig-zag mode grows: the
-stress term of the momentum equation"). This script computes, for a lattice, a smoothing length
-ratio and a uniform Cauchy stress, the smallest eigenvalue of the scheme's stiffness for every
-plane-wave displacement u e^{i k.x}. A negative eigenvalue is a mode that grows.
+Why: the square lattice at h = 1.3 dx (the default of 2026-12-24/25) grows a zig-zag
+(checkerboard) mode in the slowly compressed block that h = dx does not (docs/discretisation.md,
+"Why the zig-zag mode grows: the stress term of the momentum equation"). This script computes,
+for a lattice, a smoothing length ratio and a uniform Cauchy stress, the smallest eigenvalue of
+the scheme's stiffness for every plane-wave displacement u e^{i k.x}. A negative eigenvalue is a
+mode that grows.
 
 The scheme (engine/stages.cpp, docs/engine.md §3.2-3.4), linearised about a lattice at rest
 under a uniform stress sigma with density rho, particle volume V = dx^2 and mass m = rho V:

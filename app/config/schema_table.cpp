@@ -69,7 +69,7 @@ void add_lattice_keys(std::vector<Param>& t) {
       "Particle arrangement filling N1: the paper's square lattice, a hexagonal (triangular) "
       "lattice (both of area dx^2 per particle), or blue noise (a jittered square lattice "
       "relaxed by Lloyd iterations, Lloyd 1982; each particle has its Voronoi cell's area, "
-      "mean dx^2). The shipped scenarios use square at h = 1.3 dx "
+      "mean dx^2). The shipped scenarios use square at h = 1.21 dx "
       "(scenarios/base/discretisation.toml); docs/discretisation.md."));
   t.push_back(integer("lattice.arrangement_seed", FIELD(simulation.lattice.arrangement_seed),
                       closed(0, 9.2e18), Reload::restart, "[DEFAULT]",
@@ -263,12 +263,12 @@ void add_solver_keys(std::vector<Param>& t) {
                        closed(limits::min_smoothing_length_ratio,
                               limits::max_smoothing_length_ratio),
                        Reload::restart, "[P]",
-                       "h/dx (the paper: h = dx = 0.4 mm). The shipped scenarios set 1.3 "
+                       "h/dx (the paper: h = dx = 0.4 mm). The shipped scenarios set 1.21 "
                        "(scenarios/base/discretisation.toml, docs/discretisation.md)."));
   t.push_back(quantity("solver.courant", FIELD(simulation.solver.courant), "",
                        left_open(0, limits::max_courant), Reload::restart, "[P]",
                        "C in dt = C h / (c + |v|) (docs/engine.md §3.9). The shipped scenarios "
-                       "set 0.23 with h = 1.3 dx: C h = 0.299 dx, the paper's time step."));
+                       "set 0.248 with h = 1.21 dx: C h = 0.300 dx, the paper's time step."));
   t.push_back(quantity("solver.speed_allowance", FIELD(simulation.solver.speed_allowance), "m/s",
                        closed(0, 1e4), Reload::restart, "[DEFAULT]",
                        "Particle speed |v| budgeted into the fixed time step."));

@@ -2,11 +2,12 @@
 # The discretisation presets of scripts/discretisation_study.sh and scripts/crack_orientation_noise.sh
 # (docs/discretisation.md); source it, do not run it.
 
-# Every preset but `default` runs at the paper's Courant number 0.3, as the studies of
-# docs/discretisation.md before the default changed were measured (the shipped scenarios now
-# carry 0.23); `default` is the shipped discretisation, scenarios/base/discretisation.toml.
-# A preset's keys at the shipped Courant number (scenarios/base/discretisation.toml) for its 0.3.
-at_shipped_courant() { preset_keys "$1" | sed 's/solver\.courant=0\.3$/solver.courant=0.23/'; }
+# The h = 1.3 dx presets run at the paper's Courant number 0.3, as the studies of
+# docs/discretisation.md before the first default change were measured; `default` is the
+# shipped discretisation (scenarios/base/discretisation.toml: square121), `previous_default` and
+# `hexagonal_default` the two defaults of 2026-12-24/25 at their Courant number 0.23.
+# A preset's keys at the Courant number 0.23 (C h = 0.299 dx at h = 1.3 dx) for its 0.3.
+at_courant_023() { preset_keys "$1" | sed 's/solver\.courant=0\.3$/solver.courant=0.23/'; }
 preset_keys() {
   case "$1" in
     paper) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1 --set solver.courant=0.3" ;;
@@ -15,8 +16,9 @@ preset_keys() {
     # (scripts/lattice_modes.py, docs/discretisation.md "Why the zig-zag mode grows")
     square121) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1.21 --set solver.courant=0.248" ;;
     hexagonal13) echo "--set lattice.arrangement=hexagonal --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
-    default) at_shipped_courant square13 ;;
-    hexagonal_default) at_shipped_courant hexagonal13 ;;
+    default) preset_keys square121 ;;
+    previous_default) at_courant_023 square13 ;;
+    hexagonal_default) at_courant_023 hexagonal13 ;;
     blue_noise13) echo "--set lattice.arrangement=blue_noise --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
     blue_noise13_rl) echo "$(preset_keys blue_noise13) --set solver.kernel_correction=randles_libersky" ;;
     hexagonal13_rl) echo "$(preset_keys hexagonal13) --set solver.kernel_correction=randles_libersky" ;;

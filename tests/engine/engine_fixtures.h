@@ -62,28 +62,28 @@ inline constexpr PairOptions kDiscretisationCandidates[] = {
     {"hexagonal, h = 1.3 dx, bonet_lok", KernelCorrection::bonet_lok, 0.0, Arrangement::hexagonal,
      1.3}};
 // The default discretisation (scenarios/base/discretisation.toml, checked against this by
-// tests/app/config/presets_test.cpp): square, h = 1.3 dx, C = 0.23, so that dt = C h / c
-// = 0.299 dx / c is the paper's time step (docs/discretisation.md, "The default discretisation").
+// tests/app/config/presets_test.cpp): square, h = 1.21 dx, C = 0.248, so that dt = C h / c
+// = 0.300 dx / c is the paper's time step, with 20 neighbours per interior particle and h/dx in
+// the middle of the window 1.20-1.24 where a compression does not make the lattice's zero-energy
+// modes grow (scripts/lattice_modes.py; docs/discretisation.md, "Why the zig-zag mode grows" and
+// "The default discretisation: the square lattice at h = 1.21 dx").
 inline constexpr PairOptions kDefaultDiscretisation = {
-    "default: square, h = 1.3 dx, C = 0.23", KernelCorrection::none, 0.0, Arrangement::square,
-    1.3, 0.23};
-
-// The candidate to replace it: square, h = 1.21 dx, C = 0.248 (C h = 0.300 dx, the paper's time
-// step), the same 20 neighbours, with h/dx in the middle of the window 1.20-1.24 where a
-// compression does not make the lattice's zero-energy modes grow, as it makes the checkerboard
-// grow at 1.3 dx (scripts/lattice_modes.py; docs/discretisation.md, "Why the zig-zag mode
-// grows").
-inline constexpr PairOptions kSquare121Discretisation = {
-    "candidate: square, h = 1.21 dx, C = 0.248", KernelCorrection::none, 0.0, Arrangement::square,
+    "default: square, h = 1.21 dx, C = 0.248", KernelCorrection::none, 0.0, Arrangement::square,
     1.21, 0.248};
 
-// The hexagonal lattice at the same h and C: the default from 2026-12-24 until the square
-// lattice replaced it the same day (docs/discretisation.md, "two numerical mechanisms"); the
-// first candidate at the default's Courant number.
+// The default before it (2026-12-24 to 2026-12-25): square, h = 1.3 dx, C = 0.23 (C h = 0.299
+// dx), whose slowly compressed block grows the checkerboard zero-energy mode.
+inline constexpr PairOptions kSquare13Discretisation = {
+    "previous default: square, h = 1.3 dx, C = 0.23", KernelCorrection::none, 0.0,
+    Arrangement::square, 1.3, 0.23};
+
+// The hexagonal lattice at the previous default's h and C: the default on 2026-12-24 until the
+// square lattice replaced it the same day (docs/discretisation.md, "two numerical mechanisms");
+// the first candidate at that Courant number.
 inline constexpr PairOptions kHexagonalDiscretisation = [] {
   PairOptions o = kDiscretisationCandidates[0];
   o.label = "hexagonal, h = 1.3 dx, C = 0.23";
-  o.courant = kDefaultDiscretisation.courant;
+  o.courant = kSquare13Discretisation.courant;
   return o;
 }();
 

@@ -146,41 +146,41 @@ void expect_checks_three_to_seven_at_own_time_step(const PairOptions& o) {
   expect_checks_four_to_seven(o);
 }
 
-// The default discretisation (square, h = 1.3 dx, C = 0.23).
-TEST(DefaultDiscretisationChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) {
-  expect_checks_three_to_seven_at_own_time_step(testing::kDefaultDiscretisation);
+// The previous default discretisation (square, h = 1.3 dx, C = 0.23).
+TEST(Square13DiscretisationChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) {
+  expect_checks_three_to_seven_at_own_time_step(testing::kSquare13Discretisation);
 }
 
-// The candidate default (square, h = 1.21 dx, C = 0.248): checks 3 and 5-7 within their
+// The default discretisation (square, h = 1.21 dx, C = 0.248): checks 3 and 5-7 within their
 // tolerances and no worse than the paper's discretisation (measured: energy 7.13e-4 against
 // 7.70e-4; block slope -1.94 % against +2.24 %; disc centre 0.973 / 0.990 against 0.947 / 0.971).
 // Check 4 fails its 3 % x h/dx = 3.6 % (measured -4.66 %, the paper's -2.18 %): the interior of the
 // lattice at 1.21 dx is 0.7 % slow (its first moment M = 0.9927) where the paper's is 1.3 % fast
 // (M = 1.0131), and in the thin strip, which its free edges and its width slow anyway, the
-// paper's too stiff interior cancels part of that slowing and the candidate's adds to it
+// paper's too stiff interior cancels part of that slowing and the default's adds to it
 // (DefaultDiscretisationChecks.PulseGapToThePapersIsFirstMomentsPlusAShareShrinkingWithDx).
 // Asserted as measured.
-TEST(Square121DiscretisationChecks, ClosedFormChecksThreeAndFiveToSevenAtItsOwnTimeStep) {
-  const PairOptions& o = testing::kSquare121Discretisation;
+TEST(DefaultDiscretisationChecks, ClosedFormChecksThreeAndFiveToSevenAtItsOwnTimeStep) {
+  const PairOptions& o = testing::kDefaultDiscretisation;
   expect_check_three_at_own_time_step(o);
   const double pulse = testing::pulse_speed_error(o.smoothing_length_ratio, o);
   EXPECT_LT(pulse, testing::pulse_speed_error(1.0) - 0.02) << "check 4 fails, as measured";
   EXPECT_GT(pulse, -0.05);
-  const SpecimenChecks candidate = expect_checks_five_to_seven(o);
-  EXPECT_LE(std::abs(candidate.block_slope_ratio - 1.0),
+  const SpecimenChecks own = expect_checks_five_to_seven(o);
+  EXPECT_LE(std::abs(own.block_slope_ratio - 1.0),
             std::abs(testing::block_slope_over_youngs_modulus(kPaper) - 1.0));
-  const testing::DiscCentre& d = candidate.disc_centre;
+  const testing::DiscCentre& d = own.disc_centre;
   const testing::DiscCentre p = testing::disc_centre_stress(kPaper);
   EXPECT_LE(std::abs(d.sxx_ratio - 1.0), std::abs(p.sxx_ratio - 1.0));
   EXPECT_LE(std::abs(d.syy_ratio - 1.0), std::abs(p.syy_ratio - 1.0));
 }
 
 // What check 4 measures between discretisations. The pulse's error against sqrt(E/rho) in the
-// 8 mm strip (20 particles across at 0.4 mm) is, for the default and the paper's h = dx:
-//                          8 mm, 0.4 mm   16 mm, 0.4 mm   8 mm, 0.2 mm   first moment M
-//   paper, h = dx             -2.18 %        -0.03 %        -1.37 %          1.0131
-//   default, h = 1.3 dx       -3.24 %        -1.33 %        -2.02 %          1.0105
-//   candidate, h = 1.21 dx    -4.66 %        -2.70 %        -3.59 %          0.9927
+// 8 mm strip (20 particles across at 0.4 mm) is, for the square lattices:
+//                               8 mm, 0.4 mm   16 mm, 0.4 mm   8 mm, 0.2 mm   first moment M
+//   paper, h = dx                  -2.18 %        -0.03 %        -1.37 %          1.0131
+//   previous default, h = 1.3 dx   -3.24 %        -1.33 %        -2.02 %          1.0105
+//   default, h = 1.21 dx           -4.66 %        -2.70 %        -3.59 %          0.9927
 // The gap to the paper's has two parts. One is the difference of the lattices' first moments
 // M = -V sum_j x_j dW/dx (the interior's long waves run at M times their speed;
 // scripts/lattice_modes.py, CubicSplineKernel.SquareLatticeFirstMomentIsTheStabilityScripts),
@@ -202,8 +202,8 @@ TEST(DefaultDiscretisationChecks, PulseGapToThePapersIsFirstMomentsPlusAShareShr
     PairOptions options;
     double wide_strip_at_least;
   };
-  for (const auto& [o, wide_strip_at_least] : {Case{testing::kDefaultDiscretisation, 0.04},
-                                               Case{testing::kSquare121Discretisation, 0.03}}) {
+  for (const auto& [o, wide_strip_at_least] : {Case{testing::kSquare13Discretisation, 0.04},
+                                               Case{testing::kDefaultDiscretisation, 0.03}}) {
     SCOPED_TRACE(o.label);
     const double moment_gap = testing::square_lattice_first_moment(1.0) -
                               testing::square_lattice_first_moment(o.smoothing_length_ratio);
@@ -280,18 +280,18 @@ std::array<double, 2> zig_zag_residuals(const PairOptions& o) {
 
 // From 10 to 20 ms the load grows 2.1-fold (the ramp ends at ~1 ms), and so does a residual that
 // only follows it. At h = 1.3 dx compression makes the checkerboard grow (measured 2.82e-3 and
-// 3.49e-2 dx at 10 and 20 ms, 12.4-fold); at the candidate's 1.21 dx it does not (1.31e-3 and
-// 2.79e-3, 2.1-fold). Both run the paper's time step. About 7 minutes alone.
-TEST(DefaultDiscretisationChecks, CompressionGrowsTheZigZagModeAtOnePointThreeNotAtTheCandidate) {
-  const std::array<double, 2> candidate = zig_zag_residuals(testing::kSquare121Discretisation);
+// 3.49e-2 dx at 10 and 20 ms, 12.4-fold: the previous default); at the default's 1.21 dx it does
+// not (1.31e-3 and 2.79e-3, 2.1-fold). Both run the paper's time step. About 7 minutes alone.
+TEST(DefaultDiscretisationChecks, CompressionGrowsTheZigZagModeAtOnePointThreeNotAtTheDefault) {
   const std::array<double, 2> shipped = zig_zag_residuals(testing::kDefaultDiscretisation);
-  EXPECT_LT(candidate[1] / candidate[0], 3.0) << "the candidate's residual follows the load";
-  EXPECT_LT(candidate[1], 5e-3);
-  EXPECT_GT(shipped[1] / shipped[0], 5.0) << "the default's grows faster than the load";
-  EXPECT_GT(shipped[1], 5.0 * candidate[1]);
+  const std::array<double, 2> previous = zig_zag_residuals(testing::kSquare13Discretisation);
+  EXPECT_LT(shipped[1] / shipped[0], 3.0) << "the default's residual follows the load";
+  EXPECT_LT(shipped[1], 5e-3);
+  EXPECT_GT(previous[1] / previous[0], 5.0) << "the previous default's grows faster than the load";
+  EXPECT_GT(previous[1], 5.0 * shipped[1]);
 }
 
-// The hexagonal lattice at the same h and C (the default before the square lattice).
+// The hexagonal lattice at the previous default's h and C (the default before the square lattice).
 TEST(HexagonalDiscretisationChecks, ClosedFormChecksThreeToSevenAtItsOwnTimeStep) {
   expect_checks_three_to_seven_at_own_time_step(testing::kHexagonalDiscretisation);
 }

@@ -37,8 +37,8 @@ TEST(CubicSplineKernel, ShepardSumOnThePaperLatticeIs1_0009) {
 
 // The lattice sum's first moment, which sets the interior's wave speed (M times the continuum's)
 // and stiffness (M^2 E) on the square lattice: scripts/lattice_modes.py's last column, from the
-// engine's kernel. It is above 1 for the paper's h = dx and the default's 1.3 dx and below 1 for
-// the candidate 1.21 dx (docs/discretisation.md, "Why the zig-zag mode grows";
+// engine's kernel. It is above 1 for the paper's h = dx and the previous default's 1.3 dx and
+// below 1 for the default's 1.21 dx (docs/discretisation.md, "Why the zig-zag mode grows";
 // DefaultDiscretisationChecks.PulseGapToThePapersIsFirstMomentsPlusAShareShrinkingWithDx).
 TEST(CubicSplineKernel, SquareLatticeFirstMomentIsTheStabilityScripts) {
   EXPECT_NEAR(testing::square_lattice_first_moment(1.0), 1.0131, 1e-4);

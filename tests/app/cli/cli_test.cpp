@@ -248,8 +248,8 @@ TEST(CliCheck, PrintsTheResolvedSummary) {
   // t0 = max(0.1 * 2e-3 / 10, 2 * 50 mm / 6458 m/s) = max(2e-5, 1.55e-5) s; frames every
   // 2e-5 strain up to 6e-3: 300.
   for (const char* part : {"scenario 'brazilian'",
-                           "square lattice 125 x 250 at dx = 0.4 mm, h = 1.3 dx = "
-                           "0.52 mm, Courant number 0.23; 12281 particles",
+                           "square lattice 125 x 250 at dx = 0.4 mm, h = 1.21 dx = "
+                           "0.484 mm, Courant number 0.248; 12281 particles",
                            "v0 = rate L / 2 = 0.25 m/s",
                            "t0 = max(0.1 eps_ref / rate, ramp_transit_times L / c_max) = 2e-5 s",
                            "(300 frames to the stop strain)",

@@ -1,6 +1,6 @@
 // The shipped granites (issue 11) and discretisations (issue 10): the default ones
 // (scenarios/base/granite.toml: the calibrated Lac du Bonnet granite with the tensile crack
-// channel, on base/discretisation.toml's square lattice at h = 1.3 dx) and the paper preset
+// channel, on base/discretisation.toml's square lattice at h = 1.21 dx) and the paper preset
 // (scenarios/paper/granite.toml with paper/discretisation.toml), which must put the built-in
 // table of docs/materials.md §3.1 and the built-in square lattice at h = dx back exactly, so
 // that the paper's study stays reproducible bit for bit.
@@ -60,16 +60,16 @@ TEST(PaperPreset, DiffersFromTheDefaultScenarioInTheGraniteAndTheDiscretisationA
 }
 
 // The default discretisation (docs/discretisation.md "The default discretisation"): square,
-// h = 1.3 dx, C = 0.23 so that C h = 0.299 dx is the paper's step 0.3 dx.
-TEST(DefaultDiscretisation, IsSquareAtOnePointThreeDxWithThePapersTimeStep) {
+// h = 1.21 dx, C = 0.248 so that C h = 0.300 dx is the paper's step 0.3 dx.
+TEST(DefaultDiscretisation, IsSquareAtOnePointTwoOneDxWithThePapersTimeStep) {
   for (const char* file : {"base/brazilian_disc.toml", "base/compression_block.toml",
                            "base/tension_plate.toml", "brazilian.toml", "n1.toml"}) {
     SCOPED_TRACE(file);
     const SimulationConfig shipped = load_simulation(file);
     EXPECT_EQ(shipped.lattice.arrangement, Arrangement::square);
     EXPECT_EQ(shipped.lattice.rotation_degrees, 0.0);
-    EXPECT_EQ(shipped.solver.smoothing_length_ratio, 1.3);
-    EXPECT_EQ(shipped.solver.courant, 0.23);
+    EXPECT_EQ(shipped.solver.smoothing_length_ratio, 1.21);
+    EXPECT_EQ(shipped.solver.courant, 0.248);
     EXPECT_EQ(shipped.solver.kernel_correction, SolverConfig{}.kernel_correction);
   }
 }

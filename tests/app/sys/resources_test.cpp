@@ -147,7 +147,7 @@ TEST(MemoryLimits, MemAvailableIsReadFromMeminfo) {
 
 // The case, on the paper's discretisation: dx = 0.01 mm gives 19.6 M disc particles
 // and ~40 GB, refused on a 24 GB machine with the keys that set the size; the paper's job and
-// the default job (h = 1.3 dx: more neighbours per particle) fit.
+// the default job (h = 1.21 dx: more neighbours per particle) fit.
 TEST(MemoryLimits, FineLatticeIsRefusedNamingTheKeysAndTheEstimate) {
   const LoadedScenario fine = load_scenario(
       scenario_path("paper/brazilian_paper.toml"),
