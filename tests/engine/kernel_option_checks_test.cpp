@@ -192,10 +192,9 @@ TEST(DefaultDiscretisationChecks, ClosedFormChecksThreeAndFiveToSevenAtItsOwnTim
 // the bar's, so the paper's 0.0 % at 16 mm is the crossing from the bar to the plate, not an
 // exact speed (docs/verification.md). Asserted as measured, so that a change is noticed.
 TEST(DefaultDiscretisationChecks, PulseGapToThePapersIsFirstMomentsPlusAShareShrinkingWithDx) {
-  const PairOptions& paper = kPaper;
   const double paper_8mm = testing::pulse_speed_error(1.0);
-  const double paper_16mm = testing::pulse_speed_error(1.0, paper, {.width = 16e-3});
-  const double paper_fine = testing::pulse_speed_error(1.0, paper, {.spacing = 0.2e-3});
+  const double paper_16mm = testing::pulse_speed_error(1.0, kPaper, {.width = 16e-3});
+  const double paper_fine = testing::pulse_speed_error(1.0, kPaper, {.spacing = 0.2e-3});
   EXPECT_GT(paper_fine, paper_8mm + 0.005) << "the pulses run faster at the finer spacing";
   // Each discretisation with the least speed of its 32 mm strip (measured +4.87 % and +3.21 %).
   struct Case {
@@ -223,38 +222,50 @@ TEST(DefaultDiscretisationChecks, PulseGapToThePapersIsFirstMomentsPlusAShareShr
     EXPECT_GT(own_32mm, wide_strip_at_least) << "a 32 mm strip is no longer a bar for the pulse";
     EXPECT_GT(own_32mm, own_8mm + 0.07);
   }
-  EXPECT_GT(testing::pulse_speed_error(1.0, paper, {.width = 32e-3}), 0.04);  // measured +5.67 %
+  EXPECT_GT(testing::pulse_speed_error(1.0, kPaper, {.width = 32e-3}), 0.04);  // measured +5.67 %
 }
 
-// The zig-zag mode (docs/discretisation.md, "Why the zig-zag mode grows"): the rms non-affine
-// residual / dx of the square lattice's interior particles, r_i = x_i - (the mean of its four
-// lattice neighbours), less its value at t = 0; zero for any affine deformation.
-double rms_non_affine_residual(const testing::Simulation& sim) {
-  const Model& m = sim.model;
+// The zig-zag mode (docs/discretisation.md, "Why the zig-zag mode grows"): the interior particles
+// of the square lattice, each with its four lattice neighbours ({i, +x, -x, +y, -y}), found once
+// from the initial positions.
+std::vector<std::array<int, 5>> interior_stencils(const Model& m) {
   const auto key = [&](int i) {
     return std::pair{std::lround(2.0 * m.x0[i] / m.spacing),
                      std::lround(2.0 * m.y0[i] / m.spacing)};
   };
   std::map<std::pair<long, long>, int> site;
   for (int i = 0; i < m.particle_count; ++i) site[key(i)] = i;
-  const auto residual = [&](int i, const std::array<int, 4>& n, const std::vector<double>& x,
-                            const std::vector<double>& y) {
-    return std::array{x[i] - 0.25 * (x[n[0]] + x[n[1]] + x[n[2]] + x[n[3]]),
-                      y[i] - 0.25 * (y[n[0]] + y[n[1]] + y[n[2]] + y[n[3]])};
-  };
-  double sum = 0.0;
-  int count = 0;
+  std::vector<std::array<int, 5>> stencils;
   for (int i = 0; i < m.particle_count; ++i) {
     const auto [a, b] = key(i);
-    const auto n0 = site.find({a + 2, b}), n1 = site.find({a - 2, b}), n2 = site.find({a, b + 2}),
-               n3 = site.find({a, b - 2});
-    if (n0 == site.end() || n1 == site.end() || n2 == site.end() || n3 == site.end()) continue;
-    const std::array<int, 4> n{n0->second, n1->second, n2->second, n3->second};
-    const auto now = residual(i, n, sim.state.x, sim.state.y), then = residual(i, n, m.x0, m.y0);
-    sum += (now[0] - then[0]) * (now[0] - then[0]) + (now[1] - then[1]) * (now[1] - then[1]);
-    ++count;
+    std::array<int, 5> s{i};
+    bool interior = true;
+    int k = 1;
+    for (const auto& at : {std::pair{a + 2, b}, {a - 2, b}, {a, b + 2}, {a, b - 2}}) {
+      const auto n = site.find(at);
+      interior = interior && n != site.end();
+      if (interior) s[k++] = n->second;
+    }
+    if (interior) stencils.push_back(s);
   }
-  return std::sqrt(sum / count) / m.spacing;
+  return stencils;
+}
+
+// The rms non-affine residual / dx over the stencils, r_i = x_i - (the mean of its four lattice
+// neighbours), less its value at t = 0; zero for any affine deformation.
+double rms_non_affine_residual(const testing::Simulation& sim,
+                               const std::vector<std::array<int, 5>>& stencils) {
+  const Model& m = sim.model;
+  const auto residual = [](const std::array<int, 5>& s, const std::vector<double>& x) {
+    return x[s[0]] - 0.25 * (x[s[1]] + x[s[2]] + x[s[3]] + x[s[4]]);
+  };
+  double sum = 0.0;
+  for (const std::array<int, 5>& s : stencils) {
+    const double rx = residual(s, sim.state.x) - residual(s, m.x0);
+    const double ry = residual(s, sim.state.y) - residual(s, m.y0);
+    sum += rx * rx + ry * ry;
+  }
+  return std::sqrt(sum / static_cast<double>(stencils.size())) / m.spacing;
 }
 
 // The residual at 10 and 20 ms of the elastic polycrystal block (the built-in granite, 50 x 30
@@ -268,10 +279,11 @@ std::array<double, 2> zig_zag_residuals(const PairOptions& o) {
   c.solver.material = "elastic";
   o.apply(c);
   testing::Simulation sim(c);
+  const std::vector<std::array<int, 5>> stencils = interior_stencils(sim.model);
   std::array<double, 2> r{};
   for (int k = 0; k < 2; ++k) {
     while (sim.state.time < 10e-3 * (k + 1)) sim.run(1);
-    r[k] = rms_non_affine_residual(sim);
+    r[k] = rms_non_affine_residual(sim, stencils);
   }
   std::printf("[measured] %s: rms non-affine residual %.2e dx at 10 ms, %.2e dx at 20 ms\n",
               o.label, r[0], r[1]);
