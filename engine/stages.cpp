@@ -593,7 +593,10 @@ struct FourPairTerms {
   for (int first = 0; first < count; first += 4) {
     const int lanes = std::min(4, count - first);
     int j[4];
-    for (int l = 0; l < 4; ++l) j[l] = row[first + std::min(l, lanes - 1)];
+    if (lanes == 4)  // a full group: the row's entries as they lie
+      std::memcpy(j, row + first, sizeof j);
+    else
+      for (int l = 0; l < 4; ++l) j[l] = row[first + std::min(l, lanes - 1)];
     Double4 w_ij;
     const FourNeighbours nj = load_neighbours(records, j);
     const FourPairTerms t = four_pair_terms(o, k, kernel, nj, xi, yi, w_ij);
@@ -627,7 +630,7 @@ struct FourPairTerms {
   a.l_y = Double2{l_rows[2], l_rows[3]};
 }
 
-RowOwn row_own(const PairInputs& p, int i) {
+[[gnu::always_inline]] inline RowOwn row_own(const PairInputs& p, int i) {
   RowOwn o;
   o.v_i = Double2{p.vx[i], p.vy[i]};
   o.s_i = Double2{p.sxx_rho2[i], p.syy_rho2[i]};
@@ -753,17 +756,31 @@ template <KernelCorrection kCorrection>
     const double* row_kernel = nb.kernel.data() + static_cast<std::size_t>(i) * nb.stride;
     int reals = nb.count[i];  // real pairs only: wall ghosts (items >= n) end the ascending row
     while (reals > 0 && row[reals - 1] >= n) --reals;
-    for (int first = 0; first < reals; first += 4) {
-      const int lanes = std::min(4, reals - first);
-      int k[4];  // the last group's unused lanes repeat its last neighbour and are never added
-      for (int l = 0; l < 4; ++l) k[l] = first + std::min(l, lanes - 1);
+    // Four neighbours j[0..3] with their W_ij: one division gives the four weights, and each
+    // lane < lanes adds its (vx, vy, rho, e) difference in ascending j.
+    auto add_group = [&](const int (&j)[4], Double4 w_ij, int lanes) __attribute__((always_inline)) {
       Double4 q_j[4];
-      for (int l = 0; l < 4; ++l) q_j[l] = load4(copies + 4 * static_cast<std::size_t>(row[k[l]]));
-      const Double4 m_j = {mass[row[k[0]]], mass[row[k[1]]], mass[row[k[2]]], mass[row[k[3]]]};
+      for (int l = 0; l < 4; ++l) q_j[l] = load4(copies + 4 * static_cast<std::size_t>(j[l]));
+      const Double4 m_j = {mass[j[0]], mass[j[1]], mass[j[2]], mass[j[3]]};
       const Double4 rho_j = {q_j[0][2], q_j[1][2], q_j[2][2], q_j[3][2]};
-      const Double4 w_ij = {row_kernel[k[0]], row_kernel[k[1]], row_kernel[k[2]], row_kernel[k[3]]};
       const Double4 weight = 2.0 * m_j / (rhoi + rho_j) * w_ij;
       for (int l = 0; l < lanes; ++l) dq += weight[l] * (q_j[l] - q_i);
+    };
+    int first = 0;
+    for (; first + 4 <= reals; first += 4) {  // full groups: the row's entries as they lie
+      const int j[4] = {row[first], row[first + 1], row[first + 2], row[first + 3]};
+      add_group(j, load4(row_kernel + first), 4);
+    }
+    if (first < reals) {  // the tail: its unused lanes repeat its last neighbour, never added
+      const int lanes = reals - first;
+      int j[4];
+      Double4 w_ij = {};
+      for (int l = 0; l < 4; ++l) {
+        const int k = first + std::min(l, lanes - 1);
+        j[l] = row[k];
+        w_ij[l] = row_kernel[k];
+      }
+      add_group(j, w_ij, lanes);
     }
     s.vx[i] = q_i[0] + alpha * dq[0];
     s.vy[i] = q_i[1] + alpha * dq[1];
