@@ -998,18 +998,26 @@ void drift_and_move_platens(const Model& m, State& s) {
   }
 }
 
+namespace {
+// c_i + |v_i| [m/s]. |v| as sqrt(vx^2 + vy^2), not std::hypot: hypot's guard against overflow
+// cost about 2 % of a step, and squares of particle speeds cannot overflow. Only the CFL check
+// reads it, so the state does not depend on the choice.
+double signal_speed(const Model& m, const State& s, int i) {
+  return m.sound_speed[i] + std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
+}
+}  // namespace
+
 void check_time_step(const Model& m, const State& s, Scratch& w) {
   const int n = m.particle_count;
   double fastest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : fastest)
-  for (int i = 0; i < n; ++i)
-    fastest = std::max(fastest, m.sound_speed[i] + std::hypot(s.vx[i], s.vy[i]));
+  for (int i = 0; i < n; ++i) fastest = std::max(fastest, signal_speed(m, s, i));
   w.max_signal_speed = fastest;
   const double allowed = m.solver.courant * m.smoothing_length / fastest;
   if (m.dt <= allowed) return;
   int culprit = 0;
   for (int i = 0; i < n; ++i)
-    if (m.sound_speed[i] + std::hypot(s.vx[i], s.vy[i]) == fastest) {
+    if (signal_speed(m, s, i) == fastest) {
       culprit = i;
       break;
     }
