@@ -758,7 +758,8 @@ template <KernelCorrection kCorrection>
     while (reals > 0 && row[reals - 1] >= n) --reals;
     // Four neighbours j[0..3] with their W_ij: one division gives the four weights, and each
     // lane < lanes adds its (vx, vy, rho, e) difference in ascending j.
-    auto add_group = [&](const int (&j)[4], Double4 w_ij, int lanes) __attribute__((always_inline)) {
+    auto add_group = [&](const int (&j)[4], Double4 w_ij, int lanes)
+                         __attribute__((always_inline)) {
       Double4 q_j[4];
       for (int l = 0; l < 4; ++l) q_j[l] = load4(copies + 4 * static_cast<std::size_t>(j[l]));
       const Double4 m_j = {mass[j[0]], mass[j[1]], mass[j[2]], mass[j[3]]};
@@ -1000,8 +1001,8 @@ void drift_and_move_platens(const Model& m, State& s) {
 
 namespace {
 // c_i + |v_i| [m/s]. |v| as sqrt(vx^2 + vy^2), not std::hypot: hypot's guard against overflow
-// cost about 2 % of a step, and squares of particle speeds cannot overflow. Only the CFL check
-// reads it, so the state does not depend on the choice.
+// cost about 2 % of a step, and a speed whose square overflows (over 1e154 m/s) fails the check
+// either way. Only the CFL check reads it, so the state does not depend on the choice.
 double signal_speed(const Model& m, const State& s, int i) {
   return m.sound_speed[i] + std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
 }
