@@ -12,6 +12,7 @@
 #include "app/config/sweep.h"
 #include "tests/materials/tensile_point.h"
 #include "tests/app/support/test_support.h"
+#include "tests/engine/engine_fixtures.h"
 
 namespace rockfrac::app {
 namespace {
@@ -71,6 +72,10 @@ TEST(DefaultDiscretisation, IsSquareAtOnePointTwoOneDxWithThePapersTimeStep) {
     EXPECT_EQ(shipped.solver.smoothing_length_ratio, 1.21);
     EXPECT_EQ(shipped.solver.courant, 0.248);
     EXPECT_EQ(shipped.solver.kernel_correction, SolverConfig{}.kernel_correction);
+    // The engine tests' fixture for it (tests/engine/engine_fixtures.h) sets the same keys.
+    SimulationConfig fixture = shipped;
+    testing::kDefaultDiscretisation.apply(fixture);
+    EXPECT_EQ(fixture, shipped) << "kDefaultDiscretisation differs from the shipped scenarios";
   }
 }
 
