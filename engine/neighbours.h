@@ -76,9 +76,9 @@ int find_candidates(const CellGrid& grid, const double* x, const double* y, doub
 // stored with W_ij in ascending j (candidate rows are ascending) and handed, as they are
 // found, to on_pair(j, dx, dy, w, gradient) with (dx, dy) = x_i - x_j [m], w = W_ij [1/m^2]
 // and gradient = (dW/dr)/r [1/m^4], so that grad_i W_ij = gradient * (dx, dy). The pair sums of
-// the kernel options select as they sum, reading each candidate's position once (issue 12); the
-// default pair sums select first and sum four pairs at a time (stages.cpp). Needs list.stride >=
-// candidates.stride.
+// randles_libersky and of the artificial stress select as they sum, reading each candidate's
+// position once (issue 12); the default pair sums and bonet_lok's pre-pass select first and sum
+// four pairs at a time (stages.cpp). Needs list.stride >= candidates.stride.
 // The kernel is taken by value: a local copy that the row's stores cannot alias, so its
 // constants stay in registers. Always inlined, so that it and on_pair are compiled for the
 // caller's instruction set (stages.cpp's AVX2 variant).

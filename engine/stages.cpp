@@ -262,8 +262,9 @@ double lane_sum(Double2 v) { return v[0] + v[1]; }          // v_x + v_y
 Double2 swapped(Double2 v) { return Double2{v[1], v[0]}; }  // (v_y, v_x)
 
 // --- Per-item terms of the options, computed before the pair sums (they are read for the
-// neighbour j, so every item, real or ghost, needs them first). Compiled once, outside the
-// instruction-set variants, so both variants read the same bits.
+// neighbour j, so every item, real or ghost, needs them first; prepare_pair_terms below). These
+// are compiled once, outside the instruction-set variants; bonet_lok's pre-pass over the
+// neighbours (correct_rows) is compiled into both, which give the same bits.
 
 // B_k = sigma_k C_k [Pa] of item k, the stress times the gradient correction (bonet_lok).
 void store_corrected_stress(PairInputs& p, int k, double sxx, double syy, double sxy,
@@ -272,26 +273,6 @@ void store_corrected_stress(PairInputs& p, int k, double sxx, double syy, double
   p.bxy[k] = sxx * c.xy + sxy * c.yy;
   p.byx[k] = sxy * c.xx + syy * c.yx;
   p.byy[k] = sxy * c.xy + syy * c.yy;
-}
-
-// Rows [r) for bonet_lok: select the neighbours within 2h (the main pass then reads the stored
-// rows), sum M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, keep C_i and B_i = sigma_i C_i.
-void correct_rows(const Model& m, Scratch& w, Range r) {
-  PairInputs& p = w.pair;
-  for (int i = r.begin; i < r.end; ++i) {
-    Double2 m_x = {0, 0}, m_y = {0, 0};  // rows of M_i
-    select_row(w.candidates.rows, p.x.data(), p.y.data(), m.kernel, w.neighbours, i,
-               [&](int j, double dx, double dy, double, double gradient) {
-                 const Double2 d = {dx, dy};  // x_i - x_j
-                 const Double2 gw = gradient * d;
-                 const Double2 vj_d = p.volume[j] * d;
-                 m_x -= vj_d[0] * gw;
-                 m_y -= vj_d[1] * gw;
-               });
-    const Matrix2 c = gradient_correction(m_x[0], m_x[1], m_y[0], m_y[1]);
-    w.cxx[i] = c.xx, w.cxy[i] = c.xy, w.cyx[i] = c.yx, w.cyy[i] = c.yy;
-    store_corrected_stress(p, i, p.sxx[i], p.syy[i], p.sxy[i], c);
-  }
 }
 
 // R_k of item k from its sigma / rho^2 (reals and ghosts alike: the ghost stage has set the
@@ -310,23 +291,6 @@ void correct_ghost(const Model& m, const Scratch& sc, PairInputs& p, int g) {
   const double rho2 = p.rho[g] * p.rho[g];
   store_corrected_stress(p, g, p.sxx_rho2[g] * rho2, p.syy_rho2[g] * rho2,
                          p.sxy_rho2[g] * rho2, c);
-}
-
-void prepare_pair_terms(const Model& m, Scratch& w) {
-  const bool bonet_lok = m.solver.kernel_correction == KernelCorrection::bonet_lok;
-  const bool stress = m.solver.artificial_stress > 0.0;
-  if (!bonet_lok && !stress) return;
-  for_each_chunk(m.particle_count, [&](Range r) {
-    if (bonet_lok) correct_rows(m, w, r);
-    if (stress)
-      for (int i = r.begin; i < r.end; ++i) store_artificial_stress(m, w.pair, i);
-  });
-  const std::vector<int>& active = w.ghosts.active;
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < active.size(); ++k) {
-    if (bonet_lok) correct_ghost(m, w, w.pair, active[k]);
-    if (stress) store_artificial_stress(m, w.pair, active[k]);
-  }
 }
 
 // --- The pair sums.
@@ -436,7 +400,8 @@ template <KernelCorrection kCorrection, bool kArtificialStress>
 }
 
 // --- Four pairs at a time (issue 12): the default pair sums (no kernel correction, no
-// artificial stress), bitwise those of add_pair<none, false>.
+// artificial stress) and those of bonet_lok without artificial stress, bitwise those of
+// add_pair<none, false> and add_pair<bonet_lok, false>.
 // - Double4 holds one pair (i, j) per lane. Each lane does add_pair's operations in the same
 //   order. Both pieces of the kernel and the viscosity are computed, and each lane takes its own.
 // - A neighbour's fields come from its packed record (Scratch::pair_records): three 4-lane loads
@@ -471,32 +436,38 @@ using Lanes4 = long long __attribute__((vector_size(32)));  // shuffle masks
 }
 
 bool uses_pair_records(const Model& m) {
-  return m.solver.kernel_correction == KernelCorrection::none &&
+  return m.solver.kernel_correction != KernelCorrection::randles_libersky &&
          !(m.solver.artificial_stress > 0.0);
 }
 
-// Item k's record (scratch.h kPairRecordDoubles).
-void store_pair_record(const PairInputs& p, double* records, int k) {
+// Item k's record (scratch.h kPairRecordDoubles); its stress terms are B_k with bonet_lok
+// (`corrected`), else sigma_k / rho_k^2.
+void store_pair_record(const PairInputs& p, double* records, int k, bool corrected) {
   double* r = records + static_cast<std::size_t>(k) * kPairRecordDoubles;
   r[0] = p.x[k], r[1] = p.y[k], r[2] = p.vx[k], r[3] = p.vy[k];
   r[4] = p.mass[k], r[5] = p.volume[k], r[6] = p.rho[k], r[7] = p.sound_speed[k];
-  r[8] = p.sxx_rho2[k], r[9] = p.syy_rho2[k], r[10] = p.sxy_rho2[k], r[11] = 0.0;
+  if (corrected)
+    r[8] = p.bxx[k], r[9] = p.byy[k], r[10] = p.bxy[k], r[11] = p.byx[k];
+  else
+    r[8] = p.sxx_rho2[k], r[9] = p.syy_rho2[k], r[10] = p.sxy_rho2[k], r[11] = 0.0;
 }
 
 // The records of the reals [r) and of this thread's share of the active ghosts; called by
 // every thread of the pair sums' parallel region, which waits for all of them before any row.
-void store_pair_records(Scratch& w, Range r) {
-  for (int i = r.begin; i < r.end; ++i) store_pair_record(w.pair, w.pair_records.data(), i);
+void store_pair_records(Scratch& w, Range r, bool corrected) {
+  double* records = w.pair_records.data();
+  for (int i = r.begin; i < r.end; ++i) store_pair_record(w.pair, records, i, corrected);
   const std::vector<int>& active = w.ghosts.active;
 #pragma omp for schedule(static) nowait
   for (std::size_t k = 0; k < active.size(); ++k)
-    store_pair_record(w.pair, w.pair_records.data(), active[k]);
+    store_pair_record(w.pair, records, active[k], corrected);
 #pragma omp barrier
 }
 
-// Four neighbours' fields, one neighbour per lane.
+// Four neighbours' fields, one neighbour per lane. The stress terms t are the record's last
+// four: (sxx, syy, sxy) / rho^2 and 0, or (B_xx, B_yy, B_xy, B_yx) with bonet_lok.
 struct FourNeighbours {
-  Double4 x, y, vx, vy, m, vol, rho, c, sxx, syy, sxy;
+  Double4 x, y, vx, vy, m, vol, rho, c, t_xx, t_yy, t_xy, t_yx;
 };
 
 [[gnu::always_inline]] inline FourNeighbours load_neighbours(const double* records,
@@ -509,7 +480,7 @@ struct FourNeighbours {
   transpose(a[0], a[1], a[2], a[3]);
   transpose(b[0], b[1], b[2], b[3]);
   transpose(c[0], c[1], c[2], c[3]);
-  return {a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[0], c[1], c[2]};
+  return {a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[0], c[1], c[2], c[3]};
 }
 
 // Neighbour row i's items, select_row's choice (candidates with r^2 < (2h)^2, ascending)
@@ -530,12 +501,23 @@ struct FourNeighbours {
   return found;
 }
 
-// The terms of four pairs, one per lane, as add_pair<none, false> computes them.
+// The items of the row's group of four from entry `first` on, `lanes` (1-4) of them real: a full
+// group's entries as they lie; a tail's unused lanes repeat its last item (and are never added).
+[[gnu::always_inline]] inline void group_items(const int* row, int first, int lanes, int (&j)[4]) {
+  if (lanes == 4)
+    std::memcpy(j, row + first, sizeof j);
+  else
+    for (int l = 0; l < 4; ++l) j[l] = row[first + std::min(l, lanes - 1)];
+}
+
+// The terms of four pairs, one per lane, as add_pair<kCorrection, false> computes them.
 struct FourPairTerms {
   Double4 drho, de, fx, fy, lxx, lxy, lyx, lyy;
 };
 
-// Pairs (i, j[l]): W_ij into w_ij, and their terms (add_pair<none, false>, line by line).
+// Pairs (i, j[l]): W_ij into w_ij, and their terms (add_pair<kCorrection, false>, line by
+// line), kCorrection none or bonet_lok.
+template <KernelCorrection kCorrection>
 [[gnu::always_inline]] inline FourPairTerms four_pair_terms(const RowOwn& o,
                                                             const PairConstants& k,
                                                             const CubicSplineKernel& kernel,
@@ -551,7 +533,7 @@ struct FourPairTerms {
   const Double4 v_dot_gw = vx * gwx + vy * gwy;
 
   FourPairTerms t;
-  t.drho = nj.m * v_dot_gw;
+  if constexpr (kCorrection == KernelCorrection::none) t.drho = nj.m * v_dot_gw;
   const Double4 vj_vx = nj.vol * vx, vj_vy = nj.vol * vy;
   t.lxx = vj_vx * gwx;
   t.lxy = vj_vx * gwy;
@@ -565,51 +547,67 @@ struct FourPairTerms {
   const Double4 zero = {};
   const Double4 visc = v_dot_x < 0.0 ? approaching : zero;  // Pi_ij
 
-  const Double4 txx = o.s_i[0] + nj.sxx - visc, tyy = o.s_i[1] + nj.syy - visc;
-  const Double4 txy = o.sxyi + nj.sxy;
-  t.fx = nj.m * (txx * gwx + txy * gwy);
-  t.fy = nj.m * (tyy * gwy + txy * gwx);
-  const Double4 s_v_gw_x = o.s_i[0] * vx * gwx, s_v_gw_y = o.s_i[1] * vy * gwy;
-  const Double4 shear = o.sxyi * (vx * gwy + vy * gwx);
-  t.de = -nj.m * (s_v_gw_x + shear + s_v_gw_y) + 0.5 * nj.m * visc * v_dot_gw;
+  if constexpr (kCorrection == KernelCorrection::bonet_lok) {
+    // (V_j / rho_i) (B_i + B_j) grad W - m_j Pi grad W; the density rate and the stress power
+    // come after the row (store_row), so drho is not summed
+    const Double4 scale = nj.vol * o.inv_rhoi;
+    const Double4 bxx = o.b_i[0] + nj.t_xx, byy = o.b_i[1] + nj.t_yy;
+    const Double4 bxy = o.b_off_i[0] + nj.t_xy, byx = o.b_off_i[1] + nj.t_yx;
+    const Double4 m_visc = nj.m * visc;
+    t.fx = scale * (bxx * gwx + bxy * gwy) - m_visc * gwx;
+    t.fy = scale * (byy * gwy + byx * gwx) - m_visc * gwy;
+    t.de = 0.5 * nj.m * visc * v_dot_gw;
+    t.drho = zero;
+  } else {
+    const Double4 txx = o.s_i[0] + nj.t_xx - visc, tyy = o.s_i[1] + nj.t_yy - visc;
+    const Double4 txy = o.sxyi + nj.t_xy;
+    t.fx = nj.m * (txx * gwx + txy * gwy);
+    t.fy = nj.m * (tyy * gwy + txy * gwx);
+    const Double4 s_v_gw_x = o.s_i[0] * vx * gwx, s_v_gw_y = o.s_i[1] * vy * gwy;
+    const Double4 shear = o.sxyi * (vx * gwy + vy * gwx);
+    t.de = -nj.m * (s_v_gw_x + shear + s_v_gw_y) + 0.5 * nj.m * visc * v_dot_gw;
+  }
   return t;
 }
 
-// Row i's pair sums four neighbours at a time; the neighbour row (j, W_ij) is stored as
-// select_row stores it. The last group's unused lanes repeat the row's last neighbour and
-// are never added.
+// Row i's pair sums four neighbours at a time. Without a correction the row is selected from
+// the candidates here and stored (j, W_ij) as select_row stores it; bonet_lok reads the row its
+// pre-pass stored (correct_rows). The last group's unused lanes repeat the row's last
+// neighbour and are never added.
+template <KernelCorrection kCorrection>
 [[gnu::always_inline]] inline void sum_row_four_pairs_at_a_time(
     RowSums& a, const RowOwn& o, const PairConstants& k, const CubicSplineKernel kernel,
     const PairInputs& p, const double* records, const IndexRows& candidates,
     NeighbourList& list, int i) {
   int* row = list.index.data() + static_cast<std::size_t>(i) * list.stride;
   double* row_kernel = list.kernel.data() + static_cast<std::size_t>(i) * list.stride;
-  const double support2 = kernel.support() * kernel.support();
-  const int count = select_row_items(candidates, p.x.data(), p.y.data(), support2, i, row);
-  list.count[i] = count;
+  constexpr bool kSelects = kCorrection == KernelCorrection::none;
+  int count = list.count[i];
+  if constexpr (kSelects) {
+    const double support2 = kernel.support() * kernel.support();
+    count = select_row_items(candidates, p.x.data(), p.y.data(), support2, i, row);
+    list.count[i] = count;
+  }
   const double xi = p.x[i], yi = p.y[i];
   Double4 rates = {};     // (drho, de, accel_x, accel_y)
   Double4 l_rows = {};    // (L_xx, L_xy, L_yx, L_yy)
   for (int first = 0; first < count; first += 4) {
     const int lanes = std::min(4, count - first);
     int j[4];
-    if (lanes == 4)  // a full group: the row's entries as they lie
-      std::memcpy(j, row + first, sizeof j);
-    else
-      for (int l = 0; l < 4; ++l) j[l] = row[first + std::min(l, lanes - 1)];
+    group_items(row, first, lanes, j);
     Double4 w_ij;
     const FourNeighbours nj = load_neighbours(records, j);
-    const FourPairTerms t = four_pair_terms(o, k, kernel, nj, xi, yi, w_ij);
+    const FourPairTerms t = four_pair_terms<kCorrection>(o, k, kernel, nj, xi, yi, w_ij);
     Double4 r[4] = {t.drho, t.de, t.fx, t.fy}, g[4] = {t.lxx, t.lxy, t.lyx, t.lyy};
     transpose(r[0], r[1], r[2], r[3]);  // r[l]: lane l's terms
     transpose(g[0], g[1], g[2], g[3]);
     if (lanes == 4) {  // add_pair's sums, in ascending j (straight code: r and g in registers)
-      std::memcpy(row_kernel + first, &w_ij, sizeof w_ij);
+      if constexpr (kSelects) std::memcpy(row_kernel + first, &w_ij, sizeof w_ij);
       rates += r[0], rates += r[1], rates += r[2], rates += r[3];
       l_rows -= g[0], l_rows -= g[1], l_rows -= g[2], l_rows -= g[3];
     } else {
       for (int l = 0; l < lanes; ++l) {
-        row_kernel[first + l] = w_ij[l];
+        if constexpr (kSelects) row_kernel[first + l] = w_ij[l];
         rates += r[l];
         l_rows -= g[l];
       }
@@ -628,6 +626,56 @@ struct FourPairTerms {
   a.accel = Double2{rates[2], rates[3]};
   a.l_x = Double2{l_rows[0], l_rows[1]};
   a.l_y = Double2{l_rows[2], l_rows[3]};
+}
+
+// bonet_lok's pre-pass for rows [r), four neighbours at a time: select the neighbours within 2h
+// and store them with W_ij (the pair sums then read the stored rows), sum
+// M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, keep C_i and B_i = sigma_i C_i. Each lane does
+// the pair-by-pair sum's operations in its order and the lanes are added in ascending j, so M_i
+// is bitwise that sum (select_row with m_x -= (V_j dx) grad W, m_y -= (V_j dy) grad W).
+[[gnu::always_inline]] inline void correct_rows(const Model& m, Scratch& w, Range r) {
+  PairInputs& p = w.pair;
+  const CubicSplineKernel kernel = m.kernel;
+  NeighbourList& list = w.neighbours;
+  const double support2 = kernel.support() * kernel.support();
+  const double *x = p.x.data(), *y = p.y.data(), *volume = p.volume.data();
+  for (int i = r.begin; i < r.end; ++i) {
+    int* row = list.index.data() + static_cast<std::size_t>(i) * list.stride;
+    double* row_kernel = list.kernel.data() + static_cast<std::size_t>(i) * list.stride;
+    const int count = select_row_items(w.candidates.rows, x, y, support2, i, row);
+    list.count[i] = count;
+    const double xi = x[i], yi = y[i];
+    Double4 m_rows = {};  // (M_xx, M_xy, M_yx, M_yy)
+    for (int first = 0; first < count; first += 4) {
+      const int lanes = std::min(4, count - first);
+      int j[4];
+      group_items(row, first, lanes, j);
+      const Double4 dx = xi - Double4{x[j[0]], x[j[1]], x[j[2]], x[j[3]]};  // x_i - x_j
+      const Double4 dy = yi - Double4{y[j[0]], y[j[1]], y[j[2]], y[j[3]]};
+      const Double4 r2 = dx * dx + dy * dy;
+      const Double4 distance = {std::sqrt(r2[0]), std::sqrt(r2[1]), std::sqrt(r2[2]),
+                                std::sqrt(r2[3])};
+      Double4 w_ij, gradient;
+      kernel.evaluate_lanes(distance, w_ij, gradient);
+      const Double4 gwx = gradient * dx, gwy = gradient * dy;
+      const Double4 v = {volume[j[0]], volume[j[1]], volume[j[2]], volume[j[3]]};
+      const Double4 v_dx = v * dx, v_dy = v * dy;
+      Double4 g[4] = {v_dx * gwx, v_dx * gwy, v_dy * gwx, v_dy * gwy};
+      transpose(g[0], g[1], g[2], g[3]);  // g[l]: lane l's terms
+      if (lanes == 4) {  // in ascending j, straight code
+        std::memcpy(row_kernel + first, &w_ij, sizeof w_ij);
+        m_rows -= g[0], m_rows -= g[1], m_rows -= g[2], m_rows -= g[3];
+      } else {
+        for (int l = 0; l < lanes; ++l) {
+          row_kernel[first + l] = w_ij[l];
+          m_rows -= g[l];
+        }
+      }
+    }
+    const Matrix2 c = gradient_correction(m_rows[0], m_rows[1], m_rows[2], m_rows[3]);
+    w.cxx[i] = c.xx, w.cxy[i] = c.xy, w.cyx[i] = c.yx, w.cyy[i] = c.yy;
+    store_corrected_stress(p, i, p.sxx[i], p.syy[i], p.sxy[i], c);
+  }
 }
 
 [[gnu::always_inline]] inline RowOwn row_own(const PairInputs& p, int i) {
@@ -682,7 +730,8 @@ template <KernelCorrection kCorrection>
 
 // The pair sums of rows [r) (one thread's share); always inlined into each instruction-set
 // variant below. bonet_lok reads the neighbour rows its pre-pass selected; the others select
-// them from the candidates as they sum (issue 12).
+// them from the candidates as they sum (issue 12). Without artificial stress, no correction and
+// bonet_lok sum four pairs at a time.
 template <KernelCorrection kCorrection, bool kArtificialStress>
 [[gnu::always_inline]] inline void sum_pair_rows(const Model& m, State& s, Scratch& w, Range r) {
   const PairInputs& p = w.pair;
@@ -704,11 +753,11 @@ template <KernelCorrection kCorrection, bool kArtificialStress>
                          add_pair<kCorrection, kArtificialStress>(a, o, k, p, j, dx, dy, w_ij,
                                                                   gradient);
                        };
-    if constexpr (kCorrection == KernelCorrection::bonet_lok)
+    if constexpr (kCorrection != KernelCorrection::randles_libersky && !kArtificialStress)
+      sum_row_four_pairs_at_a_time<kCorrection>(a, o, k, m.kernel, p, w.pair_records.data(),
+                                                w.candidates.rows, w.neighbours, i);
+    else if constexpr (kCorrection == KernelCorrection::bonet_lok)
       for_each_listed_neighbour(w.neighbours, p.x.data(), p.y.data(), m.kernel, i, on_pair);
-    else if constexpr (kCorrection == KernelCorrection::none && !kArtificialStress)
-      sum_row_four_pairs_at_a_time(a, o, k, m.kernel, p, w.pair_records.data(), w.candidates.rows,
-                                   w.neighbours, i);
     else
       select_row(w.candidates.rows, p.x.data(), p.y.data(), m.kernel, w.neighbours, i, on_pair);
     store_row<kCorrection>(m, s, w, i, a, o);
@@ -797,6 +846,7 @@ template <KernelCorrection kCorrection>
 // -ffp-contract=off), so both give the same bits (test
 // Determinism.PairLoopsGiveTheSameBitsOnEveryInstructionSet).
 void pair_rows_baseline(const Model& m, State& s, Scratch& w, Range r) { pair_rows(m, s, w, r); }
+void correct_rows_baseline(const Model& m, Scratch& w, Range r) { correct_rows(m, w, r); }
 void smooth_rows_baseline(const Model& m, State& s, const Scratch& w, Range r) {
   smooth_rows(m, s, w, r);
 }
@@ -805,6 +855,9 @@ void smooth_rows_baseline(const Model& m, State& s, const Scratch& w, Range r) {
 constexpr bool kHaveAvx2Variant = true;
 __attribute__((target("avx2"))) void pair_rows_avx2(const Model& m, State& s, Scratch& w, Range r) {
   pair_rows(m, s, w, r);
+}
+__attribute__((target("avx2"))) void correct_rows_avx2(const Model& m, Scratch& w, Range r) {
+  correct_rows(m, w, r);
 }
 __attribute__((target("avx2"))) void smooth_rows_avx2(const Model& m, State& s, const Scratch& w,
                                                       Range r) {
@@ -816,6 +869,7 @@ constexpr bool kHaveAvx2Variant = false;
 void pair_rows_avx2(const Model& m, State& s, Scratch& w, Range r) {
   pair_rows_baseline(m, s, w, r);
 }
+void correct_rows_avx2(const Model& m, Scratch& w, Range r) { correct_rows_baseline(m, w, r); }
 void smooth_rows_avx2(const Model& m, State& s, const Scratch& w, Range r) {
   smooth_rows_baseline(m, s, w, r);
 }
@@ -826,6 +880,31 @@ std::atomic<PairLoopIsa>& chosen_isa() {
   static std::atomic<PairLoopIsa> isa{kHaveAvx2Variant && cpu_has_avx2() ? PairLoopIsa::avx2
                                                                          : PairLoopIsa::baseline};
   return isa;
+}
+
+// The per-item terms of the options before the pair sums: bonet_lok's pre-pass over the reals,
+// then the ghosts' corrections (which read their particle's C) and the artificial stress.
+void prepare_pair_terms(const Model& m, Scratch& w) {
+  const bool bonet_lok = m.solver.kernel_correction == KernelCorrection::bonet_lok;
+  const bool stress = m.solver.artificial_stress > 0.0;
+  if (!bonet_lok && !stress) return;
+  const bool avx2 = chosen_isa().load(std::memory_order_relaxed) == PairLoopIsa::avx2;
+  for_each_chunk(m.particle_count, [&](Range r) {
+    if (bonet_lok) {
+      if (avx2)
+        correct_rows_avx2(m, w, r);
+      else
+        correct_rows_baseline(m, w, r);
+    }
+    if (stress)
+      for (int i = r.begin; i < r.end; ++i) store_artificial_stress(m, w.pair, i);
+  });
+  const std::vector<int>& active = w.ghosts.active;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < active.size(); ++k) {
+    if (bonet_lok) correct_ghost(m, w, w.pair, active[k]);
+    if (stress) store_artificial_stress(m, w.pair, active[k]);
+  }
 }
 
 }  // namespace
@@ -843,8 +922,9 @@ void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
   prepare_pair_terms(m, w);
   const bool avx2 = pair_loop_isa() == PairLoopIsa::avx2;
   const bool records = uses_pair_records(m);
+  const bool corrected = m.solver.kernel_correction == KernelCorrection::bonet_lok;
   for_each_chunk(m.particle_count, [&](Range r) {
-    if (records) store_pair_records(w, r);
+    if (records) store_pair_records(w, r, corrected);
     if (avx2)
       pair_rows_avx2(m, s, w, r);
     else

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -93,6 +94,33 @@ TEST(Determinism, EveryPairOptionIsThreadIndependentAndResumesBitForBit) {
     else
       EXPECT_NE(hashes[0], plain) << o.label;
   }
+}
+
+// Golden state hashes (Box2D style) of every pair option after 200 loaded steps on the 1 mm
+// disc, at the fixture's h = dx and at the default discretisation (h = 1.21 dx, 20 neighbours,
+// so that the four-pairs-at-a-time loops meet full groups and tails). Pinned 2026-12-25 with the
+// pair-by-pair bonet_lok loops, before bonet_lok got the four-pairs-at-a-time loops, which must
+// give the same bits. A change here is a change of results: make it a decision and say why.
+TEST(Determinism, GoldenStateHashOfEveryPairOption) {
+  const char* golden[2][std::size(kPairOptions)] = {
+      // h = dx: none, randles_libersky, bonet_lok, artificial stress, bonet_lok with it
+      {"424119a84df63a49", "643996037c3a5345", "f17d7684db90b371", "48c12fe66dea7f58",
+       "f1d5ae4b5a25f872"},
+      // the default discretisation, the same options
+      {"0cf197d944753c27", "9fffcef797862716", "df4acb8f146b01af", "015e9f011e9171af",
+       "f970b602a6f22534"}};
+  for (int with_default = 0; with_default < 2; ++with_default)
+    for (std::size_t k = 0; k < std::size(kPairOptions); ++k) {
+      SimulationConfig c = coarse_loaded_disc(kPairOptions[k]);
+      if (with_default == 1) {
+        testing::kDefaultDiscretisation.apply(c);
+        kPairOptions[k].apply(c);  // the option on the default's h and C
+      }
+      testing::Simulation sim(c);
+      sim.run(200);
+      EXPECT_EQ(hash_hex(state_hash(sim.state)), golden[with_default][k])
+          << kPairOptions[k].label << (with_default == 1 ? ", default discretisation" : "");
+    }
 }
 
 TEST(Determinism, CheckpointRoundTripThenResumeMatchesUninterruptedRun) {
