@@ -11,6 +11,7 @@
 #             C = 0.248), previous_default (square, h = 1.3 dx, C = 0.23, the default of
 #             2026-12-24/25, as docs/discretisation.md's noise floor was measured) or paper (square,
 #             h = dx, C = 0.3, with the default granite, as acceptance 3's "paper preset" column)
+#             or square121_bl (the default with solver.kernel_correction = bonet_lok)
 #   env: ROCKFRAC (default build/app/rockfrac), OUT (default runs/crack_orientation_noise),
 #        RATES (default "200 50"), SEEDS (default "1 2 3"; "" for none), JOBS (default 1)
 # About 3 minutes per rate and preset on 2 cores without seeds (the 50 /s block takes ~45 s a run,
@@ -22,8 +23,9 @@ source scripts/lib/discretisation_presets.sh
 source scripts/lib/run_commands.sh
 preset="${1:-default}"
 case "$preset" in
-  default|previous_default|paper|square121) keys="$(preset_keys "$preset")" ;;
-  *) echo "PRESET '$preset' is not one of: default, previous_default, paper, square121" >&2
+  default|previous_default|paper|square121|square121_bl) keys="$(preset_keys "$preset")" ;;
+  *) echo "PRESET '$preset' is not one of: default, previous_default, paper, square121," \
+          "square121_bl" >&2
      exit 2 ;;
 esac
 rockfrac="${ROCKFRAC:-build/app/rockfrac}"

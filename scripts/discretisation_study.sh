@@ -9,7 +9,8 @@
 #   scripts/discretisation_study.sh [DX_MM] [PRESETS...]
 #     DX_MM    lattice spacing in mm (default 1: 0.8 mm does not divide the 50 mm width of N1)
 #     PRESETS  any of: paper square13 hexagonal13 blue_noise13 (default: these four), square121
-#              (h = 1.21 dx, C = 0.248), default (the shipped discretisation: square121),
+#              (h = 1.21 dx, C = 0.248), square121_bl (square121 with bonet_lok),
+#              default (the shipped discretisation: square121),
 #              previous_default (square13 at the Courant number 0.23, the default of
 #              2026-12-24/25), hexagonal_default (hexagonal13 at 0.23, the default of
 #              2026-12-24's morning), and the

@@ -16,6 +16,9 @@ preset_keys() {
     # (scripts/lattice_modes.py, docs/discretisation.md "Why the zig-zag mode grows")
     square121) echo "--set lattice.arrangement=square --set solver.smoothing_length_ratio=1.21 --set solver.courant=0.248" ;;
     hexagonal13) echo "--set lattice.arrangement=hexagonal --set solver.smoothing_length_ratio=1.3 --set solver.courant=0.3" ;;
+    # the default with the kernel-gradient correction of Bonet and Lok (1999), which meets every closed-form
+    # check of docs/verification.md at the default discretisation
+    square121_bl) echo "$(preset_keys square121) --set solver.kernel_correction=bonet_lok" ;;
     default) preset_keys square121 ;;
     previous_default) at_courant_023 square13 ;;
     hexagonal_default) at_courant_023 hexagonal13 ;;
