@@ -19,6 +19,8 @@ for r in $(seq 1 "$rounds"); do
     esac
     dir=$out/run-$r-$kind; rm -rf "$dir"
     load=$(cut -d' ' -f1 /proc/loadavg)
+    # $extra unquoted on purpose: empty, or the one option --no-render
+    # shellcheck disable=SC2086
     /usr/bin/time -f '%e %U %S' -o "$out/time.txt" nice -n 10 "$bin" run "$scenario" --out "$dir" \
       $extra > "$out/log-$r-$kind.txt" 2>&1
     read -r wall user sys < "$out/time.txt"

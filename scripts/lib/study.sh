@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Shared by the study scripts (scripts/reproduce.sh, scripts/ensemble.sh); source it, do not run it.
 
 # study_require_jobs SCRIPT VALUE: exits 2 unless VALUE is a positive integer (--jobs, --mpi).
