@@ -510,6 +510,14 @@ struct FourNeighbours {
     for (int l = 0; l < 4; ++l) j[l] = row[first + std::min(l, lanes - 1)];
 }
 
+// W_ij and (dW/dr)/r of four pairs at squared distances r2, each lane evaluate()'s bits.
+[[gnu::always_inline]] inline void kernel_lanes_at(const CubicSplineKernel& kernel,
+                                                   const Double4& r2, Double4& w_ij,
+                                                   Double4& gradient) {
+  const Double4 r = {std::sqrt(r2[0]), std::sqrt(r2[1]), std::sqrt(r2[2]), std::sqrt(r2[3])};
+  kernel.evaluate_lanes(r, w_ij, gradient);
+}
+
 // The terms of four pairs, one per lane, as add_pair<kCorrection, false> computes them.
 struct FourPairTerms {
   Double4 drho, de, fx, fy, lxx, lxy, lyx, lyy;
@@ -525,9 +533,8 @@ template <KernelCorrection kCorrection>
                                                             double yi, Double4& w_ij) {
   const Double4 dx = xi - nj.x, dy = yi - nj.y;  // x_i - x_j
   const Double4 r2 = dx * dx + dy * dy;
-  const Double4 r = {std::sqrt(r2[0]), std::sqrt(r2[1]), std::sqrt(r2[2]), std::sqrt(r2[3])};
   Double4 gradient;
-  kernel.evaluate_lanes(r, w_ij, gradient);
+  kernel_lanes_at(kernel, r2, w_ij, gradient);
   const Double4 gwx = gradient * dx, gwy = gradient * dy;
   const Double4 vx = o.v_i[0] - nj.vx, vy = o.v_i[1] - nj.vy;  // v_ij
   const Double4 v_dot_gw = vx * gwx + vy * gwy;
@@ -652,11 +659,8 @@ template <KernelCorrection kCorrection>
       group_items(row, first, lanes, j);
       const Double4 dx = xi - Double4{x[j[0]], x[j[1]], x[j[2]], x[j[3]]};  // x_i - x_j
       const Double4 dy = yi - Double4{y[j[0]], y[j[1]], y[j[2]], y[j[3]]};
-      const Double4 r2 = dx * dx + dy * dy;
-      const Double4 distance = {std::sqrt(r2[0]), std::sqrt(r2[1]), std::sqrt(r2[2]),
-                                std::sqrt(r2[3])};
       Double4 w_ij, gradient;
-      kernel.evaluate_lanes(distance, w_ij, gradient);
+      kernel_lanes_at(kernel, dx * dx + dy * dy, w_ij, gradient);
       const Double4 gwx = gradient * dx, gwy = gradient * dy;
       const Double4 v = {volume[j[0]], volume[j[1]], volume[j[2]], volume[j[3]]};
       const Double4 v_dx = v * dx, v_dy = v * dy;
