@@ -297,6 +297,7 @@ Scratch make_scratch(const Model& m, double skin_fraction) {
   c.rows.reserve(n, row_capacity(support + c.skin, m.spacing));
   c.x.assign(n, 0.0);
   c.y.assign(n, 0.0);
+  c.reach.assign(n, 0.0);
   c.binned.reserve(items);
   w.neighbours.reserve(n, c.rows.stride);  // a neighbour row is a subset of its candidate row
   w.ghosts.active.reserve(2 * n);

@@ -3,6 +3,7 @@
 // beyond the lattice density; NeighbourList::regrowths counts it, and tests assert 0).
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "engine/neighbours.h"
@@ -66,6 +67,13 @@ struct CandidateRows {
   double platen_y[2] = {0, 0};      // platen planes at the rebuild [m]
   std::vector<int> binned;          // items binned at the rebuild: reals, then active ghosts
   long rebuilds = 0;
+  // Each row's farthest candidate at the rebuild [m] (+inf if a distance was NaN), and the reach
+  // below which a row keeps every candidate this step: (1 - 1e-9) 2h - 2 travel. No pair's
+  // distance has changed by more than 2 travel since the rebuild (travel_since_rebuild), so such
+  // a row's candidates are all still within 2h and its selection would keep them all; the 1e-9
+  // of 2h is ~1e6 times the rounding of the distances compared. -inf before the first rebuild.
+  std::vector<double> reach;
+  double keep_all_below = -std::numeric_limits<double>::infinity();
 };
 
 // Platen reaction of the last step, evaluated at its start time t_n (docs/engine.md §5.5).

@@ -19,6 +19,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "engine/jaws.h"
@@ -186,7 +187,11 @@ void continue_lattice_in_planes(const Model& m, const State& s, PairInputs& p,
 
 void make_wall_ghosts(const Model& m, const State& s, Scratch& w) {
   CandidateRows& c = w.candidates;
-  c.rebuild_due = !c.valid || travel_since_rebuild(m, s, c) >= 0.5 * c.skin;
+  const double travel = c.valid ? travel_since_rebuild(m, s, c) : 0.0;
+  c.rebuild_due = !c.valid || travel >= 0.5 * c.skin;
+  // a rebuild in this step's neighbour stage starts the travel again from 0 (a NaN travel
+  // keeps no row whole)
+  c.keep_all_below = (1.0 - 1e-9) * m.kernel.support() - 2.0 * (c.rebuild_due ? 0.0 : travel);
   if (c.rebuild_due) {
     choose_ghosts(m, s, m.kernel.support() + c.skin, w.ghosts);
     c.platen_y[0] = s.platen_y[0];
@@ -220,6 +225,25 @@ void make_wall_ghosts(const Model& m, const State& s, Scratch& w) {
 
 namespace {
 
+// CandidateRows::reach of rows [0, n): sqrt of each row's largest r^2 at the rebuild, +inf where
+// one is NaN (std::max would drop it).
+void measure_reach(const double* x, const double* y, const IndexRows& rows,
+                   std::vector<double>& reach, int n) {
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const int* cand = rows.index.data() + static_cast<std::size_t>(i) * rows.stride;
+    double farthest2 = 0.0;
+    bool nan = false;
+    for (int k = 0; k < rows.count[i]; ++k) {
+      const double dx = x[i] - x[cand[k]], dy = y[i] - y[cand[k]];
+      const double r2 = dx * dx + dy * dy;
+      nan |= std::isnan(r2);
+      farthest2 = std::max(farthest2, r2);
+    }
+    reach[i] = nan ? std::numeric_limits<double>::infinity() : std::sqrt(farthest2);
+  }
+}
+
 // Bin reals and active ghosts and build the candidate rows (2h + skin), growing them if
 // particles compacted beyond their capacity (rare; counted).
 void rebuild_candidates(const Model& m, Scratch& w) {
@@ -238,6 +262,7 @@ void rebuild_candidates(const Model& m, Scratch& w) {
     w.neighbours.reserve(n, c.rows.stride);  // neighbour rows are subsets of candidate rows
     ++w.neighbours.regrowths;
   }
+  measure_reach(w.pair.x.data(), w.pair.y.data(), c.rows, c.reach, n);
   std::copy(w.pair.x.begin(), w.pair.x.begin() + n, c.x.begin());
   std::copy(w.pair.y.begin(), w.pair.y.begin() + n, c.y.begin());
   c.valid = true;
@@ -483,13 +508,22 @@ struct FourNeighbours {
   return {a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], c[0], c[1], c[2], c[3]};
 }
 
-// Neighbour row i's items, select_row's choice (candidates with r^2 < (2h)^2, ascending)
-// without a branch: every candidate is written, the count moves on only for the chosen ones.
-[[gnu::always_inline]] inline int select_row_items(const IndexRows& candidates, const double* x,
-                                                   const double* y, double support2, int i,
-                                                   int* row) {
+// Neighbour row i's items, select_row's choice (candidates with r^2 < (2h)^2, ascending), stored
+// in `row` with their number in `count`. Where the row's reach says that every candidate is still
+// within 2h (CandidateRows) they are all copied, and the candidate row is returned to be read
+// (the copy's stores are not read back at once); else they are selected without a branch, every
+// candidate written and the count moved on only for the chosen ones, and `row` is returned.
+[[gnu::always_inline]] inline const int* select_row_items(const CandidateRows& c, const double* x,
+                                                          const double* y, double support2,
+                                                          int i, int* row, int& count) {
+  const IndexRows& candidates = c.rows;
   const int* cand = candidates.index.data() + static_cast<std::size_t>(i) * candidates.stride;
   const int cand_count = candidates.count[i];
+  if (c.reach[i] < c.keep_all_below) {
+    std::copy(cand, cand + cand_count, row);
+    count = cand_count;
+    return cand;
+  }
   const double xi = x[i], yi = y[i];
   int found = 0;
   for (int k = 0; k < cand_count; ++k) {
@@ -498,7 +532,8 @@ struct FourNeighbours {
     row[found] = j;
     found += !(dx * dx + dy * dy >= support2);  // as select_row: a NaN distance is kept
   }
-  return found;
+  count = found;
+  return row;
 }
 
 // The items of the row's group of four from entry `first` on, `lanes` (1-4) of them real: a full
@@ -584,15 +619,16 @@ template <KernelCorrection kCorrection>
 template <KernelCorrection kCorrection>
 [[gnu::always_inline]] inline void sum_row_four_pairs_at_a_time(
     RowSums& a, const RowOwn& o, const PairConstants& k, const CubicSplineKernel kernel,
-    const PairInputs& p, const double* records, const IndexRows& candidates,
+    const PairInputs& p, const double* records, const CandidateRows& candidates,
     NeighbourList& list, int i) {
   int* row = list.index.data() + static_cast<std::size_t>(i) * list.stride;
   double* row_kernel = list.kernel.data() + static_cast<std::size_t>(i) * list.stride;
   constexpr bool kSelects = kCorrection == KernelCorrection::none;
   int count = list.count[i];
+  const int* items = row;
   if constexpr (kSelects) {
     const double support2 = kernel.support() * kernel.support();
-    count = select_row_items(candidates, p.x.data(), p.y.data(), support2, i, row);
+    items = select_row_items(candidates, p.x.data(), p.y.data(), support2, i, row, count);
     list.count[i] = count;
   }
   const double xi = p.x[i], yi = p.y[i];
@@ -601,7 +637,7 @@ template <KernelCorrection kCorrection>
   for (int first = 0; first < count; first += 4) {
     const int lanes = std::min(4, count - first);
     int j[4];
-    group_items(row, first, lanes, j);
+    group_items(items, first, lanes, j);
     Double4 w_ij;
     const FourNeighbours nj = load_neighbours(records, j);
     const FourPairTerms t = four_pair_terms<kCorrection>(o, k, kernel, nj, xi, yi, w_ij);
@@ -649,14 +685,15 @@ template <KernelCorrection kCorrection>
   for (int i = r.begin; i < r.end; ++i) {
     int* row = list.index.data() + static_cast<std::size_t>(i) * list.stride;
     double* row_kernel = list.kernel.data() + static_cast<std::size_t>(i) * list.stride;
-    const int count = select_row_items(w.candidates.rows, x, y, support2, i, row);
+    int count = 0;
+    const int* items = select_row_items(w.candidates, x, y, support2, i, row, count);
     list.count[i] = count;
     const double xi = x[i], yi = y[i];
     Double4 m_rows = {};  // (M_xx, M_xy, M_yx, M_yy)
     for (int first = 0; first < count; first += 4) {
       const int lanes = std::min(4, count - first);
       int j[4];
-      group_items(row, first, lanes, j);
+      group_items(items, first, lanes, j);
       const Double4 dx = xi - Double4{x[j[0]], x[j[1]], x[j[2]], x[j[3]]};  // x_i - x_j
       const Double4 dy = yi - Double4{y[j[0]], y[j[1]], y[j[2]], y[j[3]]};
       Double4 w_ij, gradient;
@@ -759,7 +796,7 @@ template <KernelCorrection kCorrection, bool kArtificialStress>
                        };
     if constexpr (kCorrection != KernelCorrection::randles_libersky && !kArtificialStress)
       sum_row_four_pairs_at_a_time<kCorrection>(a, o, k, m.kernel, p, w.pair_records.data(),
-                                                w.candidates.rows, w.neighbours, i);
+                                                w.candidates, w.neighbours, i);
     else if constexpr (kCorrection == KernelCorrection::bonet_lok)
       for_each_listed_neighbour(w.neighbours, p.x.data(), p.y.data(), m.kernel, i, on_pair);
     else

@@ -26,6 +26,7 @@
 #include <cmath>
 
 #include "engine/config.h"
+#include "engine/materials/lanes.h"
 #include "engine/materials/utss.h"
 
 namespace rockfrac::crack {
@@ -77,6 +78,18 @@ inline bool certainly_below_onset(CrackDriver driver, const utss::PlaneStress& s
   const double s_hat = driving_stress(driver, centre + radius, centre - radius, nu);
   const double margin =
       1e-12 * (1.0 + std::abs(nu)) * (std::abs(s.sxx) + std::abs(s.syy) + 2.0 * std::abs(s.sxy));
+  return s_hat + margin < strength;
+}
+
+// certainly_below_onset for two points, lane by lane in its order: their trial stresses and
+// Mohr circles, nu and strength f_t (1 - d_t) (issue 12).
+[[gnu::always_inline]] inline lanes::Mask certainly_below_onset_lanes(
+    CrackDriver driver, const lanes::MohrLanes& s, const lanes::Lanes& nu,
+    const lanes::Lanes& strength) {
+  const lanes::Lanes normal = s.centre + s.radius, tangential = s.centre - s.radius;
+  const lanes::Lanes s_hat = driver == CrackDriver::strain ? normal - nu * tangential : normal;
+  const lanes::Lanes margin = 1e-12 * (1.0 + lanes::abs(nu)) *
+                              (lanes::abs(s.sxx) + lanes::abs(s.syy) + 2.0 * lanes::abs(s.sxy));
   return s_hat + margin < strength;
 }
 

@@ -113,6 +113,9 @@ class TwinShear {
 
   double alpha() const { return alpha_; }
   double b() const { return b_; }
+  double one_plus_alpha() const { return one_plus_alpha_; }
+  double minor_weight() const { return minor_weight_; }
+  double major_weight() const { return major_weight_; }
 
   // F or F' of the principal form: the value compared with sigma_t [Pa].
   double principal_form(const PrincipalStresses& s) const {

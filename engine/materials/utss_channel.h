@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/material.h"
+#include "engine/materials/lanes.h"
 #include "engine/materials/utss.h"
 
 namespace rockfrac {
@@ -25,6 +26,11 @@ inline void store_stress(const StressSpan& s, int i, const utss::PlaneStress& va
   s.sxx[i] = value.sxx;
   s.syy[i] = value.syy;
   s.sxy[i] = value.sxy;
+}
+
+// The trial stresses of particles i, i + 1 and their Mohr circles (lanes::MohrLanes).
+[[gnu::always_inline]] inline lanes::MohrLanes mohr_lanes(const StressSpan& s, int i) {
+  return lanes::mohr_lanes(s.sxx + i, s.syy + i, s.sxy + i);
 }
 
 class UtssChannel {
@@ -45,7 +51,46 @@ class UtssChannel {
     return std::min(1.0, damage + r.plastic_strain_increment / eps_f);
   }
 
+  // The lanes of particles i, i + 1 whose trial stress, of Mohr circle (centre, radius), is
+  // certainly admissible at damage D < 1 by is_admissible's first test,
+  // sqrt(J2) g(theta) <= (1 - D) g Y_i: return_particle would return it as it is, with no
+  // plastic strain (issue 12). Each lane computes return_to_surface's values in its order, so
+  // the answer is the scalar test's; a NaN fails it.
+  [[gnu::always_inline]] lanes::Mask certainly_admissible(int i, const lanes::Lanes& damage,
+                                                          const lanes::Lanes& centre,
+                                                          const lanes::Lanes& radius) const {
+    using lanes::Lanes;
+    const Lanes high = centre + radius, low = centre - radius, zero = {};
+    // principal_stresses: {high, low, 0} where low >= 0, {high, 0, low} where high >= 0 > low,
+    // else {0, high, low}
+    const lanes::Mask low_ok = low >= 0.0, high_ok = high >= 0.0;
+    const Lanes s1 = low_ok ? high : (high_ok ? high : zero);
+    const Lanes s2 = low_ok ? low : (high_ok ? zero : high);
+    const Lanes s3 = low_ok ? zero : low;
+    const utss::TwinShear& shape_0 = shape_of(i);
+    const utss::TwinShear& shape_1 = shape_of(i + 1);
+    auto per_lane = [&](double (utss::TwinShear::*constant)() const) {
+      return Lanes{(shape_0.*constant)(), (shape_1.*constant)()};
+    };
+    const Lanes alpha = per_lane(&utss::TwinShear::alpha), b = per_lane(&utss::TwinShear::b);
+    const Lanes one_plus_alpha = per_lane(&utss::TwinShear::one_plus_alpha);
+    const Lanes minor_weight = per_lane(&utss::TwinShear::minor_weight);
+    const Lanes major_weight = per_lane(&utss::TwinShear::major_weight);
+    // TwinShear::equivalent_stress and pressure
+    const Lanes form = one_plus_alpha * s2 <= s1 + alpha * s3
+                           ? s1 - minor_weight * (b * s2 + s3)
+                           : (s1 + b * s2) * major_weight - alpha * s3;
+    const Lanes mean = (s1 + s2 + s3) / 3.0;
+    const Lanes q = form - (1.0 - alpha) * mean;
+    const Lanes p_c = -mean;
+    // scaled_intact_strength: std::max(0, sigma_t + (1 - alpha) p_c)
+    const Lanes intact_trial = lanes::load(&sigma_t_[i]) + (1.0 - alpha) * p_c;
+    const Lanes intact = 0.0 < intact_trial ? intact_trial : zero;
+    return (damage < 1.0) & (q <= (1.0 - damage) * intact);
+  }
+
   const utss::PointStrength& strength(int i) const { return strength_[i]; }
+  const utss::TwinShear& shape_of(int i) const { return laws_[mineral_[i]].surfaces.shape(); }
   int mineral(int i) const { return mineral_[i]; }
   int size() const { return static_cast<int>(mineral_.size()); }
 
@@ -67,6 +112,7 @@ class UtssChannel {
   std::vector<utss::PointStrength> strength_;  // sigma_t,i, sigma_c,i [Pa]
   std::vector<double> min_failure_strain_;     // eps_f_min,i [-]
   std::vector<double> youngs_modulus_;         // E_i [Pa]
+  std::vector<double> sigma_t_;                // strength_[i].sigma_t, for certainly_admissible
 };
 
 }  // namespace rockfrac

@@ -42,16 +42,28 @@ class UtssTensileDamageMaterial final : public Material {
                   "crack cannot relax a Poisson extension; docs/materials.md §7.5)");
     points_.resize(in.mineral->size());
     for (int i = 0; i < utss_.size(); ++i) points_[i] = crack_point(in, i);
+    for (const crack::CrackPoint& p : points_) {
+      tensile_strength_.push_back(p.tensile_strength);
+      poisson_ratio_.push_back(p.poisson_ratio);
+    }
   }
 
   std::string_view name() const override { return kName; }
 
+  // Two particles at a time; those certainly elastic in both channels are left as they are.
   void project(const State& state, StressSpan stress, Range range) const override {
     utss_.check(range);
-    for (int i = range.begin; i < range.end; ++i) {
+    auto full = [&](int i) {
       const crack::CrackReturn t = tensile_return(state, i, stress, false);
       store_stress(stress, i, utss_.return_particle(i, state.shear_damage[i], t.stress).stress);
+    };
+    if (options_.model != CrackModel::directional) {
+      for (int i = range.begin; i < range.end; ++i) full(i);
+      return;
     }
+    lanes::screen_in_lanes(
+        range.begin, range.end,
+        [&](int i) { return lanes::bits(certainly_elastic(state, stress, i)); }, [](int) {}, full);
   }
 
   void update(State& state, Range range) const override {
@@ -60,7 +72,10 @@ class UtssTensileDamageMaterial final : public Material {
     if (state.size() < static_cast<std::size_t>(range.end))
       utss_.require(false, "state smaller than range");
     const StressSpan stress{state.sxx.data(), state.syy.data(), state.sxy.data()};
-    for (int i = range.begin; i < range.end; ++i) {
+    auto reported_damage = [&](int i) {
+      state.damage[i] = std::max(state.shear_damage[i], state.tensile_damage[i]);
+    };
+    auto full = [&](int i) {
       const crack::CrackReturn t = tensile_return(state, i, stress, true);
       state.tensile_damage[i] = t.state.damage;
       state.crack_normal_x[i] = t.state.nx;
@@ -71,8 +86,17 @@ class UtssTensileDamageMaterial final : public Material {
         state.plastic_strain[i] += r.plastic_strain_increment;
         state.shear_damage[i] = utss_.damage_after(i, state.shear_damage[i], r);
       }
-      state.damage[i] = std::max(state.shear_damage[i], state.tensile_damage[i]);
+      reported_damage(i);
+    };
+    if (options_.model != CrackModel::directional) {
+      for (int i = range.begin; i < range.end; ++i) full(i);
+      return;
     }
+    // a certainly elastic particle's stress, crack and shear damage stay as they are
+    lanes::screen_in_lanes(
+        range.begin, range.end,
+        [&](int i) { return lanes::bits(certainly_elastic(state, stress, i)); }, reported_damage,
+        full);
   }
 
  private:
@@ -114,6 +138,24 @@ class UtssTensileDamageMaterial final : public Material {
     return p;
   }
 
+  // The lanes of particles i, i + 1 that both returns certainly leave as they are (directional
+  // model): uncracked and certainly below onset (crack::certainly_intact), and certainly
+  // admissible in the shear channel (UtssChannel::certainly_admissible), lane by lane as the
+  // scalar tests (issue 12).
+  [[gnu::always_inline]] lanes::Mask certainly_elastic(const State& state, const StressSpan& stress,
+                                                       int i) const {
+    using lanes::load;
+    const lanes::MohrLanes c = mohr_lanes(stress, i);
+    const lanes::Mask uncracked =
+        (load(&state.crack_normal_x[i]) == 0.0) & (load(&state.crack_normal_y[i]) == 0.0);
+    const lanes::Lanes strength =
+        load(&tensile_strength_[i]) * (1.0 - load(&state.tensile_damage[i]));
+    return uncracked &
+           crack::certainly_below_onset_lanes(options_.driver, c, load(&poisson_ratio_[i]),
+                                              strength) &
+           utss_.certainly_admissible(i, load(&state.shear_damage[i]), c.centre, c.radius);
+  }
+
   crack::CrackReturn tensile_return(const State& state, int i, const StressSpan& stress,
                                     bool evolve) const {
     const crack::CrackState c{state.tensile_damage[i], state.crack_normal_x[i],
@@ -127,6 +169,8 @@ class UtssTensileDamageMaterial final : public Material {
   UtssChannel utss_;
   CrackConfig options_;
   std::vector<crack::CrackPoint> points_;  // per particle
+  // points_' f_t [Pa] and nu [-] as arrays, for certainly_elastic
+  std::vector<double> tensile_strength_, poisson_ratio_;
 };
 
 }  // namespace

@@ -47,7 +47,7 @@ struct Granite {
     }
   }
   MaterialInputs inputs() const {
-    return {&minerals, &mineral, &strength_scale, &youngs_modulus, 0.4e-3};
+    return {&minerals, &mineral, &strength_scale, &youngs_modulus, 0.4e-3, nullptr, {}};
   }
 };
 

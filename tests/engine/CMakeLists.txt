@@ -4,6 +4,7 @@ rockfrac_add_test(rockfrac_engine_unit_tests
   SOURCES kernel_test.cpp neighbours_test.cpp conservation_test.cpp rotation_test.cpp
           specimen_counts_test.cpp determinism_test.cpp analysis_test.cpp
           discretisation_test.cpp tension_test.cpp gap_onset_test.cpp kernel_correction_test.cpp
+          whole_rows_test.cpp
   LIBS rockfrac_engine
   LABELS unit)
 rockfrac_add_test(rockfrac_engine_verification_tests

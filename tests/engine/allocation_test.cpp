@@ -52,19 +52,23 @@ TEST(StepAllocations, LoadedDiscStepsAllocateNothing) {
 }
 
 // The damage materials too, past the onset of damage (the tensile channel of
-// utss_tensile_damage cracks the disc within these steps at 1 mm).
+// utss_tensile_damage cracks the disc within these steps at 1 mm), at the paper's h = dx and at
+// the default discretisation (whose rows are kept whole while the travel is small).
 TEST(StepAllocations, DamageMaterialsAllocateNothing) {
-  for (const char* material : {"utss_damage", "utss_tensile_damage"}) {
-    SimulationConfig c = testing::homogeneous_config(SampleShape::disc, LoadingTest::brazilian);
-    c.loading.strain_rate = 200.0;
-    c.lattice.spacing = 1e-3;
-    c.solver.material = material;
-    testing::Simulation sim(c);
-    sim.run(1);
-    const long before = allocations.load();
-    sim.run(1000);
-    EXPECT_EQ(allocations.load() - before, 0) << material;
-  }
+  for (const bool default_discretisation : {false, true})
+    for (const char* material : {"utss_damage", "utss_tensile_damage"}) {
+      SimulationConfig c = testing::homogeneous_config(SampleShape::disc, LoadingTest::brazilian);
+      if (default_discretisation) testing::kDefaultDiscretisation.apply(c);
+      c.loading.strain_rate = 200.0;
+      c.lattice.spacing = 1e-3;
+      c.solver.material = material;
+      testing::Simulation sim(c);
+      sim.run(1);
+      const long before = allocations.load();
+      sim.run(1000);
+      EXPECT_EQ(allocations.load() - before, 0)
+          << material << (default_discretisation ? ", default discretisation" : "");
+    }
 }
 
 // The same with each pair-sum option of docs/discretisation.md on (their per-particle tensors

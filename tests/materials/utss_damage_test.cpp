@@ -25,7 +25,7 @@ struct Inputs {
         strength_scale(n, 1.0),
         youngs_modulus(n, minerals[0].youngs_modulus) {}
   MaterialInputs get() const {
-    return {&minerals, &mineral, &strength_scale, &youngs_modulus, 0.4e-3};
+    return {&minerals, &mineral, &strength_scale, &youngs_modulus, 0.4e-3, nullptr, {}};
   }
   std::vector<MineralProperties> minerals;
   std::vector<int> mineral;
