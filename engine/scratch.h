@@ -71,7 +71,8 @@ struct CandidateRows {
   // below which a row keeps every candidate this step: (1 - 1e-9) 2h - 2 travel. No pair's
   // distance has changed by more than 2 travel since the rebuild (travel_since_rebuild), so such
   // a row's candidates are all still within 2h and its selection would keep them all; the 1e-9
-  // of 2h is ~1e6 times the rounding of the distances compared. -inf before the first rebuild.
+  // of 2h is ~1e6 times the rounding of the distances compared. Set by each step's ghosts stage
+  // and spent by its pair sums (-inf outside them).
   std::vector<double> reach;
   double keep_all_below = -std::numeric_limits<double>::infinity();
 };

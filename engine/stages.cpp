@@ -971,6 +971,8 @@ void sum_pair_interactions(const Model& m, State& s, Scratch& w) {
     else
       pair_rows_baseline(m, s, w, r);
   });
+  // spent: only the next ghosts stage knows the next travel (a caller that skips it selects)
+  w.candidates.keep_all_below = -std::numeric_limits<double>::infinity();
 }
 
 void sum_platen_forces(const Model& m, const State& s, Scratch& w) {

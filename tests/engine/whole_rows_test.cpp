@@ -40,6 +40,7 @@ RowCheck check_rows(const SimulationConfig& c, double fraction, std::uint64_t se
   stages::make_wall_ghosts(m, s, w);
   EXPECT_FALSE(w.candidates.rebuild_due) << "the displacement must not trigger a rebuild";
   stages::find_pair_neighbours(m, w);
+  const double keep_all_below = w.candidates.keep_all_below;  // spent by the pair sums
   stages::sum_pair_interactions(m, s, w);
 
   NeighbourList selected;
@@ -49,7 +50,7 @@ RowCheck check_rows(const SimulationConfig& c, double fraction, std::uint64_t se
   RowCheck r;
   const NeighbourList& stored = w.neighbours;
   for (int i = 0; i < m.particle_count; ++i) {
-    r.kept_whole += w.candidates.reach[i] < w.candidates.keep_all_below;
+    r.kept_whole += w.candidates.reach[i] < keep_all_below;
     r.lost_candidate += selected.count[i] < w.candidates.rows.count[i];
     bool same = stored.count[i] == selected.count[i];
     for (int k = 0; same && k < selected.count[i]; ++k)
