@@ -23,6 +23,12 @@ using Mask = std::int64_t __attribute__((vector_size(16)));  // a comparison's l
   return v;
 }
 
+// value(i), value(i + 1): a per-particle quantity read where it is kept.
+template <class Value>
+[[gnu::always_inline]] inline Lanes gather(int i, Value&& value) {
+  return Lanes{value(i), value(i + 1)};
+}
+
 // std::sqrt of each lane (correctly rounded, as the scalar one).
 [[gnu::always_inline]] inline Lanes sqrt(const Lanes& v) {
   return Lanes{std::sqrt(v[0]), std::sqrt(v[1])};

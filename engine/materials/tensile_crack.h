@@ -58,9 +58,26 @@ struct CrackReturn {
   CrackState state;
 };
 
-// s_hat of 7.1 from the normal and tangential stress on a plane [Pa].
-inline double driving_stress(CrackDriver driver, double normal, double tangential, double nu) {
+// s_hat of 7.1 from the normal and tangential stress on a plane [Pa]; T = double, or
+// lanes::Lanes for two points.
+template <class T>
+[[gnu::always_inline]] inline T driving_stress(CrackDriver driver, const T& normal,
+                                               const T& tangential, const T& nu) {
   return driver == CrackDriver::strain ? normal - nu * tangential : normal;
+}
+
+// certainly_below_onset's test on a stress (sxx, syy, sxy) of Mohr circle (centre, radius), for a
+// point (T = double) or two in lanes (T = lanes::Lanes): the same operations in the same order.
+template <class T>
+[[gnu::always_inline]] inline auto below_onset_with_margin(CrackDriver driver, const T& sxx,
+                                                           const T& syy, const T& sxy,
+                                                           const T& centre, const T& radius,
+                                                           const T& nu, const T& strength) {
+  using lanes::abs;
+  using std::abs;
+  const T s_hat = driving_stress<T>(driver, centre + radius, centre - radius, nu);
+  const T margin = 1e-12 * (1.0 + abs(nu)) * (abs(sxx) + abs(syy) + 2.0 * abs(sxy));
+  return s_hat + margin < strength;
 }
 
 // Whether an uncracked point is certainly below onset, s_hat <= f_t (1 - d_t), without the
@@ -74,23 +91,16 @@ inline double driving_stress(CrackDriver driver, double normal, double tangentia
 // the test and take the full path.
 inline bool certainly_below_onset(CrackDriver driver, const utss::PlaneStress& s, double nu,
                                   double strength) {
-  const double centre = utss::mohr_centre(s), radius = utss::mohr_radius(s);
-  const double s_hat = driving_stress(driver, centre + radius, centre - radius, nu);
-  const double margin =
-      1e-12 * (1.0 + std::abs(nu)) * (std::abs(s.sxx) + std::abs(s.syy) + 2.0 * std::abs(s.sxy));
-  return s_hat + margin < strength;
+  return below_onset_with_margin(driver, s.sxx, s.syy, s.sxy, utss::mohr_centre(s),
+                                 utss::mohr_radius(s), nu, strength);
 }
 
-// certainly_below_onset for two points, lane by lane in its order: their trial stresses and
-// Mohr circles, nu and strength f_t (1 - d_t) (issue 12).
+// certainly_below_onset for two points in lanes: their trial stresses and Mohr circles, nu and
+// strength f_t (1 - d_t) (issue 12).
 [[gnu::always_inline]] inline lanes::Mask certainly_below_onset_lanes(
     CrackDriver driver, const lanes::MohrLanes& s, const lanes::Lanes& nu,
     const lanes::Lanes& strength) {
-  const lanes::Lanes normal = s.centre + s.radius, tangential = s.centre - s.radius;
-  const lanes::Lanes s_hat = driver == CrackDriver::strain ? normal - nu * tangential : normal;
-  const lanes::Lanes margin = 1e-12 * (1.0 + lanes::abs(nu)) *
-                              (lanes::abs(s.sxx) + lanes::abs(s.syy) + 2.0 * lanes::abs(s.sxy));
-  return s_hat + margin < strength;
+  return below_onset_with_margin(driver, s.sxx, s.syy, s.sxy, s.centre, s.radius, nu, strength);
 }
 
 // Whether tensile_return certainly returns the trial stress and the state unchanged because a

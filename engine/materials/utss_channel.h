@@ -67,10 +67,8 @@ class UtssChannel {
     const Lanes s1 = low_ok ? high : (high_ok ? high : zero);
     const Lanes s2 = low_ok ? low : (high_ok ? zero : high);
     const Lanes s3 = low_ok ? zero : low;
-    const utss::TwinShear& shape_0 = shape_of(i);
-    const utss::TwinShear& shape_1 = shape_of(i + 1);
     auto per_lane = [&](double (utss::TwinShear::*constant)() const) {
-      return Lanes{(shape_0.*constant)(), (shape_1.*constant)()};
+      return lanes::gather(i, [&](int k) { return (shape_of(k).*constant)(); });
     };
     const Lanes alpha = per_lane(&utss::TwinShear::alpha), b = per_lane(&utss::TwinShear::b);
     const Lanes one_plus_alpha = per_lane(&utss::TwinShear::one_plus_alpha);
@@ -84,7 +82,8 @@ class UtssChannel {
     const Lanes q = form - (1.0 - alpha) * mean;
     const Lanes p_c = -mean;
     // scaled_intact_strength: std::max(0, sigma_t + (1 - alpha) p_c)
-    const Lanes intact_trial = lanes::load(&sigma_t_[i]) + (1.0 - alpha) * p_c;
+    const Lanes sigma_t = lanes::gather(i, [&](int k) { return strength_[k].sigma_t; });
+    const Lanes intact_trial = sigma_t + (1.0 - alpha) * p_c;
     const Lanes intact = 0.0 < intact_trial ? intact_trial : zero;
     return (damage < 1.0) & (q <= (1.0 - damage) * intact);
   }
@@ -112,7 +111,6 @@ class UtssChannel {
   std::vector<utss::PointStrength> strength_;  // sigma_t,i, sigma_c,i [Pa]
   std::vector<double> min_failure_strain_;     // eps_f_min,i [-]
   std::vector<double> youngs_modulus_;         // E_i [Pa]
-  std::vector<double> sigma_t_;                // strength_[i].sigma_t, for certainly_admissible
 };
 
 }  // namespace rockfrac

@@ -45,7 +45,6 @@ UtssChannel::UtssChannel(const MaterialInputs& in, std::string who) : who_(std::
         props.fracture_energy, strength_[i].sigma_t, in.smoothing_length,
         props.tensile_strength / props.compressive_strength);
   }
-  for (const utss::PointStrength& p : strength_) sigma_t_.push_back(p.sigma_t);
 }
 
 void UtssChannel::require(bool ok, const std::string& what) const {

@@ -42,10 +42,6 @@ class UtssTensileDamageMaterial final : public Material {
                   "crack cannot relax a Poisson extension; docs/materials.md §7.5)");
     points_.resize(in.mineral->size());
     for (int i = 0; i < utss_.size(); ++i) points_[i] = crack_point(in, i);
-    for (const crack::CrackPoint& p : points_) {
-      tensile_strength_.push_back(p.tensile_strength);
-      poisson_ratio_.push_back(p.poisson_ratio);
-    }
   }
 
   std::string_view name() const override { return kName; }
@@ -57,13 +53,7 @@ class UtssTensileDamageMaterial final : public Material {
       const crack::CrackReturn t = tensile_return(state, i, stress, false);
       store_stress(stress, i, utss_.return_particle(i, state.shear_damage[i], t.stress).stress);
     };
-    if (options_.model != CrackModel::directional) {
-      for (int i = range.begin; i < range.end; ++i) full(i);
-      return;
-    }
-    lanes::screen_in_lanes(
-        range.begin, range.end,
-        [&](int i) { return lanes::bits(certainly_elastic(state, stress, i)); }, [](int) {}, full);
+    screened(state, stress, range, [](int) {}, full);
   }
 
   void update(State& state, Range range) const override {
@@ -88,15 +78,8 @@ class UtssTensileDamageMaterial final : public Material {
       }
       reported_damage(i);
     };
-    if (options_.model != CrackModel::directional) {
-      for (int i = range.begin; i < range.end; ++i) full(i);
-      return;
-    }
     // a certainly elastic particle's stress, crack and shear damage stay as they are
-    lanes::screen_in_lanes(
-        range.begin, range.end,
-        [&](int i) { return lanes::bits(certainly_elastic(state, stress, i)); }, reported_damage,
-        full);
+    screened(state, stress, range, reported_damage, full);
   }
 
  private:
@@ -138,6 +121,20 @@ class UtssTensileDamageMaterial final : public Material {
     return p;
   }
 
+  // passed(i) for the particles of `range` that the elastic screen passes, full(i) for the
+  // others; full(i) for all of them under the isotropic model, which has no screen.
+  template <class Passed, class Full>
+  [[gnu::always_inline]] void screened(const State& state, const StressSpan& stress, Range range,
+                                       Passed&& passed, Full&& full) const {
+    if (options_.model != CrackModel::directional) {
+      for (int i = range.begin; i < range.end; ++i) full(i);
+      return;
+    }
+    lanes::screen_in_lanes(
+        range.begin, range.end,
+        [&](int i) { return lanes::bits(certainly_elastic(state, stress, i)); }, passed, full);
+  }
+
   // The lanes of particles i, i + 1 that both returns certainly leave as they are (directional
   // model): uncracked and certainly below onset (crack::certainly_intact), and certainly
   // admissible in the shear channel (UtssChannel::certainly_admissible), lane by lane as the
@@ -148,11 +145,10 @@ class UtssTensileDamageMaterial final : public Material {
     const lanes::MohrLanes c = mohr_lanes(stress, i);
     const lanes::Mask uncracked =
         (load(&state.crack_normal_x[i]) == 0.0) & (load(&state.crack_normal_y[i]) == 0.0);
-    const lanes::Lanes strength =
-        load(&tensile_strength_[i]) * (1.0 - load(&state.tensile_damage[i]));
-    return uncracked &
-           crack::certainly_below_onset_lanes(options_.driver, c, load(&poisson_ratio_[i]),
-                                              strength) &
+    const lanes::Lanes f_t = lanes::gather(i, [&](int k) { return points_[k].tensile_strength; });
+    const lanes::Lanes nu = lanes::gather(i, [&](int k) { return points_[k].poisson_ratio; });
+    const lanes::Lanes strength = f_t * (1.0 - load(&state.tensile_damage[i]));
+    return uncracked & crack::certainly_below_onset_lanes(options_.driver, c, nu, strength) &
            utss_.certainly_admissible(i, load(&state.shear_damage[i]), c.centre, c.radius);
   }
 
@@ -169,8 +165,6 @@ class UtssTensileDamageMaterial final : public Material {
   UtssChannel utss_;
   CrackConfig options_;
   std::vector<crack::CrackPoint> points_;  // per particle
-  // points_' f_t [Pa] and nu [-] as arrays, for certainly_elastic
-  std::vector<double> tensile_strength_, poisson_ratio_;
 };
 
 }  // namespace
