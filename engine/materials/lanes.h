@@ -43,24 +43,6 @@ template <class Value>
 // Bit l set where lane l of m is set.
 [[gnu::always_inline]] inline int bits(const Mask& m) { return (m[0] != 0) | (m[1] != 0) << 1; }
 
-// Two trial stresses sxx[0, 1], syy[0, 1], sxy[0, 1] and their Mohr circles,
-// utss::mohr_centre and utss::mohr_radius lane by lane.
-struct MohrLanes {
-  Lanes sxx, syy, sxy;   // [Pa]
-  Lanes centre, radius;  // [Pa]
-};
-[[gnu::always_inline]] inline MohrLanes mohr_lanes(const double* sxx, const double* syy,
-                                                   const double* sxy) {
-  MohrLanes m;
-  m.sxx = load(sxx);
-  m.syy = load(syy);
-  m.sxy = load(sxy);
-  m.centre = 0.5 * (m.sxx + m.syy);
-  const Lanes half_difference = 0.5 * (m.sxx - m.syy);
-  m.radius = sqrt(half_difference * half_difference + m.sxy * m.sxy);
-  return m;
-}
-
 // The particles [begin, end) kCount at a time: screen(i) gives the bits (bits()) of the
 // particles i, i + 1 that need no more than on_passed, the others get on_full; the tail gets
 // on_full.

@@ -66,17 +66,16 @@ template <class T>
   return driver == CrackDriver::strain ? normal - nu * tangential : normal;
 }
 
-// certainly_below_onset's test on a stress (sxx, syy, sxy) of Mohr circle (centre, radius), for a
-// point (T = double) or two in lanes (T = lanes::Lanes): the same operations in the same order.
+// certainly_below_onset's test on a stress with its Mohr circle, for a point (T = double) or two
+// in lanes (T = lanes::Lanes, issue 12): the same operations in the same order.
 template <class T>
-[[gnu::always_inline]] inline auto below_onset_with_margin(CrackDriver driver, const T& sxx,
-                                                           const T& syy, const T& sxy,
-                                                           const T& centre, const T& radius,
+[[gnu::always_inline]] inline auto below_onset_with_margin(CrackDriver driver,
+                                                           const utss::MohrCircle<T>& s,
                                                            const T& nu, const T& strength) {
   using lanes::abs;
   using std::abs;
-  const T s_hat = driving_stress<T>(driver, centre + radius, centre - radius, nu);
-  const T margin = 1e-12 * (1.0 + abs(nu)) * (abs(sxx) + abs(syy) + 2.0 * abs(sxy));
+  const T s_hat = driving_stress<T>(driver, s.centre + s.radius, s.centre - s.radius, nu);
+  const T margin = 1e-12 * (1.0 + abs(nu)) * (abs(s.sxx) + abs(s.syy) + 2.0 * abs(s.sxy));
   return s_hat + margin < strength;
 }
 
@@ -91,16 +90,7 @@ template <class T>
 // the test and take the full path.
 inline bool certainly_below_onset(CrackDriver driver, const utss::PlaneStress& s, double nu,
                                   double strength) {
-  return below_onset_with_margin(driver, s.sxx, s.syy, s.sxy, utss::mohr_centre(s),
-                                 utss::mohr_radius(s), nu, strength);
-}
-
-// certainly_below_onset for two points in lanes: their trial stresses and Mohr circles, nu and
-// strength f_t (1 - d_t) (issue 12).
-[[gnu::always_inline]] inline lanes::Mask certainly_below_onset_lanes(
-    CrackDriver driver, const lanes::MohrLanes& s, const lanes::Lanes& nu,
-    const lanes::Lanes& strength) {
-  return below_onset_with_margin(driver, s.sxx, s.syy, s.sxy, s.centre, s.radius, nu, strength);
+  return below_onset_with_margin(driver, utss::mohr_circle(s.sxx, s.syy, s.sxy), nu, strength);
 }
 
 // Whether tensile_return certainly returns the trial stress and the state unchanged because a

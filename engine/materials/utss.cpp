@@ -26,31 +26,31 @@ Invariants invariants(const PlaneStress& s) {
   return out;
 }
 
-double TwinShear::lode_boundary() const { return std::atan(kSqrt3 / (1.0 + 2.0 * alpha_)); }
+double TwinShear::lode_boundary() const { return std::atan(kSqrt3 / (1.0 + 2.0 * alpha())); }
 
 // Substituting s_k = sigma_m + (2/sqrt3) sqrt(J2) cos(theta - 2 pi (k-1)/3) into F and F'
 // (docs/materials.md §1.2, derived and numerically verified).
 double TwinShear::lode_factor(double theta) const {
   const double c = std::cos(theta), s = std::sin(theta);
   if (theta <= lode_boundary())
-    return (2.0 + alpha_) / kSqrt3 * c + alpha_ * (1.0 - b_) / (1.0 + b_) * s;
-  return ((2.0 - b_) / (1.0 + b_) + alpha_) / kSqrt3 * c + (alpha_ + b_ / (1.0 + b_)) * s;
+    return (2.0 + alpha()) / kSqrt3 * c + alpha() * (1.0 - b()) / (1.0 + b()) * s;
+  return ((2.0 - b()) / (1.0 + b()) + alpha()) / kSqrt3 * c + (alpha() + b() / (1.0 + b())) * s;
 }
 
 double TwinShear::invariant_form(double mean_stress, double j2, double theta) const {
-  return (1.0 - alpha_) * mean_stress + std::sqrt(j2) * lode_factor(theta);
+  return (1.0 - alpha()) * mean_stress + std::sqrt(j2) * lode_factor(theta);
 }
 
 double TwinShear::lode_shape(double theta) const {
-  return (1.0 + 2.0 * alpha_) / (kSqrt3 * lode_factor(theta));
+  return (1.0 + 2.0 * alpha()) / (kSqrt3 * lode_factor(theta));
 }
 
 double TwinShear::tensile_meridian(double sigma_t, double p_c) const {
-  return std::max(0.0, sigma_t + (1.0 - alpha_) * p_c) / lode_factor(0.0);
+  return std::max(0.0, sigma_t + (1.0 - alpha()) * p_c) / lode_factor(0.0);
 }
 
 double TwinShear::compressive_meridian(double sigma_t, double p_c) const {
-  return std::max(0.0, sigma_t + (1.0 - alpha_) * p_c) / lode_factor(std::numbers::pi / 3.0);
+  return std::max(0.0, sigma_t + (1.0 - alpha()) * p_c) / lode_factor(std::numbers::pi / 3.0);
 }
 
 Surfaces::Surfaces(const TwinShear& shape, double fractured_B, double fractured_M)

@@ -33,6 +33,9 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
+
+#include "engine/materials/lanes.h"
 
 namespace rockfrac::utss {
 
@@ -43,39 +46,130 @@ struct PlaneStress {
   double sxy = 0.0;
 };
 
+// The expressions of the elastic path (4.1, 4.2, 4.4) are templates on the value type T: double
+// for one particle, lanes::Lanes for two at once (the materials' elastic screens, issue 12).
+// Choices are written `condition ? a : b`, which the vector extension takes lane by lane, and
+// each lane does the double expression's operations in its order, so both give the same bits.
+namespace detail {
+inline double square_root(double v) { return std::sqrt(v); }
+[[gnu::always_inline]] inline lanes::Lanes square_root(const lanes::Lanes& v) {
+  return lanes::sqrt(v);
+}
+}  // namespace detail
+
 // The principal triple including the out-of-plane 0, sorted s1 >= s2 >= s3 [Pa].
-struct PrincipalStresses {
-  double s1 = 0.0;
-  double s2 = 0.0;
-  double s3 = 0.0;
+template <class T>
+struct Principal {
+  T s1{};
+  T s2{};
+  T s3{};
 };
+using PrincipalStresses = Principal<double>;
 
 // Centre sbar and radius R of the in-plane Mohr circle [Pa] (4.1).
-inline double mohr_centre(const PlaneStress& s) { return 0.5 * (s.sxx + s.syy); }
-inline double mohr_radius(const PlaneStress& s) {
-  const double half_difference = 0.5 * (s.sxx - s.syy);
-  return std::sqrt(half_difference * half_difference + s.sxy * s.sxy);
+template <class T>
+[[gnu::always_inline]] inline T mohr_centre(const T& sxx, const T& syy) {
+  return 0.5 * (sxx + syy);
+}
+template <class T>
+[[gnu::always_inline]] inline T mohr_radius(const T& sxx, const T& syy, const T& sxy) {
+  const T half_difference = 0.5 * (sxx - syy);
+  return detail::square_root(half_difference * half_difference + sxy * sxy);
+}
+inline double mohr_centre(const PlaneStress& s) { return mohr_centre(s.sxx, s.syy); }
+inline double mohr_radius(const PlaneStress& s) { return mohr_radius(s.sxx, s.syy, s.sxy); }
+
+// A trial stress with its Mohr circle [Pa].
+template <class T>
+struct MohrCircle {
+  T sxx, syy, sxy;
+  T centre, radius;
+};
+template <class T>
+[[gnu::always_inline]] inline MohrCircle<T> mohr_circle(const T& sxx, const T& syy, const T& sxy) {
+  return {sxx, syy, sxy, mohr_centre(sxx, syy), mohr_radius(sxx, syy, sxy)};
 }
 
-// The triple {centre + radius, centre - radius, 0}, sorted.
-inline PrincipalStresses principal_stresses(double centre, double radius) {
-  const double high = centre + radius;
-  const double low = centre - radius;
-  if (low >= 0.0) return {high, low, 0.0};
-  if (high >= 0.0) return {high, 0.0, low};
-  return {0.0, high, low};
+// The triple {centre + radius, centre - radius, 0}, sorted: {high, low, 0} where low >= 0,
+// {high, 0, low} where high >= 0 > low, else {0, high, low} (a NaN too).
+template <class T>
+[[gnu::always_inline]] inline Principal<T> principal_stresses(const T& centre, const T& radius) {
+  const T high = centre + radius;
+  const T low = centre - radius;
+  const T zero{};
+  // One particle: branches (the selects below cost the paper preset's material stage 13 % more,
+  // 121 against 107 us per step, 2026-12-25); two: the same choices lane by lane.
+  if constexpr (std::is_same_v<T, double>) {
+    if (low >= 0.0) return {high, low, zero};
+    if (high >= 0.0) return {high, zero, low};
+    return {zero, high, low};
+  } else {
+    const auto low_ok = low >= 0.0;
+    const auto high_ok = high >= 0.0;
+    return {low_ok ? high : (high_ok ? high : zero), low_ok ? low : (high_ok ? zero : high),
+            low_ok ? zero : low};
+  }
 }
 inline PrincipalStresses principal_stresses(const PlaneStress& s) {
   return principal_stresses(mohr_centre(s), mohr_radius(s));
 }
 
-inline double mean_stress(const PrincipalStresses& s) { return (s.s1 + s.s2 + s.s3) / 3.0; }
-inline double pressure(const PrincipalStresses& s) { return -mean_stress(s); }  // p_c [Pa]
+template <class T>
+[[gnu::always_inline]] inline T mean_stress(const Principal<T>& s) {
+  return (s.s1 + s.s2 + s.s3) / 3.0;
+}
+template <class T>
+[[gnu::always_inline]] inline T pressure(const Principal<T>& s) {  // p_c [Pa]
+  return -mean_stress(s);
+}
 
 // J2 = [(s1-s2)^2 + (s2-s3)^2 + (s3-s1)^2] / 6 [Pa^2].
 inline double second_invariant(const PrincipalStresses& s) {
   const double d12 = s.s1 - s.s2, d23 = s.s2 - s.s3, d31 = s.s3 - s.s1;
   return (d12 * d12 + d23 * d23 + d31 * d31) / 6.0;
+}
+
+// The constants of the twin-shear principal form (4.2) for alpha = sigma_t/sigma_c and b:
+// one mineral's (T = double) or the minerals of two particles (T = lanes::Lanes).
+template <class T>
+struct TwinShearWeights {
+  T alpha{};
+  T b{};
+  T one_plus_alpha{};
+  T minor_weight{};  // alpha / (1 + b)
+  T major_weight{};  // 1 / (1 + b)
+};
+
+// F or F' of the principal form (4.2): the value compared with sigma_t [Pa].
+template <class T>
+[[gnu::always_inline]] inline T twin_shear_form(const Principal<T>& s,
+                                                const TwinShearWeights<T>& w) {
+  return w.one_plus_alpha * s.s2 <= s.s1 + w.alpha * s.s3
+             ? s.s1 - w.minor_weight * (w.b * s.s2 + s.s3)
+             : (s.s1 + w.b * s.s2) * w.major_weight - w.alpha * s.s3;
+}
+
+// sqrt(J2) g(theta) = F - (1 - alpha) sigma_m from the principal stresses, no trigonometry [Pa].
+template <class T>
+[[gnu::always_inline]] inline T twin_shear_equivalent_stress(const Principal<T>& s,
+                                                             const TwinShearWeights<T>& w) {
+  return twin_shear_form(s, w) - (1.0 - w.alpha) * mean_stress(s);
+}
+
+// g(theta) Y_i = max(0, sigma_t + (1-alpha) p_c) [Pa] (4.4), written as std::max(0, x) chooses.
+template <class T>
+[[gnu::always_inline]] inline T scaled_intact_strength(const T& sigma_t, const T& alpha,
+                                                       const T& p_c) {
+  const T trial = sigma_t + (1.0 - alpha) * p_c;
+  return 0.0 < trial ? trial : T{};
+}
+
+// is_admissible's first, sufficient test: q = sqrt(J2) g(theta) <= (1 - D) g Y_i (the
+// fractured cap is >= 0).
+template <class T>
+[[gnu::always_inline]] inline auto within_damaged_intact(const T& q, const T& damage,
+                                                         const T& scaled_intact) {
+  return q <= (1.0 - damage) * scaled_intact;
 }
 
 // Plane-stress von Mises stress sqrt(sxx^2 + syy^2 - sxx syy + 3 sxy^2) = sqrt(3 J2) [Pa].
@@ -105,28 +199,18 @@ class TwinShear {
  public:
   TwinShear() : TwinShear(1.0 / 16.0, 0.75) {}
   TwinShear(double alpha, double b)
-      : alpha_(alpha),
-        b_(b),
-        one_plus_alpha_(1.0 + alpha),
-        minor_weight_(alpha / (1.0 + b)),
-        major_weight_(1.0 / (1.0 + b)) {}
+      : weights_{alpha, b, 1.0 + alpha, alpha / (1.0 + b), 1.0 / (1.0 + b)} {}
 
-  double alpha() const { return alpha_; }
-  double b() const { return b_; }
-  double one_plus_alpha() const { return one_plus_alpha_; }
-  double minor_weight() const { return minor_weight_; }
-  double major_weight() const { return major_weight_; }
+  double alpha() const { return weights_.alpha; }
+  double b() const { return weights_.b; }
+  const TwinShearWeights<double>& weights() const { return weights_; }
 
   // F or F' of the principal form: the value compared with sigma_t [Pa].
-  double principal_form(const PrincipalStresses& s) const {
-    if (one_plus_alpha_ * s.s2 <= s.s1 + alpha_ * s.s3)
-      return s.s1 - minor_weight_ * (b_ * s.s2 + s.s3);
-    return (s.s1 + b_ * s.s2) * major_weight_ - alpha_ * s.s3;
-  }
+  double principal_form(const PrincipalStresses& s) const { return twin_shear_form(s, weights_); }
 
   // sqrt(J2) g(theta) from the principal stresses, no trigonometry [Pa].
   double equivalent_stress(const PrincipalStresses& s) const {
-    return principal_form(s) - (1.0 - alpha_) * mean_stress(s);
+    return twin_shear_equivalent_stress(s, weights_);
   }
 
   // theta_b = atan(sqrt3 / (1 + 2 alpha)) [rad]: the Lode angle where the branches meet.
@@ -143,11 +227,7 @@ class TwinShear {
   double compressive_meridian(double sigma_t, double p_c) const;
 
  private:
-  double alpha_;
-  double b_;
-  double one_plus_alpha_;
-  double minor_weight_;  // alpha / (1 + b)
-  double major_weight_;  // 1 / (1 + b)
+  TwinShearWeights<double> weights_;
 };
 
 // The surfaces of one mineral (4.4): UTSS shape plus the fractured power law, with the
@@ -207,7 +287,7 @@ double current_strength(const Surfaces& m, const PointStrength& p, double p_c, d
 
 // g(theta) Y_i = max(0, sigma_t + (1-alpha) p_c) [Pa].
 inline double scaled_intact_strength(const Surfaces& m, const PointStrength& p, double p_c) {
-  return std::max(0.0, p.sigma_t + (1.0 - m.shape().alpha()) * p_c);
+  return scaled_intact_strength(p.sigma_t, m.shape().alpha(), p_c);
 }
 // g(theta) L(theta) (B_f sigma_c / sqrt3) (max(p_c,0)/sigma_c)^M_f [Pa] (the fractured cap).
 inline double scaled_fractured_cap(const Surfaces& m, const PointStrength& p, double p_c) {
@@ -227,7 +307,7 @@ inline double scaled_strength(const Surfaces& m, const PointStrength& p, double 
 inline bool is_admissible(const Surfaces& m, const PointStrength& p, double damage, double q,
                           double p_c) {
   const double intact = scaled_intact_strength(m, p, p_c);
-  if (q <= (1.0 - damage) * intact) return true;
+  if (within_damaged_intact(q, damage, intact)) return true;
   if (damage <= 0.0 || q > intact) return false;  // g Y <= g Y_i
   const double x = p_c / p.sigma_c;
   const double base = (1.0 - damage) * intact;

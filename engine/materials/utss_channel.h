@@ -28,9 +28,10 @@ inline void store_stress(const StressSpan& s, int i, const utss::PlaneStress& va
   s.sxy[i] = value.sxy;
 }
 
-// The trial stresses of particles i, i + 1 and their Mohr circles (lanes::MohrLanes).
-[[gnu::always_inline]] inline lanes::MohrLanes mohr_lanes(const StressSpan& s, int i) {
-  return lanes::mohr_lanes(s.sxx + i, s.syy + i, s.sxy + i);
+// The trial stresses of particles i, i + 1 and their Mohr circles.
+[[gnu::always_inline]] inline utss::MohrCircle<lanes::Lanes> mohr_lanes(const StressSpan& s,
+                                                                        int i) {
+  return utss::mohr_circle(lanes::load(s.sxx + i), lanes::load(s.syy + i), lanes::load(s.sxy + i));
 }
 
 class UtssChannel {
@@ -54,38 +55,28 @@ class UtssChannel {
   // The lanes of particles i, i + 1 whose trial stress, of Mohr circle (centre, radius), is
   // certainly admissible at damage D < 1 by is_admissible's first test,
   // sqrt(J2) g(theta) <= (1 - D) g Y_i: return_particle would return it as it is, with no
-  // plastic strain (issue 12). Each lane computes return_to_surface's values in its order, so
-  // the answer is the scalar test's; a NaN fails it.
+  // plastic strain (issue 12). The lanes run return_to_surface's own expressions (utss.h's
+  // templates), so the answer is the scalar test's; a NaN fails it.
   [[gnu::always_inline]] lanes::Mask certainly_admissible(int i, const lanes::Lanes& damage,
                                                           const lanes::Lanes& centre,
                                                           const lanes::Lanes& radius) const {
     using lanes::Lanes;
-    const Lanes high = centre + radius, low = centre - radius, zero = {};
-    // principal_stresses: {high, low, 0} where low >= 0, {high, 0, low} where high >= 0 > low,
-    // else {0, high, low}
-    const lanes::Mask low_ok = low >= 0.0, high_ok = high >= 0.0;
-    const Lanes s1 = low_ok ? high : (high_ok ? high : zero);
-    const Lanes s2 = low_ok ? low : (high_ok ? zero : high);
-    const Lanes s3 = low_ok ? zero : low;
-    auto per_lane = [&](double (utss::TwinShear::*constant)() const) {
-      return lanes::gather(i, [&](int k) { return (shape_of(k).*constant)(); });
-    };
-    const Lanes alpha = per_lane(&utss::TwinShear::alpha), b = per_lane(&utss::TwinShear::b);
-    const Lanes one_plus_alpha = per_lane(&utss::TwinShear::one_plus_alpha);
-    const Lanes minor_weight = per_lane(&utss::TwinShear::minor_weight);
-    const Lanes major_weight = per_lane(&utss::TwinShear::major_weight);
-    // TwinShear::equivalent_stress and pressure
-    const Lanes form = one_plus_alpha * s2 <= s1 + alpha * s3
-                           ? s1 - minor_weight * (b * s2 + s3)
-                           : (s1 + b * s2) * major_weight - alpha * s3;
-    const Lanes mean = (s1 + s2 + s3) / 3.0;
-    const Lanes q = form - (1.0 - alpha) * mean;
-    const Lanes p_c = -mean;
-    // scaled_intact_strength: std::max(0, sigma_t + (1 - alpha) p_c)
+    const utss::Principal<Lanes> principal = utss::principal_stresses(centre, radius);
+    const utss::TwinShearWeights<Lanes> w = weights_of_lanes(i);
+    const Lanes q = utss::twin_shear_equivalent_stress(principal, w);
     const Lanes sigma_t = lanes::gather(i, [&](int k) { return strength_[k].sigma_t; });
-    const Lanes intact_trial = sigma_t + (1.0 - alpha) * p_c;
-    const Lanes intact = 0.0 < intact_trial ? intact_trial : zero;
-    return (damage < 1.0) & (q <= (1.0 - damage) * intact);
+    const Lanes intact = utss::scaled_intact_strength(sigma_t, w.alpha, utss::pressure(principal));
+    return (damage < 1.0) & utss::within_damaged_intact(q, damage, intact);
+  }
+
+  // The twin-shear weights of particles i, i + 1's minerals, one per lane.
+  [[gnu::always_inline]] utss::TwinShearWeights<lanes::Lanes> weights_of_lanes(int i) const {
+    using Weights = utss::TwinShearWeights<double>;
+    auto per_lane = [&](double Weights::*weight) {
+      return lanes::gather(i, [&](int k) { return shape_of(k).weights().*weight; });
+    };
+    return {per_lane(&Weights::alpha), per_lane(&Weights::b), per_lane(&Weights::one_plus_alpha),
+            per_lane(&Weights::minor_weight), per_lane(&Weights::major_weight)};
   }
 
   const utss::PointStrength& strength(int i) const { return strength_[i]; }
@@ -97,6 +88,8 @@ class UtssChannel {
   void check(Range range) const;
   // Throws std::invalid_argument prefixed by `who` when !ok.
   void require(bool ok, const std::string& what) const;
+  // Throws std::invalid_argument prefixed by `who`: for messages built only on failure.
+  [[noreturn]] void fail(const std::string& what) const;
 
  private:
   struct MineralLaw {

@@ -33,12 +33,13 @@ UtssChannel::UtssChannel(const MaterialInputs& in, std::string who) : who_(std::
   youngs_modulus_ = *in.youngs_modulus;
   for (std::size_t i = 0; i < n; ++i) {
     const int k = mineral_[i];
-    require(k >= 0 && k < static_cast<int>(laws_.size()),
-            "particle " + std::to_string(i) + " has mineral index " + std::to_string(k));
+    // per particle: the messages are built only on failure
+    if (!(k >= 0 && k < static_cast<int>(laws_.size())))
+      fail("particle " + std::to_string(i) + " has mineral index " + std::to_string(k));
     const double w = (*in.strength_scale)[i];
-    require(w > 0.0 && std::isfinite(w),
-            "particle " + std::to_string(i) + " has strength scale " + std::to_string(w));
-    require(youngs_modulus_[i] > 0.0, "particle " + std::to_string(i) + " has E <= 0");
+    if (!(w > 0.0 && std::isfinite(w)))
+      fail("particle " + std::to_string(i) + " has strength scale " + std::to_string(w));
+    if (!(youngs_modulus_[i] > 0.0)) fail("particle " + std::to_string(i) + " has E <= 0");
     const MineralProperties& props = (*in.minerals)[k];
     strength_[i] = {w * props.tensile_strength, w * props.compressive_strength};
     min_failure_strain_[i] = utss::crack_band_failure_strain(
@@ -48,7 +49,11 @@ UtssChannel::UtssChannel(const MaterialInputs& in, std::string who) : who_(std::
 }
 
 void UtssChannel::require(bool ok, const std::string& what) const {
-  if (!ok) throw std::invalid_argument(who_ + ": " + what);
+  if (!ok) fail(what);
+}
+
+void UtssChannel::fail(const std::string& what) const {
+  throw std::invalid_argument(who_ + ": " + what);
 }
 
 void UtssChannel::check(Range range) const {

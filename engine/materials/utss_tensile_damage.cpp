@@ -113,11 +113,11 @@ class UtssTensileDamageMaterial final : public Material {
     const double band = 2.0 * in.smoothing_length;
     const double limit = 2.0 * p.youngs_modulus * k.fracture_energy /
                          (p.tensile_strength * p.tensile_strength);
-    utss_.require(p.tensile_strength / p.ultimate_strain < p.youngs_modulus,
-                  "mineral '" + k.name + "', particle " + std::to_string(i) +
-                      ": crack band 2h = " + std::to_string(band) +
-                      " m is wider than 2 E G_f / sigma_t^2 = " + std::to_string(limit) +
-                      " m (snap-back); lower h or raise fracture_energy");
+    if (!(p.tensile_strength / p.ultimate_strain < p.youngs_modulus))  // message on failure only
+      utss_.fail("mineral '" + k.name + "', particle " + std::to_string(i) +
+                 ": crack band 2h = " + std::to_string(band) +
+                 " m is wider than 2 E G_f / sigma_t^2 = " + std::to_string(limit) +
+                 " m (snap-back); lower h or raise fracture_energy");
     return p;
   }
 
@@ -142,13 +142,13 @@ class UtssTensileDamageMaterial final : public Material {
   [[gnu::always_inline]] lanes::Mask certainly_elastic(const State& state, const StressSpan& stress,
                                                        int i) const {
     using lanes::load;
-    const lanes::MohrLanes c = mohr_lanes(stress, i);
+    const utss::MohrCircle<lanes::Lanes> c = mohr_lanes(stress, i);
     const lanes::Mask uncracked =
         (load(&state.crack_normal_x[i]) == 0.0) & (load(&state.crack_normal_y[i]) == 0.0);
     const lanes::Lanes f_t = lanes::gather(i, [&](int k) { return points_[k].tensile_strength; });
     const lanes::Lanes nu = lanes::gather(i, [&](int k) { return points_[k].poisson_ratio; });
     const lanes::Lanes strength = f_t * (1.0 - load(&state.tensile_damage[i]));
-    return uncracked & crack::certainly_below_onset_lanes(options_.driver, c, nu, strength) &
+    return uncracked & crack::below_onset_with_margin(options_.driver, c, nu, strength) &
            utss_.certainly_admissible(i, load(&state.shear_damage[i]), c.centre, c.radius);
   }
 
