@@ -1,14 +1,17 @@
-// rockfrac_bench_material: cost per particle of the utss_damage update (docs/engine.md §6,
-// stage 7), the call the SPH solver makes for every particle every step.
+// rockfrac_bench_material: cost per particle of the material update (docs/engine.md §6,
+// stage 7), the call the SPH solver makes for every particle every step: utss_damage (the
+// paper preset's material), then utss_tensile_damage (the default granite's: directional
+// crack, stress driver, friction 0.6, shear_tension_factor 3, as scenarios/base/granite.toml).
 //
 //   build/tests/bench/rockfrac_bench_material [sweeps]      (default 400 sweeps per timing)
 //
-// 12,000 particles of the default granite (minerals 6:3:1, mean-preserving Weibull w with
+// 12,000 particles of the code's default minerals (6:3:1, mean-preserving Weibull w with
 // m = 50, 5, 10). Each case fills the stresses along random directions at a fraction of the
 // particle's current surface: elastic cases below it (0-0.9), plastic cases above it
-// (1.05-2). Sweeps that change the states (returns, tension cuts) restore stress, damage and
-// plastic strain from a copy before each sweep; the restore is timed alone and subtracted.
-// Each figure is the minimum of 7 timings of thread CPU time.
+// (1.05-2); for utss_tensile_damage also cases with every particle cracked. Sweeps that change the
+// states (returns, tension cuts) restore stress, damage and plastic strain from a copy before each
+// sweep; the restore is timed alone and subtracted. Each figure is the minimum of 7 timings of
+// thread CPU time.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +19,7 @@
 #include <ctime>
 #include <functional>
 #include <random>
+#include <string_view>
 #include <vector>
 
 #include "engine/config.h"
@@ -33,6 +37,7 @@ struct Granite {
   std::vector<int> mineral;
   std::vector<double> strength_scale;
   std::vector<double> youngs_modulus;
+  std::vector<double> poisson_ratio;
 
   explicit Granite(std::mt19937_64& rng) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -44,26 +49,37 @@ struct Granite {
       strength_scale.push_back(std::pow(-std::log(1.0 - u(rng)), 1.0 / m) /
                                std::tgamma(1.0 + 1.0 / m));
       youngs_modulus.push_back(minerals[k].youngs_modulus);
+      poisson_ratio.push_back(minerals[k].poisson_ratio);
     }
   }
   MaterialInputs inputs() const {
-    return {&minerals, &mineral, &strength_scale, &youngs_modulus, 0.4e-3, nullptr, {}};
+    CrackConfig crack;  // the default granite's tensile channel (scenarios/base/granite.toml)
+    crack.shear_tension_factor = 3.0;
+    return {&minerals, &mineral, &strength_scale, &youngs_modulus, 0.4e-3, &poisson_ratio, crack};
   }
 };
 
 // Stresses along random directions at fraction [lo, hi) of each particle's surface for
-// damage drawn by `damage_of`. `compressive` keeps both in-plane principal stresses <= 0;
-// `added_tension` [Pa] then adds an isotropic tension drawn in [0, added_tension), which the
-// tension cut removes again at D = 1.
+// damage drawn by `damage_of` (D of utss_damage, D_s of utss_tensile_damage). `compressive`
+// keeps both in-plane principal stresses <= 0; `added_tension` [Pa] then adds an isotropic
+// tension drawn in [0, added_tension), which the tension cut removes again at D = 1.
+// `cracked`: every particle has a crack of random normal and tensile damage 0.5 (the tensile
+// channel's full path).
 State make_states(const Material& material, std::mt19937_64& rng, double lo, double hi,
                   const std::function<double()>& damage_of, bool compressive,
-                  double added_tension = 0.0) {
+                  double added_tension = 0.0, bool cracked = false) {
   State s;
   s.resize(kParticles);
   std::normal_distribution<double> g(0.0, 1.0);
   std::uniform_real_distribution<double> fraction(lo, hi);
   for (int i = 0; i < kParticles; ++i) {
-    s.damage[i] = damage_of();
+    s.damage[i] = s.shear_damage[i] = damage_of();
+    if (cracked) {
+      const double angle = 2.0 * std::acos(-1.0) * fraction(rng);
+      s.crack_normal_x[i] = std::cos(angle);
+      s.crack_normal_y[i] = std::sin(angle);
+      s.tensile_damage[i] = 0.5;
+    }
     utss::PlaneStress d{g(rng), g(rng), g(rng)};
     if (compressive)
       d = {-std::abs(d.sxx) - std::abs(d.sxy), -std::abs(d.syy) - std::abs(d.sxy), d.sxy};
@@ -71,8 +87,7 @@ State make_states(const Material& material, std::mt19937_64& rng, double lo, dou
     s.syy[i] = 1e12 * d.syy;
     s.sxy[i] = 1e12 * d.sxy;
   }
-  material.project(s, StressSpan{s.sxx.data(), s.syy.data(), s.sxy.data()},
-                   Range{0, kParticles});
+  material.project(s, StressSpan{s.sxx.data(), s.syy.data(), s.sxy.data()}, Range{0, kParticles});
   for (int i = 0; i < kParticles; ++i) {
     const double f = fraction(rng);
     const double t = added_tension * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
@@ -107,6 +122,10 @@ void restore(State& s, const State& from) {
   std::copy(from.sxy.begin(), from.sxy.end(), s.sxy.begin());
   std::copy(from.damage.begin(), from.damage.end(), s.damage.begin());
   std::copy(from.plastic_strain.begin(), from.plastic_strain.end(), s.plastic_strain.begin());
+  std::copy(from.shear_damage.begin(), from.shear_damage.end(), s.shear_damage.begin());
+  std::copy(from.tensile_damage.begin(), from.tensile_damage.end(), s.tensile_damage.begin());
+  std::copy(from.crack_normal_x.begin(), from.crack_normal_x.end(), s.crack_normal_x.begin());
+  std::copy(from.crack_normal_y.begin(), from.crack_normal_y.end(), s.crack_normal_y.begin());
 }
 
 // `restore_each_sweep`: the update changes the states (a return or the tension cut), so restore
@@ -130,13 +149,14 @@ void run_case(const char* label, const Material& material, const State& initial,
   }
   // Checksum so the work cannot be optimised away, and a sanity figure of the case.
   double sum = 0.0;
-  int yielded = 0;
+  int yielded = 0, cracked = 0;
   for (int i = 0; i < kParticles; ++i) {
     sum += s.sxx[i] + s.damage[i];
     yielded += s.plastic_strain[i] > 0.0;
+    cracked += s.crack_normal_x[i] != 0.0 || s.crack_normal_y[i] != 0.0;
   }
-  std::printf("%-44s %8.1f ns/particle   (yielded %5d of %d, checksum %.3e)\n", label, ns, yielded,
-              kParticles, sum);
+  std::printf("%-44s %8.1f ns/particle   (yielded %5d, cracked %5d of %d, checksum %.3e)\n", label,
+              ns, yielded, cracked, kParticles, sum);
 }
 
 }  // namespace
@@ -148,7 +168,6 @@ int main(int argc, char** argv) {
   std::mt19937_64 rng(808359);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const Granite granite(rng);
-  const auto material = make_material("utss_damage", granite.inputs());
   const auto zero = [] { return 0.0; };
   const auto partial = [&] { return 0.05 + 0.9 * u(rng); };
   const auto broken = [] { return 1.0; };
@@ -156,18 +175,31 @@ int main(int argc, char** argv) {
   std::printf(
       "rockfrac_bench_material: %d particles, %d sweeps per timing, min of 7 (thread CPU time)\n",
       kParticles, sweeps);
-  run_case("elastic, D = 0", *material, make_states(*material, rng, 0.0, 0.9, zero, false), false,
-           sweeps);
-  run_case("elastic, 0 < D < 1", *material, make_states(*material, rng, 0.0, 0.9, partial, false),
-           false, sweeps);
-  run_case("elastic, D = 1", *material, make_states(*material, rng, 0.0, 0.9, broken, false), false,
-           sweeps);
-  run_case("D = 1, + isotropic tension 0-20 MPa (cut)", *material,
-           make_states(*material, rng, 0.0, 0.9, broken, false, 20e6), true, sweeps);
-  run_case("plastic, D = 0 (closed-form k)", *material,
-           make_states(*material, rng, 1.05, 2.0, zero, false), true, sweeps);
-  run_case("plastic, 0 < D < 1, compression (Newton k)", *material,
-           make_states(*material, rng, 1.05, 2.0, partial, true), true, sweeps);
+  for (const char* name : {"utss_damage", "utss_tensile_damage"}) {
+    const auto material = make_material(name, granite.inputs());
+    const bool tensile = std::string_view(name) == "utss_tensile_damage";
+    std::printf("%s:\n", name);
+    auto states = [&](double lo, double hi, const std::function<double()>& damage_of,
+                      bool compressive, double added_tension = 0.0, bool cracked = false) {
+      return make_states(*material, rng, lo, hi, damage_of, compressive, added_tension, cracked);
+    };
+    // the elastic cases leave the states as they are, so they are not restored
+    run_case("elastic, D = 0", *material, states(0.0, 0.9, zero, false), false, sweeps);
+    run_case("elastic, 0 < D < 1", *material, states(0.0, 0.9, partial, false), false, sweeps);
+    run_case("elastic, D = 1", *material, states(0.0, 0.9, broken, false), false, sweeps);
+    run_case("D = 1, + isotropic tension 0-20 MPa (cut)", *material,
+             states(0.0, 0.9, broken, false, 20e6), true, sweeps);
+    run_case("plastic, D = 0 (closed-form k)", *material, states(1.05, 2.0, zero, false), true,
+             sweeps);
+    run_case("plastic, 0 < D < 1, compression (Newton k)", *material,
+             states(1.05, 2.0, partial, true), true, sweeps);
+    if (tensile) {
+      run_case("cracked (d_t = 0.5), D_s = 0, elastic", *material,
+               states(0.0, 0.9, zero, false, 0.0, true), true, sweeps);
+      run_case("cracked (d_t = 0.5), D_s = 0, beyond", *material,
+               states(1.05, 2.0, zero, false, 0.0, true), true, sweeps);
+    }
+  }
 
   // The return scale alone: safeguarded Newton against the 50-step reference bisection on
   // the same plastic compressive states with 0 < D < 1.
