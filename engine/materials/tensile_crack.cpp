@@ -8,23 +8,6 @@ namespace rockfrac::crack {
 
 namespace {
 
-// Stress components in the frame (n, t), t = (-n_y, n_x).
-struct CrackFrameStress {
-  double nn, tt, nt;
-};
-
-CrackFrameStress to_crack_frame(const utss::PlaneStress& s, double nx, double ny) {
-  return {nx * nx * s.sxx + ny * ny * s.syy + 2.0 * nx * ny * s.sxy,
-          ny * ny * s.sxx + nx * nx * s.syy - 2.0 * nx * ny * s.sxy,
-          nx * ny * (s.syy - s.sxx) + (nx * nx - ny * ny) * s.sxy};
-}
-
-utss::PlaneStress from_crack_frame(const CrackFrameStress& c, double nx, double ny) {
-  return {c.nn * nx * nx + c.tt * ny * ny - 2.0 * c.nt * nx * ny,
-          c.nn * ny * ny + c.tt * nx * nx + 2.0 * c.nt * nx * ny,
-          (c.nn - c.tt) * nx * ny + c.nt * (nx * nx - ny * ny)};
-}
-
 // Unit vector of the largest in-plane principal stress (x for an isotropic stress).
 void principal_direction(const utss::PlaneStress& s, double& nx, double& ny) {
   const double angle = 0.5 * std::atan2(2.0 * s.sxy, s.sxx - s.syy);
@@ -51,7 +34,7 @@ CrackReturn directional_return(const CrackConfig& o, const CrackPoint& p, CrackS
   if (certainly_intact(o, p, state, trial)) return {trial, state};  // as the rotated test below
   double nx = state.nx, ny = state.ny;
   if (!state.cracked()) principal_direction(trial, nx, ny);
-  CrackFrameStress c = to_crack_frame(trial, nx, ny);
+  CrackFrameStress<double> c = to_crack_frame<double>({trial.sxx, trial.syy, trial.sxy}, nx, ny);
   const double nu = p.poisson_ratio;
   const double s_hat = driving_stress(o.driver, c.nn, c.tt, nu);
   const double strength = p.tensile_strength * (1.0 - state.damage);
@@ -66,10 +49,9 @@ CrackReturn directional_return(const CrackConfig& o, const CrackPoint& p, CrackS
     c.tt -= nu * plane_modulus * kappa;
     if (evolve) state = {new_damage, nx, ny};
   }
-  const double shear_cap =
-      (1.0 - state.damage) * p.tensile_strength + o.friction * std::max(0.0, -c.nn);
-  c.nt = std::clamp(c.nt, -shear_cap, shear_cap);
-  return {from_crack_frame(c, nx, ny), state};
+  c.nt = capped_shear(c, state.damage, p.tensile_strength, o.friction);
+  const StressComponents<double> s = from_crack_frame(c, nx, ny);
+  return {{s.sxx, s.syy, s.sxy}, state};
 }
 
 CrackReturn isotropic_return(const CrackConfig& o, const CrackPoint& p, CrackState state,

@@ -66,6 +66,46 @@ template <class T>
   return driver == CrackDriver::strain ? normal - nu * tangential : normal;
 }
 
+// An in-plane stress [Pa]: one point's (T = double) or two points' (T = lanes::Lanes).
+template <class T>
+struct StressComponents {
+  T sxx, syy, sxy;
+};
+
+// Stress components in the crack frame (n, t), t = (-n_y, n_x) [Pa].
+template <class T>
+struct CrackFrameStress {
+  T nn, tt, nt;
+};
+
+template <class T>
+[[gnu::always_inline]] inline CrackFrameStress<T> to_crack_frame(const StressComponents<T>& s,
+                                                                 const T& nx, const T& ny) {
+  return {nx * nx * s.sxx + ny * ny * s.syy + 2.0 * nx * ny * s.sxy,
+          ny * ny * s.sxx + nx * nx * s.syy - 2.0 * nx * ny * s.sxy,
+          nx * ny * (s.syy - s.sxx) + (nx * nx - ny * ny) * s.sxy};
+}
+
+template <class T>
+[[gnu::always_inline]] inline StressComponents<T> from_crack_frame(const CrackFrameStress<T>& c,
+                                                                   const T& nx, const T& ny) {
+  return {c.nn * nx * nx + c.tt * ny * ny - 2.0 * c.nt * nx * ny,
+          c.nn * ny * ny + c.tt * nx * nx + 2.0 * c.nt * nx * ny,
+          (c.nn - c.tt) * nx * ny + c.nt * (nx * nx - ny * ny)};
+}
+
+// 7.3's cap on the crack plane: sigma_nt clamped to +-((1 - d_t) f_t + mu <-sigma_nn>) [Pa],
+// written as std::max and std::clamp choose.
+template <class T>
+[[gnu::always_inline]] inline T capped_shear(const CrackFrameStress<T>& c, const T& damage,
+                                             const T& tensile_strength, double friction) {
+  const T opening = -c.nn;
+  const T closing = 0.0 < opening ? opening : T{};  // std::max(0.0, -sigma_nn)
+  const T cap = (1.0 - damage) * tensile_strength + friction * closing;
+  const T low = -cap;
+  return c.nt < low ? low : (cap < c.nt ? cap : c.nt);  // std::clamp(sigma_nt, -cap, cap)
+}
+
 // certainly_below_onset's test on a stress with its Mohr circle, for a point (T = double) or two
 // in lanes (T = lanes::Lanes, issue 12): the same operations in the same order.
 template <class T>

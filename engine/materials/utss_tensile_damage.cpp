@@ -121,8 +121,9 @@ class UtssTensileDamageMaterial final : public Material {
     return p;
   }
 
-  // passed(i) for the particles of `range` that the elastic screen passes, full(i) for the
-  // others; full(i) for all of them under the isotropic model, which has no screen.
+  // passed(i) for the particles of `range` that the elastic screen passes, with their stress
+  // set to the returns' result, full(i) for the others; full(i) for all of them under the
+  // isotropic model, which has no screen.
   template <class Passed, class Full>
   [[gnu::always_inline]] void screened(const State& state, const StressSpan& stress, Range range,
                                        Passed&& passed, Full&& full) const {
@@ -131,25 +132,58 @@ class UtssTensileDamageMaterial final : public Material {
       return;
     }
     lanes::screen_in_lanes(
-        range.begin, range.end,
-        [&](int i) { return lanes::bits(certainly_elastic(state, stress, i)); }, passed, full);
+        range.begin, range.end, [&](int i) { return return_if_elastic(state, stress, i); }, passed,
+        full);
   }
 
-  // The lanes of particles i, i + 1 that both returns certainly leave as they are (directional
-  // model): uncracked and certainly below onset (crack::certainly_intact), and certainly
-  // admissible in the shear channel (UtssChannel::certainly_admissible), lane by lane as the
-  // scalar tests (issue 12).
-  [[gnu::always_inline]] lanes::Mask certainly_elastic(const State& state, const StressSpan& stress,
-                                                       int i) const {
+  // The particles i, i + 1 (bits(), lane l = i + l) whose two returns are certainly elastic
+  // (directional model, issue 12), with their stresses set to what the returns give; the
+  // others' are left to the full returns. Lane by lane as the scalar returns (tensile_return,
+  // then return_particle):
+  //  - uncracked and certainly below onset (crack::certainly_intact): the trial stress stays;
+  //  - cracked and not opening (s_hat <= f_t (1 - d_t)): directional_return's stress, taken to
+  //    the crack frame, its shear capped and taken back; kappa and the normal stay;
+  //  - and that stress certainly admissible in the shear channel
+  //    (UtssChannel::certainly_admissible), where the shear return leaves it as it is.
+  [[gnu::always_inline]] int return_if_elastic(const State& state, const StressSpan& stress,
+                                               int i) const {
+    using lanes::Lanes;
     using lanes::load;
-    const utss::MohrCircle<lanes::Lanes> c = mohr_lanes(stress, i);
-    const lanes::Mask uncracked =
-        (load(&state.crack_normal_x[i]) == 0.0) & (load(&state.crack_normal_y[i]) == 0.0);
-    const lanes::Lanes f_t = lanes::gather(i, [&](int k) { return points_[k].tensile_strength; });
-    const lanes::Lanes nu = lanes::gather(i, [&](int k) { return points_[k].poisson_ratio; });
-    const lanes::Lanes strength = f_t * (1.0 - load(&state.tensile_damage[i]));
-    return uncracked & crack::below_onset_with_margin(options_.driver, c, nu, strength) &
-           utss_.certainly_admissible(i, load(&state.shear_damage[i]), c.centre, c.radius);
+    const crack::StressComponents<Lanes> trial = {load(stress.sxx + i), load(stress.syy + i),
+                                                  load(stress.sxy + i)};
+    const Lanes nx = load(&state.crack_normal_x[i]), ny = load(&state.crack_normal_y[i]);
+    const lanes::Mask cracked = (nx != 0.0) | (ny != 0.0);
+    const Lanes f_t = lanes::gather(i, [&](int k) { return points_[k].tensile_strength; });
+    const Lanes nu = lanes::gather(i, [&](int k) { return points_[k].poisson_ratio; });
+    const Lanes d_t = load(&state.tensile_damage[i]);
+    const Lanes strength = f_t * (1.0 - d_t);
+
+    // the crack returns' stress: the trial's where uncracked; the crack frame's work only where
+    // a lane is cracked (most particles never are, and they lie together)
+    crack::StressComponents<Lanes> returned = trial;
+    lanes::Mask closed = {};  // cracked lanes that do not open: s_hat <= f_t (1 - d_t)
+    const int cracked_bits = lanes::bits(cracked);
+    if (cracked_bits != 0) {
+      crack::CrackFrameStress<Lanes> c = crack::to_crack_frame(trial, nx, ny);
+      closed = crack::driving_stress(options_.driver, c.nn, c.tt, nu) <= strength;
+      c.nt = crack::capped_shear(c, d_t, f_t, options_.friction);
+      const crack::StressComponents<Lanes> back = crack::from_crack_frame(c, nx, ny);
+      returned = {cracked ? back.sxx : trial.sxx, cracked ? back.syy : trial.syy,
+                  cracked ? back.sxy : trial.sxy};
+    }
+    const utss::MohrCircle<Lanes> result =
+        utss::mohr_circle(returned.sxx, returned.syy, returned.sxy);
+    const lanes::Mask crack_elastic =
+        cracked ? closed : crack::below_onset_with_margin(options_.driver, result, nu, strength);
+    const lanes::Mask shear_elastic =
+        utss_.certainly_admissible(i, load(&state.shear_damage[i]), result.centre, result.radius);
+    const int passed = lanes::bits(crack_elastic & shear_elastic);
+    const int closed_passed = passed & cracked_bits;  // the uncracked keep their trial stress
+    if (closed_passed != 0)
+      for (int l = 0; l < lanes::kCount; ++l)
+        if (closed_passed >> l & 1)
+          store_stress(stress, i + l, {result.sxx[l], result.syy[l], result.sxy[l]});
+    return passed;
   }
 
   crack::CrackReturn tensile_return(const State& state, int i, const StressSpan& stress,
