@@ -15,20 +15,6 @@ void principal_direction(const utss::PlaneStress& s, double& nx, double& ny) {
   ny = std::sin(angle);
 }
 
-// d_kappa of 7.3 for an excess s_hat > S(kappa), and the new d_t.
-double crack_strain_increment(const CrackPoint& p, double s_hat, double damage, double stiffness,
-                              bool evolve, double& new_damage) {
-  const double softening_modulus = p.tensile_strength / p.ultimate_strain;  // f_t / eps_u [Pa]
-  const double strength = p.tensile_strength * (1.0 - damage);             // S(kappa) [Pa]
-  new_damage = damage;
-  if (!evolve) return (s_hat - strength) / stiffness;
-  const double increment = (s_hat - strength) / (stiffness - softening_modulus);
-  new_damage = damage + increment / p.ultimate_strain;
-  if (new_damage < 1.0) return increment;
-  new_damage = 1.0;
-  return s_hat / stiffness;  // S = 0
-}
-
 CrackReturn directional_return(const CrackConfig& o, const CrackPoint& p, CrackState state,
                                const utss::PlaneStress& trial, bool evolve) {
   if (certainly_intact(o, p, state, trial)) return {trial, state};  // as the rotated test below
@@ -40,13 +26,8 @@ CrackReturn directional_return(const CrackConfig& o, const CrackPoint& p, CrackS
   const double strength = p.tensile_strength * (1.0 - state.damage);
   if (!state.cracked() && s_hat <= strength) return {trial, state};  // intact, below onset
   if (s_hat > strength) {
-    const double plane_modulus = p.youngs_modulus / (1.0 - nu * nu);  // E'
-    const double stiffness = o.driver == CrackDriver::strain ? p.youngs_modulus : plane_modulus;
-    double new_damage = state.damage;
-    const double kappa = crack_strain_increment(p, s_hat, state.damage, stiffness, evolve,
-                                                new_damage);
-    c.nn -= plane_modulus * kappa;
-    c.tt -= nu * plane_modulus * kappa;
+    const double new_damage = open_crack(o.driver, s_hat, state.damage, p.tensile_strength,
+                                         p.ultimate_strain, p.youngs_modulus, nu, evolve, c);
     if (evolve) state = {new_damage, nx, ny};
   }
   c.nt = capped_shear(c, state.damage, p.tensile_strength, o.friction);
@@ -62,7 +43,8 @@ CrackReturn isotropic_return(const CrackConfig& o, const CrackPoint& p, CrackSta
   if (s_hat <= strength) return {trial, state};
   double new_damage = state.damage;
   const double kappa =
-      crack_strain_increment(p, s_hat, state.damage, p.youngs_modulus, evolve, new_damage);
+      crack_strain_increment(s_hat, state.damage, p.tensile_strength, p.ultimate_strain,
+                             p.youngs_modulus, evolve, new_damage);
   const double k = (s_hat - p.youngs_modulus * kappa) / s_hat;
   if (evolve) {
     principal_direction(trial, state.nx, state.ny);

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "engine/config.h"
 #include "engine/materials/lanes.h"
@@ -104,6 +105,51 @@ template <class T>
   const T cap = (1.0 - damage) * tensile_strength + friction * closing;
   const T low = -cap;
   return c.nt < low ? low : (cap < c.nt ? cap : c.nt);  // std::clamp(sigma_nt, -cap, cap)
+}
+
+// d_kappa of 7.3 for an excess s_hat > S(kappa) = f_t (1 - d_t) [-] at the return's stiffness
+// [Pa], and the new d_t in new_damage (d_t itself when !evolve: the predictor caps the stress
+// without softening).
+template <class T>
+[[gnu::always_inline]] inline T crack_strain_increment(const T& s_hat, const T& damage,
+                                                       const T& tensile_strength,
+                                                       const T& ultimate_strain, const T& stiffness,
+                                                       bool evolve, T& new_damage) {
+  const T softening_modulus = tensile_strength / ultimate_strain;  // f_t / eps_u [Pa]
+  const T strength = tensile_strength * (1.0 - damage);            // S(kappa) [Pa]
+  new_damage = damage;
+  if (!evolve) return (s_hat - strength) / stiffness;
+  const T increment = (s_hat - strength) / (stiffness - softening_modulus);
+  new_damage = damage + increment / ultimate_strain;
+  if constexpr (std::is_same_v<T, double>) {
+    if (new_damage < 1.0) return increment;
+    new_damage = 1.0;
+    return s_hat / stiffness;  // S = 0
+  } else {
+    // the same choice lane by lane
+    const auto softening = new_damage < 1.0;
+    const T broken = s_hat / stiffness;  // S = 0
+    new_damage = softening ? new_damage : T{} + 1.0;
+    return softening ? increment : broken;
+  }
+}
+
+// The directional crack's opening (7.3) where s_hat > S(kappa): the crack strain d_kappa n (x) n
+// removed elastically from the crack-frame stress c, sigma_nn -= E' d_kappa,
+// sigma_tt -= nu E' d_kappa; returns the new d_t (d_t itself when !evolve).
+template <class T>
+[[gnu::always_inline]] inline T open_crack(CrackDriver driver, const T& s_hat, const T& damage,
+                                           const T& tensile_strength, const T& ultimate_strain,
+                                           const T& youngs_modulus, const T& nu, bool evolve,
+                                           CrackFrameStress<T>& c) {
+  const T plane_modulus = youngs_modulus / (1.0 - nu * nu);  // E'
+  const T stiffness = driver == CrackDriver::strain ? youngs_modulus : plane_modulus;
+  T new_damage = damage;
+  const T kappa = crack_strain_increment(s_hat, damage, tensile_strength, ultimate_strain,
+                                         stiffness, evolve, new_damage);
+  c.nn -= plane_modulus * kappa;
+  c.tt -= nu * plane_modulus * kappa;
+  return new_damage;
 }
 
 // certainly_below_onset's test on a stress with its Mohr circle, for a point (T = double) or two

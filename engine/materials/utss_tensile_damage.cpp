@@ -53,7 +53,7 @@ class UtssTensileDamageMaterial final : public Material {
       const crack::CrackReturn t = tensile_return(state, i, stress, false);
       store_stress(stress, i, utss_.return_particle(i, state.shear_damage[i], t.stress).stress);
     };
-    screened(state, stress, range, [](int) {}, full);
+    screened(state, stress, range, nullptr, [](int) {}, full);
   }
 
   void update(State& state, Range range) const override {
@@ -78,8 +78,8 @@ class UtssTensileDamageMaterial final : public Material {
       }
       reported_damage(i);
     };
-    // a certainly elastic particle's stress, crack and shear damage stay as they are
-    screened(state, stress, range, reported_damage, full);
+    // the screen stores a passed particle's stress and d_t; its normal and shear damage stay
+    screened(state, stress, range, state.tensile_damage.data(), reported_damage, full);
   }
 
  private:
@@ -122,18 +122,20 @@ class UtssTensileDamageMaterial final : public Material {
   }
 
   // passed(i) for the particles of `range` that the elastic screen passes, with their stress
-  // set to the returns' result, full(i) for the others; full(i) for all of them under the
-  // isotropic model, which has no screen.
+  // (and, where `evolved_damage` is given, their d_t: the update) set to the returns' result,
+  // full(i) for the others; full(i) for all of them under the isotropic model, which has no
+  // screen.
   template <class Passed, class Full>
   [[gnu::always_inline]] void screened(const State& state, const StressSpan& stress, Range range,
-                                       Passed&& passed, Full&& full) const {
+                                       double* evolved_damage, Passed&& passed,
+                                       Full&& full) const {
     if (options_.model != CrackModel::directional) {
       for (int i = range.begin; i < range.end; ++i) full(i);
       return;
     }
     lanes::screen_in_lanes(
-        range.begin, range.end, [&](int i) { return return_if_elastic(state, stress, i); }, passed,
-        full);
+        range.begin, range.end,
+        [&](int i) { return return_if_elastic(state, stress, evolved_damage, i); }, passed, full);
   }
 
   // The particles i, i + 1 (bits(), lane l = i + l) whose two returns are certainly elastic
@@ -141,12 +143,13 @@ class UtssTensileDamageMaterial final : public Material {
   // others' are left to the full returns. Lane by lane as the scalar returns (tensile_return,
   // then return_particle):
   //  - uncracked and certainly below onset (crack::certainly_intact): the trial stress stays;
-  //  - cracked and not opening (s_hat <= f_t (1 - d_t)): directional_return's stress, taken to
-  //    the crack frame, its shear capped and taken back; kappa and the normal stay;
+  //  - cracked: directional_return's stress, taken to the crack frame, opened where
+  //    s_hat > f_t (1 - d_t) (crack::open_crack; the new d_t stored in evolved_damage[i] when
+  //    given, else d_t stays, as in the predictor), its shear capped and taken back;
   //  - and that stress certainly admissible in the shear channel
   //    (UtssChannel::certainly_admissible), where the shear return leaves it as it is.
   [[gnu::always_inline]] int return_if_elastic(const State& state, const StressSpan& stress,
-                                               int i) const {
+                                               double* evolved_damage, int i) const {
     using lanes::Lanes;
     using lanes::load;
     const crack::StressComponents<Lanes> trial = {load(stress.sxx + i), load(stress.syy + i),
@@ -161,12 +164,26 @@ class UtssTensileDamageMaterial final : public Material {
     // the crack returns' stress: the trial's where uncracked; the crack frame's work only where
     // a lane is cracked (most particles never are, and they lie together)
     crack::StressComponents<Lanes> returned = trial;
-    lanes::Mask closed = {};  // cracked lanes that do not open: s_hat <= f_t (1 - d_t)
+    lanes::Mask crack_returned = {};  // cracked lanes of a number s_hat (not NaN)
+    Lanes new_d_t = d_t;
     const int cracked_bits = lanes::bits(cracked);
     if (cracked_bits != 0) {
       crack::CrackFrameStress<Lanes> c = crack::to_crack_frame(trial, nx, ny);
-      closed = crack::driving_stress(options_.driver, c.nn, c.tt, nu) <= strength;
-      c.nt = crack::capped_shear(c, d_t, f_t, options_.friction);
+      const Lanes s_hat = crack::driving_stress(options_.driver, c.nn, c.tt, nu);
+      const lanes::Mask opening = s_hat > strength;
+      crack_returned = opening | (s_hat <= strength);
+      if (lanes::bits(cracked & opening) != 0) {
+        crack::CrackFrameStress<Lanes> opened = c;
+        const Lanes grown = crack::open_crack(
+            options_.driver, s_hat, d_t, f_t,
+            lanes::gather(i, [&](int k) { return points_[k].ultimate_strain; }),
+            lanes::gather(i, [&](int k) { return points_[k].youngs_modulus; }), nu,
+            evolved_damage != nullptr, opened);
+        c.nn = opening ? opened.nn : c.nn;
+        c.tt = opening ? opened.tt : c.tt;
+        new_d_t = opening ? grown : d_t;
+      }
+      c.nt = crack::capped_shear(c, new_d_t, f_t, options_.friction);
       const crack::StressComponents<Lanes> back = crack::from_crack_frame(c, nx, ny);
       returned = {cracked ? back.sxx : trial.sxx, cracked ? back.syy : trial.syy,
                   cracked ? back.sxy : trial.sxy};
@@ -174,15 +191,18 @@ class UtssTensileDamageMaterial final : public Material {
     const utss::MohrCircle<Lanes> result =
         utss::mohr_circle(returned.sxx, returned.syy, returned.sxy);
     const lanes::Mask crack_elastic =
-        cracked ? closed : crack::below_onset_with_margin(options_.driver, result, nu, strength);
+        cracked ? crack_returned
+                : crack::below_onset_with_margin(options_.driver, result, nu, strength);
     const lanes::Mask shear_elastic =
         utss_.certainly_admissible(i, load(&state.shear_damage[i]), result.centre, result.radius);
     const int passed = lanes::bits(crack_elastic & shear_elastic);
-    const int closed_passed = passed & cracked_bits;  // the uncracked keep their trial stress
-    if (closed_passed != 0)
-      for (int l = 0; l < lanes::kCount; ++l)
-        if (closed_passed >> l & 1)
-          store_stress(stress, i + l, {result.sxx[l], result.syy[l], result.sxy[l]});
+    const int cracked_passed = passed & cracked_bits;  // the uncracked keep their trial stress
+    if (cracked_passed != 0)
+      for (int l = 0; l < lanes::kCount; ++l) {
+        if (!(cracked_passed >> l & 1)) continue;
+        store_stress(stress, i + l, {result.sxx[l], result.syy[l], result.sxy[l]});
+        if (evolved_damage != nullptr) evolved_damage[i + l] = new_d_t[l];
+      }
     return passed;
   }
 

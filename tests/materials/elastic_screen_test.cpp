@@ -1,6 +1,6 @@
 // The elastic screen of utss_tensile_damage (engine/materials/lanes.h, issue 12): update() and
 // project() on a range test two particles at a time and give those certainly elastic the stress
-// the returns would give them (the trial's, or a closed crack's shear-capped one). A range of
+// the returns would give them (the trial's, or a crack's return). A range of
 // one particle never reaches the screen (the tail takes the full returns), so each particle run
 // alone is the scalar reference, and the batch must give the same bits.
 #include <gtest/gtest.h>
