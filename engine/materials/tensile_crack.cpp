@@ -20,7 +20,7 @@ CrackReturn directional_return(const CrackConfig& o, const CrackPoint& p, CrackS
   if (certainly_intact(o, p, state, trial)) return {trial, state};  // as the rotated test below
   double nx = state.nx, ny = state.ny;
   if (!state.cracked()) principal_direction(trial, nx, ny);
-  CrackFrameStress<double> c = to_crack_frame<double>({trial.sxx, trial.syy, trial.sxy}, nx, ny);
+  CrackFrameStress<double> c = to_crack_frame(trial, nx, ny);
   const double nu = p.poisson_ratio;
   const double s_hat = driving_stress(o.driver, c.nn, c.tt, nu);
   const double strength = p.tensile_strength * (1.0 - state.damage);
@@ -31,8 +31,7 @@ CrackReturn directional_return(const CrackConfig& o, const CrackPoint& p, CrackS
     if (evolve) state = {new_damage, nx, ny};
   }
   c.nt = capped_shear(c, state.damage, p.tensile_strength, o.friction);
-  const StressComponents<double> s = from_crack_frame(c, nx, ny);
-  return {{s.sxx, s.syy, s.sxy}, state};
+  return {from_crack_frame(c, nx, ny), state};
 }
 
 CrackReturn isotropic_return(const CrackConfig& o, const CrackPoint& p, CrackState state,

@@ -67,12 +67,6 @@ template <class T>
   return driver == CrackDriver::strain ? normal - nu * tangential : normal;
 }
 
-// An in-plane stress [Pa]: one point's (T = double) or two points' (T = lanes::Lanes).
-template <class T>
-struct StressComponents {
-  T sxx, syy, sxy;
-};
-
 // Stress components in the crack frame (n, t), t = (-n_y, n_x) [Pa].
 template <class T>
 struct CrackFrameStress {
@@ -80,7 +74,7 @@ struct CrackFrameStress {
 };
 
 template <class T>
-[[gnu::always_inline]] inline CrackFrameStress<T> to_crack_frame(const StressComponents<T>& s,
+[[gnu::always_inline]] inline CrackFrameStress<T> to_crack_frame(const utss::InPlaneStress<T>& s,
                                                                  const T& nx, const T& ny) {
   return {nx * nx * s.sxx + ny * ny * s.syy + 2.0 * nx * ny * s.sxy,
           ny * ny * s.sxx + nx * nx * s.syy - 2.0 * nx * ny * s.sxy,
@@ -88,8 +82,8 @@ template <class T>
 }
 
 template <class T>
-[[gnu::always_inline]] inline StressComponents<T> from_crack_frame(const CrackFrameStress<T>& c,
-                                                                   const T& nx, const T& ny) {
+[[gnu::always_inline]] inline utss::InPlaneStress<T> from_crack_frame(const CrackFrameStress<T>& c,
+                                                                      const T& nx, const T& ny) {
   return {c.nn * nx * nx + c.tt * ny * ny - 2.0 * c.nt * nx * ny,
           c.nn * ny * ny + c.tt * nx * nx + 2.0 * c.nt * nx * ny,
           (c.nn - c.tt) * nx * ny + c.nt * (nx * nx - ny * ny)};

@@ -46,11 +46,11 @@ double TwinShear::lode_shape(double theta) const {
 }
 
 double TwinShear::tensile_meridian(double sigma_t, double p_c) const {
-  return std::max(0.0, sigma_t + (1.0 - alpha()) * p_c) / lode_factor(0.0);
+  return scaled_intact_strength(sigma_t, alpha(), p_c) / lode_factor(0.0);
 }
 
 double TwinShear::compressive_meridian(double sigma_t, double p_c) const {
-  return std::max(0.0, sigma_t + (1.0 - alpha()) * p_c) / lode_factor(std::numbers::pi / 3.0);
+  return scaled_intact_strength(sigma_t, alpha(), p_c) / lode_factor(std::numbers::pi / 3.0);
 }
 
 Surfaces::Surfaces(const TwinShear& shape, double fractured_B, double fractured_M)

@@ -39,12 +39,15 @@
 
 namespace rockfrac::utss {
 
-// In-plane Cauchy stress, tension positive [Pa]; sigma_zz = 0 (plane stress).
-struct PlaneStress {
-  double sxx = 0.0;
-  double syy = 0.0;
-  double sxy = 0.0;
+// In-plane Cauchy stress, tension positive [Pa]; sigma_zz = 0 (plane stress): one particle's
+// (PlaneStress), or two particles' in lanes (InPlaneStress<lanes::Lanes>, below).
+template <class T>
+struct InPlaneStress {
+  T sxx{};
+  T syy{};
+  T sxy{};
 };
+using PlaneStress = InPlaneStress<double>;
 
 // The expressions of the elastic path (4.1, 4.2, 4.4) are templates on the value type T: double
 // for one particle, lanes::Lanes for two at once (the materials' elastic screens, issue 12).

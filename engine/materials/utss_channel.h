@@ -28,12 +28,6 @@ inline void store_stress(const StressSpan& s, int i, const utss::PlaneStress& va
   s.sxy[i] = value.sxy;
 }
 
-// The trial stresses of particles i, i + 1 and their Mohr circles.
-[[gnu::always_inline]] inline utss::MohrCircle<lanes::Lanes> mohr_lanes(const StressSpan& s,
-                                                                        int i) {
-  return utss::mohr_circle(lanes::load(s.sxx + i), lanes::load(s.syy + i), lanes::load(s.sxy + i));
-}
-
 class UtssChannel {
  public:
   // Validates the inputs and every mineral; throws std::invalid_argument prefixed by `who`.

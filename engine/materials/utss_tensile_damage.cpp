@@ -152,8 +152,8 @@ class UtssTensileDamageMaterial final : public Material {
                                                double* evolved_damage, int i) const {
     using lanes::Lanes;
     using lanes::load;
-    const crack::StressComponents<Lanes> trial = {load(stress.sxx + i), load(stress.syy + i),
-                                                  load(stress.sxy + i)};
+    const utss::InPlaneStress<Lanes> trial = {load(stress.sxx + i), load(stress.syy + i),
+                                              load(stress.sxy + i)};
     const Lanes nx = load(&state.crack_normal_x[i]), ny = load(&state.crack_normal_y[i]);
     const lanes::Mask cracked = (nx != 0.0) | (ny != 0.0);
     const Lanes f_t = lanes::gather(i, [&](int k) { return points_[k].tensile_strength; });
@@ -163,7 +163,7 @@ class UtssTensileDamageMaterial final : public Material {
 
     // the crack returns' stress: the trial's where uncracked; the crack frame's work only where
     // a lane is cracked (most particles never are, and they lie together)
-    crack::StressComponents<Lanes> returned = trial;
+    utss::InPlaneStress<Lanes> returned = trial;
     lanes::Mask crack_returned = {};  // cracked lanes of a number s_hat (not NaN)
     Lanes new_d_t = d_t;
     const int cracked_bits = lanes::bits(cracked);
@@ -184,7 +184,7 @@ class UtssTensileDamageMaterial final : public Material {
         new_d_t = opening ? grown : d_t;
       }
       c.nt = crack::capped_shear(c, new_d_t, f_t, options_.friction);
-      const crack::StressComponents<Lanes> back = crack::from_crack_frame(c, nx, ny);
+      const utss::InPlaneStress<Lanes> back = crack::from_crack_frame(c, nx, ny);
       returned = {cracked ? back.sxx : trial.sxx, cracked ? back.syy : trial.syy,
                   cracked ? back.sxy : trial.sxy};
     }
